@@ -1,0 +1,5 @@
+# Address + undefined-behaviour sanitizers for the `asan` preset.
+if(ARMREHAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,33 @@
+# ui tests: QtTest for widgets (offscreen) and the VTK view (real X server).
+
+# Entry point that installs the OpenGL default format before QApplication,
+# exactly as the application does.
+add_library(armrehab_qtest_main STATIC qtest_main.cpp qtest_main.h)
+target_link_libraries(armrehab_qtest_main PUBLIC armrehab_ui Qt6::Test)
+
+add_executable(ui_main_window_offscreen_tests main_window_offscreen_test.cpp)
+set_target_properties(ui_main_window_offscreen_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_main_window_offscreen_tests PRIVATE armrehab_qtest_main)
+armrehab_set_warnings(ui_main_window_offscreen_tests)
+add_test(NAME ui.main_window_offscreen COMMAND ui_main_window_offscreen_tests)
+set_tests_properties(ui.main_window_offscreen PROPERTIES
+  ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")
+
+add_executable(ui_vtk_render_tests vtk_render_test.cpp)
+set_target_properties(ui_vtk_render_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_vtk_render_tests PRIVATE armrehab_qtest_main
+  VTK::CommonCore VTK::RenderingCore VTK::FiltersSources VTK::RenderingOpenGL2)
+armrehab_set_warnings(ui_vtk_render_tests)
+vtk_module_autoinit(TARGETS ui_vtk_render_tests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_test(NAME ui.vtk_render COMMAND ui_vtk_render_tests)
+set_tests_properties(ui.vtk_render PROPERTIES ENVIRONMENT "${ARMREHAB_TEST_ENV_GL}" LABELS "gl")
+
+# The two executables as a user runs them (exit codes, help, headless start).
+add_executable(app_process_tests app_process_test.cpp)
+target_link_libraries(app_process_tests PRIVATE armrehab_qt_gtest_main Qt6::Core)
+target_compile_definitions(app_process_tests PRIVATE
+  ARMREHAB_CLI_PATH="$<TARGET_FILE:armrehab-cli>"
+  ARMREHAB_GUI_PATH="$<TARGET_FILE:armrehab>")
+add_dependencies(app_process_tests armrehab armrehab-cli)
+armrehab_set_warnings(app_process_tests)
+gtest_discover_tests(app_process_tests DISCOVERY_TIMEOUT 60)

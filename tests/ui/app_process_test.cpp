@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// armrehab and armrehab-cli run as a user runs them: real processes, real exit codes.
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Result run(const QString& program, const QStringList& args,
+           const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(program, args);
+    EXPECT_TRUE(p.waitForFinished(60000)) << program.toStdString();
+    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit) << "crashed: " << program.toStdString();
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+const QString kCli = QStringLiteral(ARMREHAB_CLI_PATH);
+const QString kGui = QStringLiteral(ARMREHAB_GUI_PATH);
+
+/// An environment with a private HOME/XDG tree so runs never touch the user's data.
+QProcessEnvironment isolatedEnv(const QTemporaryDir& home) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("HOME"), home.path());
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
+    return env;
+}
+
+}  // namespace
+
+TEST(Cli, version_prints_the_version_and_exits_zero) {
+    const Result r = run(kCli, {QStringLiteral("--version")});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.out.startsWith(QStringLiteral("armrehab-cli "))) << r.out.toStdString();
+}
+
+TEST(Cli, help_lists_the_commands_and_exit_codes) {
+    const Result r = run(kCli, {QStringLiteral("--help")});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.out.contains(QStringLiteral("Commands:")));
+    EXPECT_TRUE(r.out.contains(QStringLiteral("info")));
+    EXPECT_TRUE(r.out.contains(QStringLiteral("Exit codes")));
+}
+
+TEST(Cli, no_arguments_is_a_usage_error) {
+    const Result r = run(kCli, {});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("Usage:")));
+}
+
+TEST(Cli, an_unknown_command_is_named_and_exits_two) {
+    const Result r = run(kCli, {QStringLiteral("frobnicate"), QStringLiteral("x")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("unknown command 'frobnicate'"))) << r.err.toStdString();
+}
+
+TEST(Cli, an_unknown_option_is_named_and_exits_two) {
+    const Result r = run(kCli, {QStringLiteral("info"), QStringLiteral("--bogus")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("bogus"))) << r.err.toStdString();
+}
+
+TEST(Cli, an_extra_argument_is_named_and_exits_two) {
+    const Result r = run(kCli, {QStringLiteral("info"), QStringLiteral("surplus")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("surplus"))) << r.err.toStdString();
+}
+
+TEST(Cli, info_json_names_the_database_in_the_data_directory) {
+    QTemporaryDir home;
+    const Result r = run(kCli, {QStringLiteral("info"), QStringLiteral("--json")}, isolatedEnv(home));
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(home.filePath(QStringLiteral("data")))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("armrehab.sqlite")));
+}
+
+TEST(Cli, devices_answers_without_hanging_when_there_is_no_bluetooth_adapter) {
+    const Result r = run(kCli, {QStringLiteral("devices")});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("Bluetooth:")));
+}
+
+TEST(GuiApp, version_and_help_work_without_any_display) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    const Result version = run(kGui, {QStringLiteral("--version")}, env);
+    EXPECT_EQ(version.exitCode, 0) << version.err.toStdString();
+    EXPECT_TRUE(version.out.contains(QStringLiteral("armrehab"))) << version.out.toStdString();
+    const Result help = run(kGui, {QStringLiteral("--help")}, env);
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_TRUE(help.out.contains(QStringLiteral("--platform")));
+    EXPECT_TRUE(help.out.contains(QStringLiteral("--database")));
+}
+
+TEST(GuiApp, without_a_display_it_explains_how_to_run_headless) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    const Result r = run(kGui, {}, env);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--platform offscreen"))) << r.err.toStdString();
+}
+
+TEST(GuiApp, starts_headless_creates_its_database_and_log_and_quits) {
+    QTemporaryDir home;
+    const Result r = run(kGui, {QStringLiteral("--platform"), QStringLiteral("offscreen"),
+                                QStringLiteral("--quit-after"), QStringLiteral("300")},
+                         isolatedEnv(home));
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QString dataDir = home.filePath(QStringLiteral("data/ArmRehab/armrehab"));
+    EXPECT_TRUE(QFile::exists(dataDir + QStringLiteral("/armrehab.sqlite"))) << dataDir.toStdString();
+    QFile log(dataDir + QStringLiteral("/logs/armrehab.log"));
+    ASSERT_TRUE(log.open(QIODevice::ReadOnly)) << log.fileName().toStdString();
+    const QString text = QString::fromUtf8(log.readAll());
+    EXPECT_TRUE(text.contains(QStringLiteral("starting on platform \"offscreen\""))) << text.toStdString();
+}
+
+TEST(GuiApp, a_bad_option_is_a_usage_error) {
+    const Result r = run(kGui, {QStringLiteral("--platform"), QStringLiteral("offscreen"), QStringLiteral("--nope")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("nope"))) << r.err.toStdString();
+}
+
+TEST(GuiApp, an_unusable_database_path_fails_with_the_path_named) {
+    QTemporaryDir home;
+    QFile blocker(home.filePath(QStringLiteral("file")));
+    ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    // A folder cannot be created below a regular file.
+    const QString bad = home.filePath(QStringLiteral("file/sub/db.sqlite"));
+    const Result r = run(kGui, {QStringLiteral("--platform"), QStringLiteral("offscreen"),
+                                QStringLiteral("--database"), bad},
+                         isolatedEnv(home));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains(home.filePath(QStringLiteral("file")))) << r.err.toStdString();
+}

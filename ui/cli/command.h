@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Subcommands of `armrehab-cli`. Each command group lives in its own
+// commands_*.cpp and registers itself in cli_app.cpp's table.
+//
+// Exit codes (docs/cli.md): 0 success, 1 bad input or runtime failure (the
+// message names the file, line and problem), 2 bad usage (unknown command or
+// option, missing argument).
+
+#include <QCommandLineParser>
+#include <QStringList>
+#include <QTextStream>
+
+#include <functional>
+#include <span>
+#include <stdexcept>
+
+namespace armrehab::cli {
+
+/// Wrong usage: unknown option, missing or extra argument. Exit code 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Bad input data or a failure while running. Exit code 1.
+class RunError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Output streams of one invocation (stdout, stderr).
+struct CliIo {
+    QTextStream& out;
+    QTextStream& err;
+};
+
+struct Command {
+    QString name;      ///< e.g. "reconstruct", or "db init" for a two-word command
+    QString synopsis;  ///< arguments, e.g. "SESSION_DIR --out FILE.csv"
+    QString summary;   ///< one line for `--help`
+    /// Runs the command on its own arguments (without the command words).
+    /// Throws UsageError or RunError; returns the exit code otherwise.
+    std::function<int(const QStringList& args, CliIo& io)> run;
+};
+
+/// Parses `args` with `parser` (which must already hold the command's options
+/// and positional arguments) and checks the number of positional arguments.
+/// @throws UsageError with Qt's message for unknown options or a wrong count.
+void parseOrThrow(QCommandLineParser& parser, const QString& commandName, const QStringList& args,
+                  qsizetype minPositional, qsizetype maxPositional);
+
+/// Commands of the informational group (`info`, `devices`).
+std::vector<Command> infoCommands();
+
+}  // namespace armrehab::cli

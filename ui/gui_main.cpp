@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/gui_main.h"
+
+#include "core/version.h"
+#include "db/database.h"
+#include "ui/app_environment.h"
+#include "ui/main_window.h"
+#include "ui/view3d/gl_support.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QLoggingCategory>
+#include <QSettings>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace armrehab::ui {
+namespace {
+
+Q_LOGGING_CATEGORY(lcApp, "armrehab.app")
+
+struct Options {
+    QCommandLineOption platform{QStringLiteral("platform"),
+                                QCoreApplication::translate("main", "Qt platform plug-in (xcb, wayland, offscreen)."),
+                                QStringLiteral("name")};
+    QCommandLineOption database{QStringLiteral("database"),
+                                QCoreApplication::translate("main", "SQLite database file (default: %1).")
+                                    .arg(QStringLiteral("<data dir>/armrehab.sqlite")),
+                                QStringLiteral("file")};
+    QCommandLineOption language{QStringLiteral("language"),
+                                QCoreApplication::translate("main", "User-interface language: en or es."),
+                                QStringLiteral("code")};
+    QCommandLineOption quitAfter{QStringLiteral("quit-after"),
+                                 QCoreApplication::translate("main", "Close the window after this many milliseconds."),
+                                 QStringLiteral("ms")};
+    QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                  QCoreApplication::translate("main", "Save a PNG of the window once it is shown, then quit."),
+                                  QStringLiteral("file")};
+
+    void addTo(QCommandLineParser& parser) const {
+        parser.setApplicationDescription(QCoreApplication::translate(
+            "main", "ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction."));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addOptions({platform, database, language, quitAfter, screenshot});
+    }
+};
+
+bool hasArgument(int argc, char** argv, std::initializer_list<const char*> names) {
+    for (int i = 1; i < argc; ++i) {
+        for (const char* name : names) {
+            if (std::strcmp(argv[i], name) == 0) return true;
+        }
+    }
+    return false;
+}
+
+/// Value of `--name value` or `--name=value` before QApplication exists.
+std::optional<std::string> earlyValue(int argc, char** argv, const char* name) {
+    const std::string flag = std::string("--") + name;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == flag && i + 1 < argc) return std::string(argv[i + 1]);
+        if (arg.rfind(flag + "=", 0) == 0) return arg.substr(flag.size() + 1);
+    }
+    return std::nullopt;
+}
+
+/// --help and --version must work without a display, so they are answered by
+/// a QCoreApplication before any GUI object exists.
+int answerWithoutGui(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCommandLineParser parser;
+    const Options options;
+    options.addTo(parser);
+    parser.process(app);  // prints help/version and exits, or reports bad options (exit 1)
+    return 0;
+}
+
+}  // namespace
+
+int runGuiApplication(int argc, char** argv) {
+    setApplicationIdentity("armrehab");
+    if (hasArgument(argc, argv, {"--help", "-h", "--help-all", "--version", "-v"})) {
+        return answerWithoutGui(argc, argv);
+    }
+    if (const auto platform = earlyValue(argc, argv, "platform")) {
+        qputenv("QT_QPA_PLATFORM", QByteArray::fromStdString(*platform));
+    }
+#if defined(Q_OS_LINUX)
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+        std::fputs("armrehab: no display found (DISPLAY and WAYLAND_DISPLAY are unset).\n"
+                   "Run it in a desktop session, or headless with --platform offscreen.\n",
+                   stderr);
+        return 1;
+    }
+#endif
+
+    preInitializeGraphics();
+    QApplication app(argc, argv);
+    QCommandLineParser parser;
+    const Options options;
+    options.addTo(parser);
+    if (!parser.parse(QCoreApplication::arguments())) {
+        std::fprintf(stderr, "armrehab: %s\nTry 'armrehab --help'.\n", qPrintable(parser.errorText()));
+        return 2;
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        std::fprintf(stderr, "armrehab: unexpected argument '%s'\nTry 'armrehab --help'.\n",
+                     qPrintable(parser.positionalArguments().first()));
+        return 2;
+    }
+
+    const QString logPath = installLogFile(QStringLiteral("armrehab"));
+    QSettings settings;
+    const QString language = parser.isSet(options.language)
+                                 ? parser.value(options.language)
+                                 : settings.value(QStringLiteral("ui/language")).toString();
+    installTranslations(app, language);
+    qCInfo(lcApp) << "ArmRehab" << core::versionString() << "starting on platform"
+                  << QGuiApplication::platformName() << "log" << logPath;
+
+    const QString databasePath =
+        parser.isSet(options.database) ? parser.value(options.database) : db::defaultSqlitePath();
+    std::optional<db::Database> database;
+    try {
+        database.emplace(db::Database::openSqlite(databasePath));
+    } catch (const db::DatabaseError& error) {
+        qCCritical(lcApp) << "database:" << error.what();
+        std::fprintf(stderr, "armrehab: %s\n", error.what());
+        return 1;
+    }
+    qCInfo(lcApp) << "database" << database->location();
+
+    MainWindow window(*database);
+    window.show();
+
+    if (parser.isSet(options.screenshot)) {
+        const QString file = parser.value(options.screenshot);
+        // Two event-loop turns after showing: layout done, first GL frame painted.
+        QTimer::singleShot(500, &window, [&window, file]() {
+            const bool saved = window.grab().save(file, "PNG");
+            if (!saved) qCCritical(lcApp) << "could not save screenshot" << file;
+            QCoreApplication::exit(saved ? 0 : 1);
+        });
+    }
+    if (parser.isSet(options.quitAfter)) {
+        bool ok = false;
+        const int ms = parser.value(options.quitAfter).toInt(&ok);
+        if (!ok || ms < 0) {
+            std::fprintf(stderr, "armrehab: --quit-after expects milliseconds >= 0, got '%s'\n",
+                         qPrintable(parser.value(options.quitAfter)));
+            return 2;
+        }
+        QTimer::singleShot(ms, &window, &QWidget::close);
+    }
+    const int code = QApplication::exec();
+    qCInfo(lcApp) << "exit" << code;
+    return code;
+}
+
+}  // namespace armrehab::ui

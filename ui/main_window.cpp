@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/main_window.h"
+
+#include "core/version.h"
+#include "db/database.h"
+#include "ui/view3d/gl_support.h"
+#include "ui/view3d/view3d_panel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QIcon>
+#include <QKeySequence>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+
+namespace armrehab::ui {
+
+MainWindow::MainWindow(db::Database& database, QWidget* parent)
+    : QMainWindow(parent), m_database(database) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowTitle(tr("ArmRehab"));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/armrehab.svg")));
+
+    m_view3d = new View3DPanel(this);
+    setCentralWidget(m_view3d);
+
+    auto* patientsDock = new QDockWidget(tr("Patients"), this);
+    patientsDock->setObjectName(QStringLiteral("patientsDock"));
+    auto* patients = new QListWidget(patientsDock);
+    patients->setObjectName(QStringLiteral("patientList"));
+    patients->setAccessibleName(tr("Patient list"));
+    patientsDock->setWidget(patients);
+    addDockWidget(Qt::LeftDockWidgetArea, patientsDock);
+
+    createActions();
+
+    m_statusDatabase = new QLabel(this);
+    m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
+    m_statusDatabase->setText(tr("Database: %1").arg(m_database.location()));
+    statusBar()->addPermanentWidget(m_statusDatabase);
+    statusBar()->showMessage(m_view3d->hasLiveView()
+                                 ? tr("3D view: OpenGL %1.%2 (%3)")
+                                       .arg(openGlSupport().majorVersion)
+                                       .arg(openGlSupport().minorVersion)
+                                       .arg(openGlSupport().renderer)
+                                 : tr("3D view unavailable: %1").arg(openGlSupport().reason));
+    restoreWindowState();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    quit->setObjectName(QStringLiteral("actionQuit"));
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* reset = view->addAction(tr("&Reset 3D View"), m_view3d, &View3DPanel::resetCamera);
+    reset->setShortcut(QKeySequence(Qt::Key_Home));
+    reset->setObjectName(QStringLiteral("actionResetView"));
+    reset->setEnabled(m_view3d->hasLiveView());
+    QAction* fullScreen = view->addAction(tr("&Full Screen"));
+    fullScreen->setShortcut(QKeySequence::FullScreen);
+    fullScreen->setCheckable(true);
+    connect(fullScreen, &QAction::toggled, this,
+            [this](bool on) { on ? showFullScreen() : showNormal(); });
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* about = help->addAction(tr("&About ArmRehab"), this, &MainWindow::showAbout);
+    about->setObjectName(QStringLiteral("actionAbout"));
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::restoreWindowState() {
+    const QSettings settings;
+    if (!restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray())) {
+        resize(1280, 800);
+    }
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings settings;
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    event->accept();
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(this, tr("About ArmRehab"),
+                       tr("<h3>ArmRehab %1</h3>"
+                          "<p>Robot-aided upper-limb rehabilitation with live reconstruction of the "
+                          "arm from the robot's handle and two wearable sensors.</p>"
+                          "<p>Database: %2</p>")
+                           .arg(QString::fromLatin1(core::versionString()), m_database.location()));
+}
+
+}  // namespace armrehab::ui

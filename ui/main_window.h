@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The therapist's main window: patients on the left, the live 3D arm in the
+// centre, session status at the bottom.
+
+#include <QMainWindow>
+
+class QLabel;
+
+namespace armrehab::db {
+class Database;
+}
+
+namespace armrehab::ui {
+
+class View3DPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    /// `database` must outlive the window.
+    explicit MainWindow(db::Database& database, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    View3DPanel* view3d() const { return m_view3d; }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createActions();
+    void restoreWindowState();
+    void showAbout();
+
+    db::Database& m_database;
+    View3DPanel* m_view3d = nullptr;
+    QLabel* m_statusDatabase = nullptr;
+};
+
+}  // namespace armrehab::ui

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/view3d/gl_support.h"
+
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QSurfaceFormat>
+
+#include <cstdlib>
+
+namespace armrehab::ui {
+
+void preInitializeGraphics() {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+    format.setRedBufferSize(8);
+    format.setGreenBufferSize(8);
+    format.setBlueBufferSize(8);
+    format.setAlphaBufferSize(8);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(0);
+    format.setSamples(0);
+    QSurfaceFormat::setDefaultFormat(format);
+    QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+
+#if defined(Q_OS_LINUX)
+    // Native Wayland gives an EGL context and GLEW's glewInit() then fails;
+    // XWayland/GLX is the tested path. The user's explicit choice wins.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && !qEnvironmentVariableIsEmpty("DISPLAY")) {
+        qputenv("QT_QPA_PLATFORM", "xcb");
+    }
+#endif
+}
+
+namespace {
+
+OpenGlSupport probe() {
+    OpenGlSupport result;
+    const QString platform = QGuiApplication::platformName();
+    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal") ||
+        platform == QLatin1String("vnc") || platform == QLatin1String("linuxfb")) {
+        result.reason = QCoreApplication::translate(
+                            "armrehab::ui", "The display platform \"%1\" has no OpenGL.")
+                            .arg(platform);
+        return result;
+    }
+    QOpenGLContext context;
+    context.setFormat(QSurfaceFormat::defaultFormat());
+    if (!context.create()) {
+        result.reason = QCoreApplication::translate("armrehab::ui", "No OpenGL context could be created.");
+        return result;
+    }
+    QOffscreenSurface surface;
+    surface.setFormat(context.format());
+    surface.create();
+    if (!context.makeCurrent(&surface)) {
+        result.reason = QCoreApplication::translate("armrehab::ui", "The OpenGL context could not be made current.");
+        return result;
+    }
+    const auto version = context.format().version();
+    result.majorVersion = version.first;
+    result.minorVersion = version.second;
+    const auto* renderer = context.functions()->glGetString(GL_RENDERER);
+    if (renderer != nullptr) result.renderer = QString::fromLatin1(reinterpret_cast<const char*>(renderer));
+    context.doneCurrent();
+    if (version < qMakePair(3, 2)) {
+        result.reason = QCoreApplication::translate("armrehab::ui",
+                                                    "OpenGL %1.%2 found; the 3D view needs 3.2 or later.")
+                            .arg(version.first)
+                            .arg(version.second);
+        return result;
+    }
+    result.available = true;
+    return result;
+}
+
+}  // namespace
+
+const OpenGlSupport& openGlSupport() {
+    static const OpenGlSupport support = probe();
+    return support;
+}
+
+}  // namespace armrehab::ui

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// OpenGL set-up shared by the application and every GUI test, so that all of
+// them create the same kind of context (docs/architecture.md, "3D view").
+
+#include <QString>
+
+namespace armrehab::ui {
+
+/// Must run before the QApplication is constructed: installs the default
+/// surface format VTK needs (OpenGL 3.2 core, double buffer, RGBA8, depth,
+/// no multisampling on the window — VTK multisamples its own FBO), shares
+/// contexts between top-level windows (docking/reparenting keeps the view),
+/// and on Linux selects X11/GLX unless the user chose a platform: Debian's VTK
+/// loads GL through GLEW, which needs GLX.
+void preInitializeGraphics();
+
+/// Result of probing whether the 3D view can run on this display.
+struct OpenGlSupport {
+    bool available = false;  ///< a context of at least OpenGL 3.2 could be created
+    QString reason;          ///< why not, in words for the user (empty when available)
+    QString renderer;        ///< GL_RENDERER (e.g. "llvmpipe ...") when known
+    int majorVersion = 0;
+    int minorVersion = 0;
+};
+
+/// Probes, after the QApplication exists, whether a VTK view can be hosted.
+/// Platforms without OpenGL (offscreen, minimal, vnc) report unavailable
+/// without trying, because QOpenGLWidget would crash there. The result is
+/// computed once and cached.
+const OpenGlSupport& openGlSupport();
+
+}  // namespace armrehab::ui
