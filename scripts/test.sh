@@ -15,6 +15,21 @@ start=$(date +%s)
 cmake --build --preset dev
 echo "test.sh: build took $(( $(date +%s) - start )) s"
 
+# Services and extra builds the tests need (scripts/test.d/pre-*.sh: e.g. a
+# local PostgreSQL server), and checks that run after ctest (post-*.sh: e.g.
+# bounded fuzzing). Each hook is sourced, so it can export variables and
+# register clean-up with `armrehab_on_exit`.
+cleanups=()
+armrehab_on_exit() { cleanups+=("$1"); }
+run_cleanups() { for c in "${cleanups[@]}"; do eval "$c" || true; done; }
+trap run_cleanups EXIT
+shopt -s nullglob
+for hook in scripts/test.d/pre-*.sh; do
+  echo "test.sh: $hook"
+  # shellcheck source=/dev/null
+  source "$hook"
+done
+
 export LIBGL_ALWAYS_SOFTWARE=1
 start=$(date +%s)
 set +e
@@ -22,4 +37,18 @@ xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset dev -j2 "$@"
 rc=$?
 set -e
 echo "test.sh: tests took $(( $(date +%s) - start )) s"
+
+if [[ $rc -eq 0 && $# -eq 0 ]]; then
+  for hook in scripts/test.d/post-*.sh; do
+    echo "test.sh: $hook"
+    set +e
+    ( source "$hook" )
+    hook_rc=$?
+    set -e
+    if [[ $hook_rc -ne 0 ]]; then
+      echo "test.sh: $hook failed (exit $hook_rc)"
+      rc=$hook_rc
+    fi
+  done
+fi
 exit $rc

@@ -15,7 +15,12 @@ add_library(armrehab_cli_lib STATIC
   cli/cli_app.cpp
   cli/cli_app.h
   cli/command.h
+  cli/commands_db.cpp
+  cli/commands_devices.cpp
   cli/commands_info.cpp
+  cli/commands_orient.cpp
+  cli/commands_reconstruct.cpp
+  cli/commands_simulate.cpp
 )
 target_link_libraries(armrehab_cli_lib
   PUBLIC armrehab_appenv armrehab_core armrehab_devices armrehab_db Qt6::Core)

@@ -15,7 +15,8 @@ namespace {
 
 std::vector<Command> allCommands() {
     std::vector<Command> commands;
-    for (auto group : {infoCommands}) {
+    for (auto group : {infoCommands, orientCommands, simulateCommands, reconstructCommands,
+                       deviceCommands, dbCommands}) {
         auto some = group();
         commands.insert(commands.end(), some.begin(), some.end());
     }

@@ -50,7 +50,12 @@ struct Command {
 void parseOrThrow(QCommandLineParser& parser, const QString& commandName, const QStringList& args,
                   qsizetype minPositional, qsizetype maxPositional);
 
-/// Commands of the informational group (`info`, `devices`).
-std::vector<Command> infoCommands();
+// Command groups, one file each (commands_<group>.cpp):
+std::vector<Command> infoCommands();         ///< info, devices
+std::vector<Command> orientCommands();       ///< orient
+std::vector<Command> simulateCommands();     ///< simulate
+std::vector<Command> reconstructCommands();  ///< reconstruct, rom
+std::vector<Command> deviceCommands();       ///< shimmer-decode, ...
+std::vector<Command> dbCommands();           ///< db init|migrate|backup|check|import-session|export-patient
 
 }  // namespace armrehab::cli

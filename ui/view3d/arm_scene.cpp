@@ -69,8 +69,9 @@ ArmScene::ArmScene() {
     axes->SetAxisLabels(false);
     m_renderer->AddActor(axes);
 
-    // Reference posture of a right arm 0.45 m in front of the robot base.
-    setArmPoints({0.20, 0.05, 0.25}, {0.20, 0.05, -0.07}, {0.20, 0.30, -0.07});
+    // Reference posture of a right arm (upper arm down, elbow at 90°, hand on the
+    // handle 0.10 m above the table) until live data arrive.
+    setArmPoints({0.18, 0.05, 0.42}, {0.18, 0.05, 0.10}, {0.18, 0.30, 0.10});
     resetCamera();
 }
 

@@ -1,0 +1,1 @@
+# devices tests (Shimmer3 emulator, robot link, recording).
