@@ -1,0 +1,2 @@
+# Process tests of armrehab-cli reconstruct.
+# target_sources(cli_tests PRIVATE reconstruct_cli_test.cpp)
