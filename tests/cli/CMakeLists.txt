@@ -1,7 +1,7 @@
 # armrehab-cli run as a process, one fragment per command group.
 # Fragments add gtest sources to cli_tests; the executables' paths are given
 # as compile definitions.
-add_executable(cli_tests)
+add_executable(cli_tests cli_runner.cpp cli_runner.h)
 target_link_libraries(cli_tests PRIVATE armrehab_qt_gtest_main Qt6::Core armrehab_core)
 target_compile_definitions(cli_tests PRIVATE
   ARMREHAB_CLI_PATH="$<TARGET_FILE:armrehab-cli>"
@@ -14,7 +14,4 @@ foreach(group orient simulate reconstruct devices db)
   include("${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake")
 endforeach()
 
-get_target_property(_cli_sources cli_tests SOURCES)
-if(_cli_sources)
-  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
-endif()
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
