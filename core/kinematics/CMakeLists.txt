@@ -1,3 +1,7 @@
-# core/kinematics: sources of this module (added to armrehab_core).
+# core/kinematics: the arm model of Table 1 and left/right mirroring.
 target_sources(armrehab_core PRIVATE
+  arm_model.cpp
+  arm_model.h
+  arm_side.cpp
+  arm_side.h
 )

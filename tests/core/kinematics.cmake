@@ -1,2 +1,5 @@
-# Tests (and benchmarks) of core/kinematics.
-# target_sources(core_tests PRIVATE kinematics/xxx_test.cpp)
+# Tests of core/kinematics.
+target_sources(core_tests PRIVATE
+  kinematics/arm_model_test.cpp
+  kinematics/arm_side_test.cpp
+)
