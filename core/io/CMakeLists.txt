@@ -4,4 +4,6 @@ target_sources(armrehab_core PRIVATE
   csv_reader.h
   csv_writer.cpp
   csv_writer.h
+  json.cpp
+  json.h
 )

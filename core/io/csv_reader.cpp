@@ -14,9 +14,10 @@ namespace armrehab::core::io {
 
 namespace {
 
-std::string composeMessage(const std::string& file, std::size_t line, const std::string& problem) {
+std::string composeMessage(const std::string& file, std::size_t line, std::size_t column, const std::string& problem) {
     if (line == 0) return file + ": " + problem;
-    return file + ":" + std::to_string(line) + ": " + problem;
+    if (column == 0) return file + ":" + std::to_string(line) + ": " + problem;
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + problem;
 }
 
 std::string_view trim(std::string_view s) noexcept {
@@ -94,10 +95,11 @@ bool isBlank(std::string_view s) noexcept { return trim(s).empty(); }
 
 }  // namespace
 
-FileFormatError::FileFormatError(std::string file, std::size_t line, std::string problem)
-    : std::runtime_error(composeMessage(file, line, problem)),
+FileFormatError::FileFormatError(std::string file, std::size_t line, std::string problem, std::size_t column)
+    : std::runtime_error(composeMessage(file, line, column, problem)),
       m_file(std::move(file)),
       m_line(line),
+      m_column(column),
       m_problem(std::move(problem)) {}
 
 std::size_t CsvTable::columnIndex(std::string_view name) const {

@@ -27,22 +27,26 @@
 
 namespace armrehab::core::io {
 
-/// Malformed or unreadable input file. what() is "FILE:LINE: PROBLEM", or
+/// Malformed or unreadable input file. what() is "FILE:LINE: PROBLEM",
+/// "FILE:LINE:COLUMN: PROBLEM" when a column is known (JSON), or
 /// "FILE: PROBLEM" when the problem concerns the whole file (line() == 0).
 class FileFormatError : public std::runtime_error {
 public:
     /// @param file  file name as it should appear in the message
     /// @param line  1-based line number, 0 for the whole file
     /// @param problem  what is wrong, e.g. "expected 10 fields, got 7"
-    FileFormatError(std::string file, std::size_t line, std::string problem);
+    /// @param column  1-based character column, 0 if not meaningful
+    FileFormatError(std::string file, std::size_t line, std::string problem, std::size_t column = 0);
 
     [[nodiscard]] const std::string& file() const noexcept { return m_file; }
     [[nodiscard]] std::size_t line() const noexcept { return m_line; }
+    [[nodiscard]] std::size_t column() const noexcept { return m_column; }
     [[nodiscard]] const std::string& problem() const noexcept { return m_problem; }
 
 private:
     std::string m_file;
     std::size_t m_line;
+    std::size_t m_column;
     std::string m_problem;
 };
 

@@ -1,6 +1,7 @@
 # Tests (and benchmarks) of core/io.
 target_sources(core_tests PRIVATE
   io/csv_reader_test.cpp
+  io/json_test.cpp
 )
 
 if(ARMREHAB_BUILD_BENCHMARKS)
