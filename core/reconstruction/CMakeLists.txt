@@ -1,3 +1,11 @@
-# core/reconstruction: sources of this module (added to armrehab_core).
+# core/reconstruction: the paper's algorithm (closed form, calibration, CLIK) and its pipeline.
 target_sources(armrehab_core PRIVATE
+  arm_solver.cpp
+  arm_solver.h
+  calibration.cpp
+  calibration.h
+  ik_integrator.cpp
+  ik_integrator.h
+  local_fit.cpp
+  local_fit.h
 )

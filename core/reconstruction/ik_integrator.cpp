@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/reconstruction/ik_integrator.h"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+
+namespace armrehab::core {
+
+ArmIkIntegrator::ArmIkIntegrator(ArmModel model, Params params)
+    : m_model(std::move(model)), m_params(params) {
+    forwardKinematics(m_model, m_q, m_kin);
+}
+
+void ArmIkIntegrator::reset(const JointVector& qRad) {
+    m_q = qRad;
+    forwardKinematics(m_model, m_q, m_kin);
+    m_diag = Diagnostics();
+}
+
+Twist ArmIkIntegrator::poseError(const Eigen::Isometry3d& T_desired, const Eigen::Isometry3d& T_actual) {
+    Twist e;
+    e.head<3>() = T_desired.translation() - T_actual.translation();
+    e.tail<3>() = orientationError(T_desired.linear(), T_actual.linear());
+    return e;
+}
+
+IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twist& twistDesired, double dtS) {
+    if (!(dtS > 0.0) || !std::isfinite(dtS) || !T_s0_w_desired.matrix().allFinite() || !twistDesired.allFinite()) {
+        return kIkInvalidInput;
+    }
+    IkFlags flags = kIkOk;
+    forwardKinematics(m_model, m_q, m_kin);
+    const Twist e = poseError(T_s0_w_desired, m_kin.T_s0_w());
+    m_diag.positionErrorM = e.head<3>().norm();
+    m_diag.orientationErrorRad = e.tail<3>().norm();
+
+    const double w = m_params.orientationWeightM;
+    ArmJacobian Jw = geometricJacobian(m_kin);
+    Jw.bottomRows<3>() *= w;
+    Twist rhs = twistDesired + m_params.gainPerS * e;
+    rhs.tail<3>() *= w;
+
+    // σ_min of the weighted Jacobian decides the damping.
+    const Eigen::JacobiSVD<ArmJacobian> svd(Jw);
+    const double sigmaMin = svd.singularValues()(kArmDof - 1);
+    m_diag.sigmaMinM = sigmaMin;
+    double lambda2 = 0.0;
+    const double eps = m_params.singularValueThresholdM;
+    if (sigmaMin < eps) {
+        const double r = sigmaMin / eps;
+        lambda2 = m_params.dampingMaxM * m_params.dampingMaxM * (1.0 - r * r);
+        flags |= kIkDamped;
+    }
+    m_diag.dampingM = std::sqrt(lambda2);
+    const Eigen::Matrix<double, kArmDof, kArmDof> H =
+        Jw.transpose() * Jw + lambda2 * Eigen::Matrix<double, kArmDof, kArmDof>::Identity();
+    JointVector qdot = H.ldlt().solve(Jw.transpose() * rhs);
+
+    const double maxRate = qdot.cwiseAbs().maxCoeff();
+    if (maxRate > m_params.maxJointRateRadPerS) {
+        qdot *= m_params.maxJointRateRadPerS / maxRate;
+        flags |= kIkRateLimited;
+    }
+    m_q += qdot * dtS;
+    if (m_params.enforceLimits && !m_model.limits.contains(m_q, 0.0)) {
+        m_q = m_model.limits.clamp(m_q);
+        flags |= kIkJointLimit;
+    }
+    return flags;
+}
+
+}  // namespace armrehab::core

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/reconstruction/local_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace armrehab::core;
+
+TEST(LocalQuadraticFit, reproduces_a_quadratic_and_its_derivatives_on_jittered_samples) {
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> x;
+    for (int k = 0; k < 300; ++k) {
+        if (k >= 120 && k < 140) continue;  // a 0.2 s gap
+        const double tk = 0.01 * k + jitter(rng);
+        t.push_back(tk);
+        x.emplace_back(1.0 + 2.0 * tk - 3.0 * tk * tk, -0.5 * tk * tk, 0.25 + tk);
+    }
+    const auto fits = localQuadraticFit(t, x, 0.1, 0.05);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        ASSERT_TRUE(fits[i].valid);
+        const double tk = t[i];
+        EXPECT_TRUE(fits[i].value.isApprox(x[i], 1e-9));
+        EXPECT_TRUE(fits[i].firstDerivative.isApprox(Eigen::Vector3d(2.0 - 6.0 * tk, -tk, 1.0), 1e-6));
+        EXPECT_TRUE(fits[i].secondDerivative.isApprox(Eigen::Vector3d(-6.0, -1.0, 0.0), 1e-6));
+    }
+}
+
+TEST(LocalQuadraticFit, does_not_mix_samples_across_a_long_gap) {
+    // A step across a gap: each side is constant, so each side's fit must be exactly constant.
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> x;
+    for (int k = 0; k < 50; ++k) {
+        t.push_back(0.01 * k);
+        x.emplace_back(0, 0, 0);
+    }
+    for (int k = 0; k < 50; ++k) {
+        t.push_back(1.0 + 0.01 * k);
+        x.emplace_back(1, 1, 1);
+    }
+    const auto fits = localQuadraticFit(t, x, 0.6, 0.1);
+    EXPECT_TRUE(fits[49].value.isZero(1e-12));
+    EXPECT_TRUE(fits[50].value.isApprox(Eigen::Vector3d(1, 1, 1), 1e-12));
+    EXPECT_TRUE(fits[49].secondDerivative.isZero(1e-9));
+}
+
+TEST(LocalQuadraticFit, attenuates_white_noise_on_the_second_derivative) {
+    std::mt19937 rng(32);
+    std::normal_distribution<double> n(0.0, 1e-4);  // 0.1 mm position noise at 100 Hz
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> x;
+    for (int k = 0; k < 2000; ++k) {
+        t.push_back(0.01 * k);
+        x.emplace_back(n(rng), n(rng), n(rng));
+    }
+    const auto fits = localQuadraticFit(t, x, 0.1, 0.05);
+    double sum = 0.0;
+    for (const auto& f : fits) sum += f.secondDerivative.squaredNorm();
+    const double rms = std::sqrt(sum / (3.0 * static_cast<double>(fits.size())));
+    // A raw second difference would give ~2.4 m/s² here.
+    EXPECT_LT(rms, 0.05);
+}
