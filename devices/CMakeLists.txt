@@ -3,6 +3,8 @@
 add_library(armrehab_devices STATIC
   link_inventory.cpp
   link_inventory.h
+  shimmer/shimmer_protocol.cpp
+  shimmer/shimmer_protocol.h
 )
 add_library(ArmRehab::devices ALIAS armrehab_devices)
 set_target_properties(armrehab_devices PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

@@ -1,1 +1,9 @@
 # devices tests (Shimmer3 emulator, robot link, recording).
+add_executable(devices_tests
+  shimmer_protocol_test.cpp
+)
+target_link_libraries(devices_tests PRIVATE armrehab_devices armrehab_qt_gtest_main GTest::gtest)
+target_compile_definitions(devices_tests PRIVATE
+  ARMREHAB_DEVICES_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus")
+armrehab_set_warnings(devices_tests)
+gtest_discover_tests(devices_tests DISCOVERY_TIMEOUT 60)
