@@ -1,2 +1,4 @@
 # Tests (and benchmarks) of core/session.
-# target_sources(core_tests PRIVATE session/xxx_test.cpp)
+target_sources(core_tests PRIVATE
+  session/session_io_test.cpp
+)
