@@ -8,4 +8,8 @@ target_sources(armrehab_core PRIVATE
   ik_integrator.h
   local_fit.cpp
   local_fit.h
+  session_mirror.cpp
+  session_mirror.h
+  session_reconstructor.cpp
+  session_reconstructor.h
 )

@@ -1,0 +1,5 @@
+# core/analysis: movements, ROM, shoulder displacement, compensation events.
+target_sources(armrehab_core PRIVATE
+  movement_analysis.cpp
+  movement_analysis.h
+)

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/analysis/movement_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace armrehab::core {
+namespace {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
+std::array<JointRange, kArmDof> emptyRanges() {
+    std::array<JointRange, kArmDof> r{};
+    for (auto& j : r) {
+        j.minRad = std::numeric_limits<double>::infinity();
+        j.maxRad = -std::numeric_limits<double>::infinity();
+    }
+    return r;
+}
+
+void include(std::array<JointRange, kArmDof>& ranges, const JointVector& q) {
+    for (int i = 0; i < kArmDof; ++i) {
+        auto& r = ranges[static_cast<std::size_t>(i)];
+        r.minRad = std::min(r.minRad, q[i]);
+        r.maxRad = std::max(r.maxRad, q[i]);
+    }
+}
+
+void finalize(std::array<JointRange, kArmDof>& ranges) {
+    for (auto& r : ranges) {
+        if (!std::isfinite(r.minRad)) r.minRad = r.maxRad = std::numeric_limits<double>::quiet_NaN();
+    }
+}
+
+}  // namespace
+
+std::vector<Movement> segmentMovements(std::span<const ArmTrackPoint> track, const RouletteLayout& layout,
+                                       const SegmentationParams& params) {
+    std::vector<Movement> movements;
+    if (track.size() < 3) return movements;
+    Eigen::Vector2d center;
+    if (layout.center_r) {
+        center = *layout.center_r;
+    } else {
+        std::vector<double> xs, ys;
+        for (const auto& p : track) {
+            xs.push_back(p.p_hand_r.x());
+            ys.push_back(p.p_hand_r.y());
+        }
+        center = {median(xs), median(ys)};
+    }
+    std::vector<double> dist(track.size());
+    for (std::size_t i = 0; i < track.size(); ++i) dist[i] = (track[i].p_hand_r.head<2>() - center).norm();
+    const double radius = layout.radiusM ? *layout.radiusM : percentile(dist, 0.9);
+    if (!(radius > 1e-3)) return movements;
+    const double leave = params.leaveFraction * radius;
+    const double back = params.returnFraction * radius;
+
+    std::size_t lastNear = 0;  // last index with dist < back
+    bool out = false;
+    Movement current;
+    for (std::size_t i = 0; i < track.size(); ++i) {
+        if (!out) {
+            if (dist[i] < back) lastNear = i;
+            if (dist[i] > leave) {
+                out = true;
+                current = Movement();
+                current.firstIndex = lastNear;
+                current.startS = track[lastNear].tS;
+                current.peakDistanceM = dist[i];
+                current.peakS = track[i].tS;
+            }
+        } else {
+            if (dist[i] > current.peakDistanceM) {
+                current.peakDistanceM = dist[i];
+                current.peakS = track[i].tS;
+                const Eigen::Vector2d d = track[i].p_hand_r.head<2>() - center;
+                current.directionRad = std::atan2(d.y(), d.x());
+            }
+            if (dist[i] < back) {
+                out = false;
+                lastNear = i;
+                current.lastIndex = i;
+                current.endS = track[i].tS;
+                if (current.endS - current.startS >= params.minDurationS) movements.push_back(current);
+            }
+        }
+    }
+    return movements;
+}
+
+ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const Eigen::Vector3d& p_s_ref_r,
+                               const RouletteLayout& layout, const SegmentationParams& segmentation,
+                               const CompensationParams& compensation) {
+    std::size_t first = 0;
+    if (layout.startS) {
+        while (first < fullTrack.size() && fullTrack[first].tS < *layout.startS) ++first;
+    }
+    const std::span<const ArmTrackPoint> track = fullTrack.subspan(first);
+
+    ExerciseResult result;
+    result.joints = emptyRanges();
+    result.totalSamples = track.size();
+    for (const auto& p : track) {
+        if (!p.valid) continue;
+        ++result.validSamples;
+        include(result.joints, p.qRad);
+        result.maxShoulderDisplacementM = std::max(result.maxShoulderDisplacementM, (p.p_s_r - p_s_ref_r).norm());
+    }
+    finalize(result.joints);
+
+    const std::vector<Movement> movements = segmentMovements(track, layout, segmentation);
+    for (std::size_t m = 0; m < movements.size(); ++m) {
+        const Movement& mv = movements[m];
+        MovementResult mr;
+        mr.movement = mv;
+        mr.joints = emptyRanges();
+        // Durations above each threshold, by the time each sample represents.
+        double total = 0.0, aboveAlert = 0.0, aboveCaution = 0.0;
+        double alertStart = 0.0, alertEnd = 0.0, cautionStart = 0.0, cautionEnd = 0.0;
+        bool anyAlert = false, anyCaution = false;
+        for (std::size_t i = mv.firstIndex; i <= mv.lastIndex && i < track.size(); ++i) {
+            const ArmTrackPoint& p = track[i];
+            const double dt = (i + 1 <= mv.lastIndex && i + 1 < track.size()) ? track[i + 1].tS - p.tS : 0.0;
+            if (!p.valid) continue;
+            include(mr.joints, p.qRad);
+            const double disp = (p.p_s_r - p_s_ref_r).norm();
+            mr.maxShoulderDisplacementM = std::max(mr.maxShoulderDisplacementM, disp);
+            total += dt;
+            if (disp > compensation.alertDisplacementM) {
+                aboveAlert += dt;
+                if (!anyAlert) alertStart = p.tS;
+                alertEnd = p.tS;
+                anyAlert = true;
+            }
+            if (disp > compensation.cautionDisplacementM) {
+                aboveCaution += dt;
+                if (!anyCaution) cautionStart = p.tS;
+                cautionEnd = p.tS;
+                anyCaution = true;
+            }
+        }
+        finalize(mr.joints);
+        if (total > 0.0) {
+            if (anyAlert && aboveAlert / total > compensation.alertFraction) {
+                result.compensationEvents.push_back(
+                    {m, alertStart, alertEnd, mr.maxShoulderDisplacementM, aboveAlert / total, CompensationLevel::Alert});
+            } else if (anyCaution && aboveCaution / total > compensation.cautionFraction) {
+                result.compensationEvents.push_back({m, cautionStart, cautionEnd, mr.maxShoulderDisplacementM,
+                                                     aboveCaution / total, CompensationLevel::Caution});
+            }
+        }
+        result.movements.push_back(mr);
+    }
+    return result;
+}
+
+}  // namespace armrehab::core

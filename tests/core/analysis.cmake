@@ -1,0 +1,4 @@
+# Tests of core/analysis.
+target_sources(core_tests PRIVATE
+  analysis/movement_analysis_test.cpp
+)
