@@ -31,3 +31,8 @@ target_compile_definitions(app_process_tests PRIVATE
 add_dependencies(app_process_tests armrehab armrehab-cli)
 armrehab_set_warnings(app_process_tests)
 gtest_discover_tests(app_process_tests DISCOVERY_TIMEOUT 60)
+
+# Every source string of the user interface has a Spanish translation.
+add_test(NAME ui.translations_complete
+  COMMAND "${CMAKE_COMMAND}" -DTS_FILE=${PROJECT_SOURCE_DIR}/translations/armrehab_es.ts
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake")

@@ -4,6 +4,7 @@
 #include "qtest_main.h"
 
 #include "db/database.h"
+#include "ui/app_environment.h"
 #include "ui/main_window.h"
 #include "ui/view3d/gl_support.h"
 #include "ui/view3d/view3d_panel.h"
@@ -57,6 +58,18 @@ private slots:
         QVERIFY(window->close());
         QVERIFY(QSettings().contains(QStringLiteral("mainWindow/geometry")));
         delete window;
+    }
+
+    void spanish_translation_is_compiled_in_and_used() {
+        ui::installTranslations(*qApp, QStringLiteral("es"));
+        QTemporaryDir dir;
+        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        ui::MainWindow window(database);
+        auto* quit = window.findChild<QAction*>(QStringLiteral("actionQuit"));
+        QVERIFY(quit != nullptr);
+        QCOMPARE(quit->text(), QStringLiteral("&Salir"));
+        auto* fallback = window.findChild<QLabel*>(QStringLiteral("view3dFallback"));
+        QVERIFY(fallback->text().contains(QStringLiteral("Vista 3D no disponible")));
     }
 };
 
