@@ -1,2 +1,2 @@
 # Process tests of armrehab-cli orient.
-# target_sources(cli_tests PRIVATE orient_cli_test.cpp)
+target_sources(cli_tests PRIVATE orient_cli_test.cpp)
