@@ -17,14 +17,9 @@ namespace armrehab::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double medianStep(const std::vector<double>& t) {
-    if (t.size() < 2) return 0.01;
-    std::vector<double> d(t.size() - 1);
-    for (std::size_t i = 1; i < t.size(); ++i) d[i - 1] = t[i] - t[i - 1];
-    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-    return d[d.size() / 2];
-}
+/// The first MARG sample has no predecessor; it lies on the dock at rest, so
+/// its integration step hardly matters. Offline and online use the same value.
+constexpr double kFirstMargDtS = 0.01;
 
 /// Where t falls in a sorted time vector, for interpolation.
 struct Bracket {
@@ -69,13 +64,12 @@ MargTrack runMargFilter(const std::vector<MargSample>& samples, const Reconstruc
     track.t.reserve(samples.size());
     for (const auto& s : samples) track.t.push_back(s.t);
     track.q_E_m.reserve(samples.size());
-    const double nominalDt = medianStep(track.t);
     ShoulderMargFilter defaultFilter(params.defaultFilter);
     MadgwickFilter::Params mp;
     mp.beta = params.madgwickBeta;
     MadgwickFilter madgwick(mp);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-        const double dt = i == 0 ? nominalDt : samples[i].t - samples[i - 1].t;
+        const double dt = i == 0 ? kFirstMargDtS : samples[i].t - samples[i - 1].t;
         const MargSample& s = samples[i];
         if (params.filter == MargFilterKind::Madgwick) {
             madgwick.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
@@ -221,6 +215,15 @@ std::vector<LocalFit> smoothShoulder(const std::vector<Instant>& in, const Pass&
     return localQuadraticFit(t, p, halfWindowS, maxGapS, std::span<const bool>(flags.get(), in.size()));
 }
 
+/// Everything computed over a window of robot samples.
+struct WindowResult {
+    std::vector<Instant> inst;
+    Pass pass;
+    std::vector<LocalFit> shoulder;
+    std::vector<Eigen::Isometry3d> T_s0_w;
+    std::vector<bool> usable;
+};
+
 }  // namespace
 
 RouletteLayout rouletteLayout(const SessionMeta& meta) {
@@ -235,18 +238,146 @@ RouletteLayout rouletteLayout(const SessionMeta& meta) {
     return layout;
 }
 
-ReconstructionResult reconstructSession(const SessionData& original, const ReconstructionParams& params) {
-    const bool left = original.meta.side == ArmSide::Left;
-    const SessionData mirrored = left ? mirroredSession(original) : SessionData();
-    const SessionData& s = left ? mirrored : original;
-    const SessionMeta& meta = s.meta;
+namespace {
 
+ArmGeometry nominalGeometry(const SessionMeta& meta) {
     ArmGeometry nominal;
     nominal.model.upperArmLengthM = meta.upperArmLengthM;
     nominal.model.forearmLengthM = meta.forearmLengthM;
     nominal.model.validate();
     nominal.T_ee_w = meta.T_ee_w;
     nominal.R_e_acc = meta.R_e_acc;
+    return nominal;
+}
+
+WindowResult processWindow(std::span<const RobotSample> robot, std::span<const AccSample> acc,
+                           std::span<const double> margT, std::span<const Eigen::Quaterniond> marg_q_E_m,
+                           const ArmGeometry& nominal, const Calibration& cal, const ReconstructionParams& params) {
+    const std::size_t n = robot.size();
+    WindowResult w;
+    std::vector<double> accT(acc.size());
+    std::vector<Eigen::Vector3d> accValues(acc.size());
+    for (std::size_t i = 0; i < acc.size(); ++i) {
+        accT[i] = acc[i].t;
+        accValues[i] = acc[i].accMPerS2;
+    }
+    if (params.accSmoothingHalfWindowS > 0.0) {
+        const auto fits = localQuadraticFit(accT, accValues, params.accSmoothingHalfWindowS, params.maxSensorGapS);
+        for (std::size_t i = 0; i < fits.size(); ++i) {
+            if (fits[i].valid) accValues[i] = fits[i].value;
+        }
+    }
+    // Elbow path and its acceleration (Eq. 13 at every robot sample).
+    std::vector<double> tOut(n);
+    std::vector<Eigen::Vector3d> elbow(n);
+    w.inst.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        tOut[k] = robot[k].t;
+        w.inst[k].t = robot[k].t;
+        w.inst[k].T_r_ee = robot[k].T_r_ee();
+        elbow[k] = w.inst[k].T_r_ee * nominal.T_ee_w * Eigen::Vector3d(0.0, 0.0, -nominal.model.forearmLengthM);
+    }
+    const auto elbowFit = localQuadraticFit(tOut, elbow, params.elbowAccHalfWindowS, params.maxSensorGapS);
+
+    const std::vector<double> margTimes(margT.begin(), margT.end());
+    Cursor accCursor(accT), margCursor(margTimes);
+    for (std::size_t k = 0; k < n; ++k) {
+        Instant& x = w.inst[k];
+        if (elbowFit[k].valid) x.a_elbow = elbowFit[k].secondDerivative;
+        const Bracket a = accCursor.at(x.t, params.maxSensorGapS);
+        if (a.valid) {
+            x.spec = (1.0 - a.alpha) * accValues[a.lo] + a.alpha * accValues[a.hi];
+        } else {
+            x.flags |= kReconAccMissing;
+        }
+        const Bracket g = margCursor.at(x.t, params.maxSensorGapS);
+        if (g.valid) {
+            const Eigen::Quaterniond q = marg_q_E_m[g.lo].slerp(g.alpha, marg_q_E_m[g.hi]);
+            x.R_r_s0 = cal.shoulderOrientation(q);
+        } else {
+            x.flags |= kReconMargMissing;
+        }
+    }
+
+    // Two closed-form passes: the second knows the shoulder's acceleration
+    // and each instant's sensor orientation from the first.
+    const Pass pass1 = closedFormPass(w.inst, nominal, cal, params, nullptr, nullptr);
+    const auto shoulder1 = smoothShoulder(w.inst, pass1, std::max(params.shoulderSmoothingHalfWindowS, 0.2),
+                                          params.maxSensorGapS);
+    w.pass = closedFormPass(w.inst, nominal, cal, params, &pass1, &shoulder1);
+    w.shoulder = smoothShoulder(w.inst, w.pass, params.shoulderSmoothingHalfWindowS, params.maxSensorGapS);
+
+    // Desired wrist pose in s0 at each instant.
+    w.T_s0_w.assign(n, Eigen::Isometry3d::Identity());
+    w.usable.assign(n, false);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!w.pass.ok[k] || !w.shoulder[k].valid) continue;
+        Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
+        T_r_s0.linear() = w.inst[k].R_r_s0;
+        T_r_s0.translation() = w.shoulder[k].value;
+        w.T_s0_w[k] = T_r_s0.inverse() * w.pass.est[k].T_r_w;
+        w.usable[k] = true;
+    }
+    return w;
+}
+
+ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGeometry& nominal,
+                               const ReconstructionParams& params, ArmIkIntegrator& ik, bool& running) {
+    const std::size_t n = w.inst.size();
+    ReconstructedSample out;
+    out.tS = w.inst[k].t;
+    out.flags = w.inst[k].flags;
+    out.p_hand_r = w.inst[k].T_r_ee.translation();
+    if (w.pass.ok[k]) {
+        if (w.pass.est[k].flags & kArmSolveIllConditioned) out.flags |= kReconIllConditioned;
+        if (w.pass.est[k].flags & kArmSolveOutsideLimits) out.flags |= kReconOutsideLimits;
+    }
+    if (!w.usable[k]) {
+        running = false;
+        // Unusable without a sensor gap: the accelerometer read zero or NaN.
+        if ((out.flags & (kReconAccMissing | kReconMargMissing)) == 0) out.flags |= kReconAccMissing;
+        out.qRad.setConstant(kNaN);
+        out.p_s_r.setConstant(kNaN);
+        return out;
+    }
+    if (!params.integrate) {
+        out.qRad = inverseKinematics(nominal.model, w.inst[k].R_r_s0.transpose() * w.pass.est[k].R_r_e, w.T_s0_w[k]).qRad;
+    } else {
+        if (!running) {
+            // Initial conditions by the spherical-joint method (Section 2.6).
+            ik.reset(w.pass.est[k].qRad);
+            running = true;
+        }
+        out.qRad = ik.joints();
+        if (k + 1 < n && w.usable[k + 1]) {
+            const double dt = w.inst[k + 1].t - w.inst[k].t;
+            Twist twist;
+            twist.head<3>() = (w.T_s0_w[k + 1].translation() - w.T_s0_w[k].translation()) / dt;
+            twist.tail<3>() = orientationError(w.T_s0_w[k + 1].linear(), w.T_s0_w[k].linear()) / dt;
+            ik.step(w.T_s0_w[k], twist, dt);
+        } else if (k + 1 < n) {
+            running = false;
+        }
+    }
+    out.p_s_r = w.shoulder[k].value;
+    out.q_r_s0 = Eigen::Quaterniond(w.inst[k].R_r_s0);
+    return out;
+}
+
+void mirrorOutput(ReconstructedSample& out) {
+    out.p_s_r = mirrorVector(out.p_s_r);
+    out.q_r_s0 = mirrorQuaternion(out.q_r_s0);
+    out.p_hand_r = mirrorVector(out.p_hand_r);
+}
+
+}  // namespace
+
+ReconstructionResult reconstructSession(const SessionData& original, const ReconstructionParams& params) {
+    const bool left = original.meta.side == ArmSide::Left;
+    const SessionData mirrored = left ? mirroredSession(original) : SessionData();
+    const SessionData& s = left ? mirrored : original;
+    const SessionMeta& meta = s.meta;
+    const ArmGeometry nominal = nominalGeometry(meta);
 
     std::vector<double> robotT, accT;
     robotT.reserve(s.robot.size());
@@ -257,127 +388,171 @@ ReconstructionResult reconstructSession(const SessionData& original, const Recon
     const MargTrack marg = runMargFilter(s.shoulderMarg, params);
     ReconstructionResult result;
     result.calibration = calibrateSession(s, nominal, marg, robotT, accT, params.refineAccMounting);
-    const Calibration& cal = result.calibration;
 
     // Work from the start of the reference pose: the integration starts there, at q ≈ 0.
     const std::size_t first = static_cast<std::size_t>(
         std::lower_bound(robotT.begin(), robotT.end(), meta.referencePose.tStartS) - robotT.begin());
-    const std::size_t n = s.robot.size() - first;
-
-    // Smoothed accelerometer at its own sample times.
-    std::vector<Eigen::Vector3d> accValues(s.armAcc.size());
-    for (std::size_t i = 0; i < s.armAcc.size(); ++i) accValues[i] = s.armAcc[i].accMPerS2;
-    if (params.accSmoothingHalfWindowS > 0.0) {
-        const auto fits = localQuadraticFit(accT, accValues, params.accSmoothingHalfWindowS, params.maxSensorGapS);
-        for (std::size_t i = 0; i < fits.size(); ++i) {
-            if (fits[i].valid) accValues[i] = fits[i].value;
-        }
-    }
-    // Elbow path and its acceleration (Eq. 13 at every robot sample).
-    std::vector<double> tOut(n);
-    std::vector<Eigen::Vector3d> elbow(n);
-    std::vector<Instant> inst(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const RobotSample& r = s.robot[first + k];
-        tOut[k] = r.t;
-        inst[k].t = r.t;
-        inst[k].T_r_ee = r.T_r_ee();
-        elbow[k] = inst[k].T_r_ee * nominal.T_ee_w * Eigen::Vector3d(0.0, 0.0, -nominal.model.forearmLengthM);
-    }
-    const auto elbowFit = localQuadraticFit(tOut, elbow, params.elbowAccHalfWindowS, params.maxSensorGapS);
-
-    Cursor accCursor(accT), margCursor(marg.t);
-    for (std::size_t k = 0; k < n; ++k) {
-        Instant& x = inst[k];
-        if (elbowFit[k].valid) x.a_elbow = elbowFit[k].secondDerivative;
-        const Bracket a = accCursor.at(x.t, params.maxSensorGapS);
-        if (a.valid) {
-            x.spec = (1.0 - a.alpha) * accValues[a.lo] + a.alpha * accValues[a.hi];
-        } else {
-            x.flags |= kReconAccMissing;
-        }
-        const Bracket g = margCursor.at(x.t, params.maxSensorGapS);
-        if (g.valid) {
-            const Eigen::Quaterniond q = marg.q_E_m[g.lo].slerp(g.alpha, marg.q_E_m[g.hi]);
-            x.R_r_s0 = cal.shoulderOrientation(q);
-        } else {
-            x.flags |= kReconMargMissing;
-        }
-    }
-
-    // Two closed-form passes: the second knows the shoulder's acceleration
-    // and each instant's sensor orientation from the first.
-    const Pass pass1 = closedFormPass(inst, nominal, cal, params, nullptr, nullptr);
-    const auto shoulder1 = smoothShoulder(inst, pass1, std::max(params.shoulderSmoothingHalfWindowS, 0.2),
-                                          params.maxSensorGapS);
-    const Pass pass2 = closedFormPass(inst, nominal, cal, params, &pass1, &shoulder1);
-    const auto shoulder =
-        smoothShoulder(inst, pass2, params.shoulderSmoothingHalfWindowS, params.maxSensorGapS);
-
-    // Desired wrist pose in s0 at each instant.
-    std::vector<Eigen::Isometry3d> T_s0_w(n, Eigen::Isometry3d::Identity());
-    std::vector<bool> usable(n, false);
-    for (std::size_t k = 0; k < n; ++k) {
-        if (!pass2.ok[k] || !shoulder[k].valid) continue;
-        Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
-        T_r_s0.linear() = inst[k].R_r_s0;
-        T_r_s0.translation() = shoulder[k].value;
-        T_s0_w[k] = T_r_s0.inverse() * pass2.est[k].T_r_w;
-        usable[k] = true;
-    }
+    const WindowResult w =
+        processWindow(std::span<const RobotSample>(s.robot).subspan(first), s.armAcc, marg.t, marg.q_E_m,
+                              nominal, result.calibration, params);
 
     ArmIkIntegrator ik(nominal.model, params.ik);
     bool running = false;
-    const double tFrom = meta.referencePose.tEndS;
-    for (std::size_t k = 0; k < n; ++k) {
-        ReconstructedSample out;
-        out.tS = inst[k].t;
-        out.flags = inst[k].flags;
-        out.p_hand_r = inst[k].T_r_ee.translation();
-        if (pass2.ok[k]) {
-            if (pass2.est[k].flags & kArmSolveIllConditioned) out.flags |= kReconIllConditioned;
-            if (pass2.est[k].flags & kArmSolveOutsideLimits) out.flags |= kReconOutsideLimits;
-        }
-        if (usable[k]) {
-            if (!params.integrate) {
-                out.qRad = inverseKinematics(nominal.model, inst[k].R_r_s0.transpose() * pass2.est[k].R_r_e, T_s0_w[k]).qRad;
-            } else {
-                if (!running) {
-                    // Initial conditions by the spherical-joint method (Section 2.6).
-                    ik.reset(pass2.est[k].qRad);
-                    running = true;
-                }
-                out.qRad = ik.joints();
-                if (k + 1 < n && usable[k + 1]) {
-                    const double dt = inst[k + 1].t - inst[k].t;
-                    Twist twist;
-                    twist.head<3>() = (T_s0_w[k + 1].translation() - T_s0_w[k].translation()) / dt;
-                    twist.tail<3>() = orientationError(T_s0_w[k + 1].linear(), T_s0_w[k].linear()) / dt;
-                    ik.step(T_s0_w[k], twist, dt);
-                } else {
-                    running = false;
-                }
-            }
-            out.p_s_r = shoulder[k].value;
-            out.q_r_s0 = Eigen::Quaterniond(inst[k].R_r_s0);
-        } else {
-            running = false;
-            // Unusable without a sensor gap: the accelerometer read zero or NaN.
-            if ((out.flags & (kReconAccMissing | kReconMargMissing)) == 0) out.flags |= kReconAccMissing;
-            out.qRad.setConstant(kNaN);
-            out.p_s_r.setConstant(kNaN);
-        }
-        if (out.tS < tFrom) continue;
-        if (left) {
-            out.p_s_r = mirrorVector(out.p_s_r);
-            out.q_r_s0 = mirrorQuaternion(out.q_r_s0);
-            out.p_hand_r = mirrorVector(out.p_hand_r);
-        }
+    for (std::size_t k = 0; k < w.inst.size(); ++k) {
+        ReconstructedSample out = emitSample(w, k, nominal, params, ik, running);
+        if (out.tS < meta.referencePose.tEndS) continue;
+        if (left) mirrorOutput(out);
         if (!out.valid()) ++result.invalidSamples;
         result.samples.push_back(out);
     }
     if (left) result.calibration.p_s_ref_r = mirrorVector(result.calibration.p_s_ref_r);
     return result;
+}
+
+// --- OnlineReconstructor -----------------------------------------------------
+
+namespace {
+MadgwickFilter::Params madgwickParams(double beta) {
+    MadgwickFilter::Params p;
+    p.beta = beta;
+    return p;
+}
+}  // namespace
+
+OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
+    : m_meta(meta),
+      m_left(meta.side == ArmSide::Left),
+      m_params(params),
+      m_nominal(),
+      m_filter(params.reconstruction.defaultFilter),
+      m_madgwick(madgwickParams(params.reconstruction.madgwickBeta)),
+      m_ik(ArmModel(), params.reconstruction.ik) {
+    if (!(params.latencyS >= 0.0) || !(params.windowS >= 1.0)) {
+        throw std::invalid_argument("OnlineReconstructor: expected latencyS >= 0 and windowS >= 1 s");
+    }
+    if (m_left) {
+        SessionData tmp;
+        tmp.meta = meta;
+        m_meta = mirroredSession(tmp).meta;
+    }
+    m_nominal = nominalGeometry(m_meta);
+    m_ik = ArmIkIntegrator(m_nominal.model, params.reconstruction.ik);
+}
+
+void OnlineReconstructor::addRobot(const RobotSample& sample) {
+    if (!m_robot.empty() && !(sample.t > m_robot.back().t)) {
+        ++m_dropped;
+        return;
+    }
+    RobotSample s = sample;
+    if (m_left) {
+        s.p_r_ee = mirrorVector(s.p_r_ee);
+        s.q_r_ee = mirrorQuaternion(s.q_r_ee);
+    }
+    m_robot.push_back(s);
+}
+
+void OnlineReconstructor::addArmAcc(const AccSample& sample) {
+    if (!m_acc.empty() && !(sample.t > m_acc.back().t)) {
+        ++m_dropped;
+        return;
+    }
+    AccSample s = sample;
+    if (m_left) s.accMPerS2 = mirrorVector(s.accMPerS2);
+    m_acc.push_back(s);
+}
+
+void OnlineReconstructor::addShoulderMarg(const MargSample& sample) {
+    if (!m_marg.empty() && !(sample.t > m_marg.back().t)) {
+        ++m_dropped;
+        return;
+    }
+    MargSample s = sample;
+    if (m_left) {
+        s.accMPerS2 = mirrorVector(s.accMPerS2);
+        s.gyrRadPerS = mirrorAxialVector(s.gyrRadPerS);
+        s.magUT = mirrorVector(s.magUT);
+    }
+    // The filter runs at the MARG's own rate as samples arrive (as offline).
+    const double dt = m_margT.empty() ? kFirstMargDtS : s.t - m_margT.back();
+    if (m_params.reconstruction.filter == MargFilterKind::Madgwick) {
+        m_madgwick.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
+        m_margQ.push_back(m_madgwick.quaternion());
+    } else {
+        m_filter.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
+        m_margQ.push_back(m_filter.quaternion());
+    }
+    m_marg.push_back(s);
+    m_margT.push_back(s.t);
+}
+
+void OnlineReconstructor::tryCalibrate() {
+    const double tEnd = m_meta.referencePose.tEndS;
+    if (m_robot.empty() || m_acc.empty() || m_marg.empty() || m_robot.back().t <= tEnd || m_acc.back().t <= tEnd ||
+        m_marg.back().t <= tEnd) {
+        return;
+    }
+    SessionData s;
+    s.meta = m_meta;
+    s.robot = m_robot;
+    s.armAcc = m_acc;
+    std::vector<double> robotT, accT;
+    for (const auto& r : m_robot) robotT.push_back(r.t);
+    for (const auto& a : m_acc) accT.push_back(a.t);
+    MargTrack marg{m_margT, m_margQ};
+    try {
+        m_calibration = calibrateSession(s, m_nominal, marg, robotT, accT, m_params.reconstruction.refineAccMounting);
+    } catch (const std::invalid_argument& e) {
+        m_calibrationStatus = e.what();
+        return;
+    }
+    m_calibrationOut = m_calibration;
+    if (m_left) m_calibrationOut.p_s_ref_r = mirrorVector(m_calibration.p_s_ref_r);
+    m_calibrated = true;
+    m_calibrationStatus.clear();
+    // The integration starts at the reference pose, as offline.
+    m_lastEmittedS = m_meta.referencePose.tStartS - 1e-9;
+    trim(m_meta.referencePose.tStartS - 1.0);
+}
+
+void OnlineReconstructor::trim(double beforeS) {
+    const auto cut = [beforeS](auto& v) {
+        std::size_t k = 0;
+        while (k < v.size() && v[k].t < beforeS) ++k;
+        if (k > 0) v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k));
+        return k;
+    };
+    cut(m_robot);
+    cut(m_acc);
+    const std::size_t k = cut(m_marg);
+    m_margT.erase(m_margT.begin(), m_margT.begin() + static_cast<std::ptrdiff_t>(k));
+    m_margQ.erase(m_margQ.begin(), m_margQ.begin() + static_cast<std::ptrdiff_t>(k));
+}
+
+std::vector<ReconstructedSample> OnlineReconstructor::update() {
+    std::vector<ReconstructedSample> out;
+    if (!m_calibrated) tryCalibrate();
+    if (!m_calibrated || m_robot.size() < 2) return out;
+    const double tEmitUntil = m_robot.back().t - m_params.latencyS;
+    if (tEmitUntil <= m_lastEmittedS) return out;
+    const double windowStart = std::max(m_meta.referencePose.tStartS, tEmitUntil - m_params.windowS);
+    const auto firstRobot = static_cast<std::size_t>(
+        std::lower_bound(m_robot.begin(), m_robot.end(), windowStart,
+                         [](const RobotSample& r, double t) { return r.t < t; }) -
+        m_robot.begin());
+    const WindowResult w = processWindow(std::span<const RobotSample>(m_robot).subspan(firstRobot), m_acc, m_margT,
+                                         m_margQ, m_nominal, m_calibration, m_params.reconstruction);
+    for (std::size_t k = 0; k < w.inst.size(); ++k) {
+        const double t = w.inst[k].t;
+        if (t <= m_lastEmittedS || t > tEmitUntil) continue;
+        ReconstructedSample s = emitSample(w, k, m_nominal, m_params.reconstruction, m_ik, m_running);
+        m_lastEmittedS = t;
+        if (t < m_meta.referencePose.tEndS) continue;
+        if (m_left) mirrorOutput(s);
+        out.push_back(s);
+    }
+    trim(tEmitUntil - m_params.windowS - 1.0);
+    return out;
 }
 
 std::vector<ArmTrackPoint> toTrack(const ReconstructionResult& result) {

@@ -31,6 +31,7 @@
 #include "core/session/session_data.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace armrehab::core {
@@ -91,6 +92,71 @@ struct ReconstructionResult {
 /// @throws std::invalid_argument when the session cannot be calibrated (e.g. no
 ///         samples in the dock or reference-pose interval), naming what is missing.
 ReconstructionResult reconstructSession(const SessionData& session, const ReconstructionParams& params = {});
+
+/// Live reconstruction, sample by sample (the application's path).
+///
+/// Samples are added per stream in increasing time as they arrive; update()
+/// returns the output samples that became available. The session must start
+/// with the dock and the reference pose of `meta`: calibration runs as soon as
+/// every stream has passed the end of the reference pose. Each update
+/// re-processes the last `windowS` of history with the offline algorithm
+/// (cheap: ~1 µs per sample and pass) and emits the robot samples older than
+/// the newest one by `latencyS`; the smoothing windows look ahead by up to
+/// about 0.5 s, so a latency of 0.6 s reproduces the offline result exactly,
+/// and a shorter one trades a little accuracy for responsiveness. The CLIK
+/// integrator's state carries over between updates. Never throws per sample:
+/// out-of-order samples are dropped and counted.
+class OnlineReconstructor {
+public:
+    struct Params {
+        ReconstructionParams reconstruction;
+        double latencyS = 0.15;  ///< output delay behind the newest robot sample, s, ≥ 0
+        double windowS = 2.5;    ///< history re-processed per update, s, ≥ 1
+    };
+
+    /// @throws std::invalid_argument for an implausible arm model or bad params.
+    explicit OnlineReconstructor(const SessionMeta& meta, Params params);
+    explicit OnlineReconstructor(const SessionMeta& meta) : OnlineReconstructor(meta, Params()) {}
+
+    void addRobot(const RobotSample& sample);
+    void addArmAcc(const AccSample& sample);
+    void addShoulderMarg(const MargSample& sample);
+
+    /// Output samples that became available since the last call, in time order
+    /// (from the end of the reference pose on, as the offline reconstruction).
+    std::vector<ReconstructedSample> update();
+
+    bool calibrated() const { return m_calibrated; }
+    /// The calibration, once calibrated() (robot frame of the real arm).
+    const Calibration& calibration() const { return m_calibrationOut; }
+    std::size_t droppedSamples() const { return m_dropped; }
+    /// Why calibration has not happened yet, or failed (empty when calibrated).
+    const std::string& calibrationStatus() const { return m_calibrationStatus; }
+
+private:
+    void tryCalibrate();
+    void trim(double beforeS);
+
+    SessionMeta m_meta;  ///< mirrored into a right arm when the patient's side is left
+    bool m_left = false;
+    Params m_params;
+    ArmGeometry m_nominal;
+    ShoulderMargFilter m_filter;
+    MadgwickFilter m_madgwick;
+    std::vector<RobotSample> m_robot;
+    std::vector<AccSample> m_acc;
+    std::vector<MargSample> m_marg;
+    std::vector<double> m_margT;
+    std::vector<Eigen::Quaterniond> m_margQ;
+    bool m_calibrated = false;
+    Calibration m_calibration;     ///< in the (possibly mirrored) processing frame
+    Calibration m_calibrationOut;  ///< as reported
+    std::string m_calibrationStatus = "waiting for the end of the reference pose";
+    ArmIkIntegrator m_ik;
+    bool m_running = false;
+    double m_lastEmittedS = -1e300;
+    std::size_t m_dropped = 0;
+};
 
 /// The track the analysis needs, from a reconstruction.
 std::vector<ArmTrackPoint> toTrack(const ReconstructionResult& result);
