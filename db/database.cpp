@@ -294,7 +294,15 @@ QSqlQuery Database::prepare(const QString& sql, const std::vector<QVariant>& par
                                 .arg(m_location, sql, query.lastError().text())
                                 .toStdString());
     }
-    for (const QVariant& p : params) query.addBindValue(p);
+    for (const QVariant& p : params) {
+        // QSQLITE binds a null QString as SQL NULL; an empty text is meant.
+        // A deliberate NULL is a null QVariant (isNull()), never a null string.
+        if (!p.isNull() && p.typeId() == QMetaType::QString && p.toString().isNull()) {
+            query.addBindValue(QString(QLatin1String("")));
+        } else {
+            query.addBindValue(p);
+        }
+    }
     return query;
 }
 
@@ -303,6 +311,17 @@ QSqlQuery Database::prepare(const QString& sql, std::initializer_list<QVariant> 
 }
 
 QSqlQuery Database::exec(const QString& sql, const std::vector<QVariant>& params) const {
+    if (params.empty()) {
+        // No values: run the text directly. PostgreSQL cannot PREPARE
+        // utility statements (BEGIN, DDL, SET).
+        QSqlQuery query(connection());
+        if (!query.exec(sql)) {
+            throw DatabaseError(QStringLiteral("%1: '%2' failed: %3")
+                                    .arg(m_location, sql, query.lastError().text())
+                                    .toStdString());
+        }
+        return query;
+    }
     QSqlQuery query = prepare(sql, params);
     if (!query.exec()) {
         throw DatabaseError(QStringLiteral("%1: '%2' failed: %3")

@@ -57,13 +57,19 @@ public:
         return *v;
     }
 
-    JointRange range(Joint joint, const QJsonValue& v, const QString& path) const {
+    /// Empty when the joint has no data (min and max null: `rom` writes
+    /// non-finite values as null when a joint was never observed).
+    std::optional<JointRange> range(Joint joint, const QJsonValue& v, const QString& path) const {
         if (!v.isObject()) fail(path, QStringLiteral("expected an object, got %1").arg(typeName(v)));
         const QJsonObject o = v.toObject();
+        const auto min = optNumber(o, {"min", "min_rad"}, path);
+        const auto max = optNumber(o, {"max", "max_rad"}, path);
+        if (!min && !max) return std::nullopt;
+        if (!min || !max) fail(path, QStringLiteral("expected both min and max, got only one"));
         JointRange r;
         r.joint = joint;
-        r.minRad = reqNumber(o, {"min", "min_rad"}, path);
-        r.maxRad = reqNumber(o, {"max", "max_rad"}, path);
+        r.minRad = *min;
+        r.maxRad = *max;
         const auto given = optNumber(o, {"range", "range_rad"}, path);
         r.rangeRad = given ? *given : r.maxRad - r.minRad;
         return r;
@@ -76,7 +82,7 @@ public:
             for (auto it = o.begin(); it != o.end(); ++it) {
                 const auto joint = jointFromName(it.key());
                 if (!joint) continue;  // extra keys are ignored (contract)
-                out.push_back(range(*joint, it.value(), path + QLatin1Char('.') + it.key()));
+                if (auto r = range(*joint, it.value(), path + QLatin1Char('.') + it.key())) out.push_back(*r);
             }
         } else if (v.isArray()) {
             const QJsonArray a = v.toArray();
@@ -89,7 +95,7 @@ public:
                     fail(p + QStringLiteral(".joint"),
                          QStringLiteral("expected q1..q5 or a joint name, got '%1'").arg(name.toString()));
                 }
-                out.push_back(range(*joint, a[i], p));
+                if (auto r = range(*joint, a[i], p)) out.push_back(*r);
             }
         } else if (!v.isUndefined() && !v.isNull()) {
             fail(path, QStringLiteral("expected an object or an array, got %1").arg(typeName(v)));
@@ -144,6 +150,10 @@ TrialResults parseRomJson(const QByteArray& json, const QString& fileName) {
     const Reader r(fileName);
     if (!doc.isObject()) r.fail(QStringLiteral("top level"), QStringLiteral("expected an object, got an array"));
     const QJsonObject root = doc.object();
+    const QJsonValue format = root.value(QLatin1String("format"));
+    if (!format.isUndefined() && format.toString() != QLatin1String("armrehab-rom")) {
+        r.fail(QStringLiteral("format"), QStringLiteral("expected \"armrehab-rom\", got %1").arg(typeName(format)));
+    }
     TrialResults out;
     out.source = fileName;
     const QJsonValue jointsValue = root.contains(QLatin1String("joints")) ? root.value(QLatin1String("joints"))
@@ -154,10 +164,15 @@ TrialResults parseRomJson(const QByteArray& json, const QString& fileName) {
     }
 
     const QJsonValue movements = root.value(QLatin1String("movements"));
-    if (movements.isArray()) {
-        const QJsonArray a = movements.toArray();
+    // `rom` writes the count under "movements" and the detail under "per_movement".
+    const QJsonValue detail = root.contains(QLatin1String("per_movement")) ? root.value(QLatin1String("per_movement"))
+                                                                            : movements;
+    if (detail.isArray()) {
+        const QJsonArray a = detail.toArray();
         for (qsizetype i = 0; i < a.size(); ++i) {
-            const QString p = QStringLiteral("movements[%1]").arg(i);
+            const QString p = QStringLiteral("%1[%2]")
+                                  .arg(detail == movements ? QStringLiteral("movements") : QStringLiteral("per_movement"))
+                                  .arg(i);
             if (!a[i].isObject()) r.fail(p, QStringLiteral("expected an object, got %1").arg(typeName(a[i])));
             const QJsonObject m = a[i].toObject();
             MovementResult mr;
@@ -166,17 +181,18 @@ TrialResults parseRomJson(const QByteArray& json, const QString& fileName) {
             mr.tEndS = r.optNumber(m, {"end", "t_end", "t_end_s"}, p);
             if (auto t = r.optNumber(m, {"target", "target_index"}, p)) mr.targetIndex = static_cast<int>(*t);
             mr.maxShoulderDisplacementM =
-                r.optNumber(m, {"max_shoulder_displacement_m", "shoulder_displacement_m"}, p);
+                r.optNumber(m, {"max_shoulder_displacement_m", "max_shoulder_displacement", "shoulder_displacement_m"}, p);
             mr.rom = r.joints(m.value(QLatin1String("joints")), p + QStringLiteral(".joints"));
             out.movements.push_back(std::move(mr));
         }
         out.movementsDetected = static_cast<int>(a.size());
-    } else if (movements.isDouble()) {
+    }
+    if (movements.isDouble()) {
         out.movementsDetected = static_cast<int>(r.number(movements, QStringLiteral("movements")));
     } else if (auto n = r.optNumber(root, {"movements_detected", "num_movements", "movement_count"},
                                     QStringLiteral("top level"))) {
         out.movementsDetected = static_cast<int>(*n);
-    } else {
+    } else if (!detail.isArray()) {
         r.fail(QStringLiteral("movements"), QStringLiteral("expected the number of movements, got %1")
                                                 .arg(typeName(movements)));
     }
@@ -196,8 +212,13 @@ TrialResults parseRomJson(const QByteArray& json, const QString& fileName) {
             CompensationEvent ce;
             ce.tStartS = r.reqNumber(e, {"start", "t_start", "t_start_s"}, p);
             ce.tEndS = r.reqNumber(e, {"end", "t_end", "t_end_s"}, p);
-            ce.peakDisplacementM = r.reqNumber(e, {"peak_displacement_m", "peak_m", "peak"}, p);
-            if (auto m = r.optNumber(e, {"movement", "movement_index"}, p)) ce.movementIndex = static_cast<int>(*m);
+            ce.peakDisplacementM = r.reqNumber(e, {"peak_displacement_m", "peak_displacement", "peak_m", "peak"}, p);
+            // `rom` numbers movements from 1 ("movement"); the database from 0.
+            if (auto m = r.optNumber(e, {"movement_index"}, p)) {
+                ce.movementIndex = static_cast<int>(*m);
+            } else if (auto m1 = r.optNumber(e, {"movement"}, p)) {
+                ce.movementIndex = static_cast<int>(*m1) - 1;
+            }
             out.compensationEvents.push_back(ce);
         }
     } else if (!events.isUndefined() && !events.isNull()) {

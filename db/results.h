@@ -58,16 +58,18 @@ struct TrialResults {
     QString source;  ///< where the results came from, e.g. "rom.json"
 };
 
-/// Reads the `rom` JSON. Accepted shape (extra keys are ignored):
+/// Reads the JSON of `armrehab-cli rom` ("format": "armrehab-rom"; extra
+/// keys are ignored):
 /// ```
-/// { "joints": { "q1": {"min": r, "max": r, "range": r}, ... }      (or an array of
-///             {"joint": "q1"|"shoulder_abduction", "min": ..., ...}; "_rad" suffixes accepted),
-///   "movements": 24 | [ {"start": s, "end": s, "target": i,
-///                        "max_shoulder_displacement_m": m, "joints": {...}} ... ],
-///   "max_shoulder_displacement_m": m,
-///   "compensation_events": [ {"start": s, "end": s, "peak_displacement_m": m} ... ] }
+/// { "joints": { "q1": {"min": r, "max": r, "range": r}, ... },   (null min/max: joint not observed)
+///   "movements": 24,
+///   "max_shoulder_displacement": m,
+///   "compensation_events": [ {"start": s, "end": s, "peak_displacement": m, "movement": 1-based} ],
+///   "per_movement": [ {"index": 1-based, "start": s, "end": s, "joints": {...},
+///                      "max_shoulder_displacement": m} ] }
 /// ```
-/// ("movements_detected"/"num_movements" also give the count.)
+/// Also accepted: joints as an array of {"joint": "q1"|"shoulder_abduction", ...},
+/// "_rad"/"_m" suffixed keys, "movements" as the per-movement array.
 /// @throws DatabaseError naming `fileName`, the JSON path and the problem
 ///   (e.g. "rom.json: joints.q2.max: expected a number, got a string").
 TrialResults parseRomJson(const QByteArray& json, const QString& fileName);

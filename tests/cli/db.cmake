@@ -1,2 +1,2 @@
 # Process tests of armrehab-cli db.
-# target_sources(cli_tests PRIVATE db_cli_test.cpp)
+target_sources(cli_tests PRIVATE db_cli_test.cpp)
