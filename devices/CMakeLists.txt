@@ -3,11 +3,26 @@
 add_library(armrehab_devices STATIC
   link_inventory.cpp
   link_inventory.h
+  clock/clock_aligner.cpp
+  clock/clock_aligner.h
   shimmer/shimmer_protocol.cpp
   shimmer/shimmer_protocol.h
+  shimmer/shimmer_capture.cpp
+  shimmer/shimmer_capture.h
+  shimmer/shimmer_capture_decoder.cpp
+  shimmer/shimmer_capture_decoder.h
+  shimmer/shimmer_emulator.cpp
+  shimmer/shimmer_emulator.h
+  shimmer/shimmer_emulator_pty.cpp
+  shimmer/shimmer_emulator_pty.h
+  shimmer/shimmer_driver.cpp
+  shimmer/shimmer_driver.h
 )
 add_library(ArmRehab::devices ALIAS armrehab_devices)
 set_target_properties(armrehab_devices PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(armrehab_devices
-  PUBLIC armrehab_core Qt6::Core Qt6::Network Qt6::Bluetooth Qt6::SerialPort)
+  PUBLIC armrehab_core Qt6::Core Qt6::Network Qt6::Bluetooth Qt6::SerialPort
+  PRIVATE util)
 armrehab_set_warnings(armrehab_devices)
+
+add_subdirectory(tools)

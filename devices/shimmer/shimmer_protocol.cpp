@@ -588,6 +588,19 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
             ++m_stats.crcErrors;
             return Step::Skip;
         }
+        // A 1-byte CRC passes 1 in 256 random candidates (garbage, or a 0x00 inside a
+        // packet after a resync): the timestamp must also fit the grid.
+        if (m_haveLastTicks && !onGrid) {
+            bool nextFits = false;
+            const std::size_t next = total;
+            if (avail >= next + 1 + static_cast<std::size_t>(tsBytes) && p[next] == op::kDataPacket) {
+                const std::uint64_t d = (rawTs(p + next + 1) + modulus - raw) % modulus;
+                nextFits = d >= m_divider - kTsTolerance && d <= m_divider + kTsTolerance;
+            } else if (avail < next + 1 + static_cast<std::size_t>(tsBytes) && !atEnd) {
+                return Step::NeedMore;
+            }
+            if (!nextFits) return Step::Skip;
+        }
     } else {
         auto gridStep = [&](std::uint32_t from, std::uint32_t to) -> bool {
             const std::uint64_t d = (to + modulus - from) % modulus;
@@ -639,7 +652,11 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
                                      second == op::kInstreamDir);
                 }
             }
-            const bool fast = m_locked && onGrid && gap <= kMaxFastGap;
+            // The timestamp continuing the last accepted packet within a few periods is
+            // itself strong evidence with 24-bit stamps (a random candidate fits with
+            // p ≈ 2e-6), so it re-locks even between two garbage bursts; 16-bit stamps
+            // (p ≈ 6e-4) only keep an existing lock.
+            const bool fast = (m_locked || tsBytes == 3) && onGrid && gap <= kMaxFastGap;
             if (!fast && !weakEnd) {
                 if (!endKnown && !atEnd) return Step::NeedMore;
                 if (endKnown) return Step::Skip;
@@ -677,7 +694,9 @@ StreamDecoder::Step StreamDecoder::tryInstream(std::size_t start, bool withAck, 
     std::size_t payload = 0;
     if (sub == op::kInstreamStatus) payload = 1;
     else if (sub == op::kInstreamBattery) payload = 3;
-    else if (sub == op::kInstreamDir) {
+    else if (sub == op::kInstreamDir && m_ackHint != AckHint::BareAck) {
+        // Only ever a reply to GET_DIR: a host that expects no reply treats it as noise,
+        // so a stray "8A 88 len" in garbage cannot swallow up to 256 bytes of packets.
         if (m_buf.size() < at + 3) return Step::NeedMore;
         payload = 1u + m_buf[at + 2];
     } else {

@@ -1,6 +1,8 @@
 # devices tests (Shimmer3 emulator, robot link, recording).
 add_executable(devices_tests
   shimmer_protocol_test.cpp
+  shimmer_driver_test.cpp
+  wait_for.h
 )
 target_link_libraries(devices_tests PRIVATE armrehab_devices armrehab_qt_gtest_main GTest::gtest)
 target_compile_definitions(devices_tests PRIVATE

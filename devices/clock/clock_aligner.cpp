@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "devices/clock/clock_aligner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace armrehab::devices {
+
+ClockAligner::ClockAligner(ClockAlignerParams params) : m_params(params) {
+    if (!(m_params.windowS > 0)) m_params.windowS = 1.0;
+    if (m_params.maxWindows < 2) m_params.maxWindows = 2;
+}
+
+void ClockAligner::reset() { *this = ClockAligner(m_params); }
+
+void ClockAligner::observe(double deviceS, double arrivalS) {
+    const double offset = arrivalS - deviceS;
+    const auto index = static_cast<long long>(std::floor(deviceS / m_params.windowS));
+    if (m_windowOpen && index != m_windowIndex) closeWindow();
+    if (!m_windowOpen) {
+        m_windowOpen = true;
+        m_windowIndex = index;
+        m_windowMin = {deviceS, offset};
+    } else if (offset < m_windowMin.offset) {
+        m_windowMin = {deviceS, offset};
+    }
+    if (!m_haveAny || offset < m_minOffset) m_minOffset = offset;
+    m_haveAny = true;
+    m_lastExcess = arrivalS - toSession(deviceS);
+}
+
+void ClockAligner::closeWindow() {
+    m_points.push_back(m_windowMin);
+    while (m_points.size() > m_params.maxWindows) m_points.pop_front();
+    m_windowOpen = false;
+    fit();
+}
+
+void ClockAligner::fit() {
+    if (m_points.size() < 2 || m_points.back().d - m_points.front().d < m_params.minFitSpanS) {
+        if (!m_haveFit && !m_points.empty()) {
+            m_minOffset = m_points.front().offset;
+            for (const Point& p : m_points) m_minOffset = std::min(m_minOffset, p.offset);
+        }
+        return;
+    }
+    std::vector<bool> use(m_points.size(), true);
+    for (int pass = 0; pass < 2; ++pass) {
+        double n = 0, sd = 0, so = 0;
+        for (std::size_t i = 0; i < m_points.size(); ++i) {
+            if (!use[i]) continue;
+            n += 1;
+            sd += m_points[i].d;
+            so += m_points[i].offset;
+        }
+        if (n < 2) return;
+        const double md = sd / n, mo = so / n;
+        double sdd = 0, sdo = 0;
+        for (std::size_t i = 0; i < m_points.size(); ++i) {
+            if (!use[i]) continue;
+            sdd += (m_points[i].d - md) * (m_points[i].d - md);
+            sdo += (m_points[i].d - md) * (m_points[i].offset - mo);
+        }
+        if (!(sdd > 0)) return;
+        m_slope = sdo / sdd;
+        m_ref = md;
+        m_intercept = mo;
+        m_haveFit = true;
+        if (pass == 1) break;
+        // Reject minima far above the line (a window in which every packet was late).
+        std::vector<double> res;
+        for (const Point& p : m_points) res.push_back(p.offset - (m_intercept + m_slope * (p.d - m_ref)));
+        std::vector<double> absRes;
+        for (double r : res) absRes.push_back(std::abs(r));
+        std::nth_element(absRes.begin(), absRes.begin() + static_cast<std::ptrdiff_t>(absRes.size() / 2), absRes.end());
+        const double mad = absRes[absRes.size() / 2];
+        for (std::size_t i = 0; i < res.size(); ++i) use[i] = res[i] <= 3.0 * mad + 1e-6;
+    }
+}
+
+double ClockAligner::toSession(double deviceS) const {
+    if (!m_haveAny) return deviceS;
+    if (!m_haveFit) return deviceS + m_minOffset;
+    return deviceS + m_intercept + m_slope * (deviceS - m_ref);
+}
+
+}  // namespace armrehab::devices

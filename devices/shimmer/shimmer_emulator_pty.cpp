@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "devices/shimmer/shimmer_emulator_pty.h"
+
+#include <QFile>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <pty.h>
+#include <stdexcept>
+#include <termios.h>
+#include <unistd.h>
+
+namespace armrehab::devices::shimmer {
+
+ShimmerEmulatorPty::ShimmerEmulatorPty(ShimmerEmulator& emulator, double speed, QObject* parent)
+    : QObject(parent), m_emulator(emulator), m_speed(speed > 0 ? speed : 1.0) {
+    m_tick.setInterval(2);
+    m_tick.setTimerType(Qt::PreciseTimer);
+    connect(&m_tick, &QTimer::timeout, this, &ShimmerEmulatorPty::onTick);
+}
+
+ShimmerEmulatorPty::~ShimmerEmulatorPty() {
+    closePty();
+    if (!m_linkPath.isEmpty()) QFile::remove(m_linkPath);
+}
+
+double ShimmerEmulatorPty::trueTimeS() const {
+    return m_clock.isValid() ? static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_speed : 0.0;
+}
+
+void ShimmerEmulatorPty::open(const QString& linkPath) {
+    m_linkPath = linkPath;
+    m_clock.start();
+    openPty();
+    m_tick.start();
+}
+
+void ShimmerEmulatorPty::openPty() {
+    int master = -1, slave = -1;
+    char name[256] = {};
+    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) {
+        throw std::runtime_error(std::string("openpty failed: ") + std::strerror(errno));
+    }
+    termios tio{};
+    ::tcgetattr(slave, &tio);
+    ::cfmakeraw(&tio);  // no echo, no CR/LF translation: the protocol is binary
+    ::tcsetattr(slave, TCSANOW, &tio);
+    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+    m_master = master;
+    m_slave = slave;  // kept open so the pty survives until a host opens it
+    m_slavePath = QString::fromLocal8Bit(name);
+    if (!m_linkPath.isEmpty()) {
+        QFile::remove(m_linkPath);
+        if (!QFile::link(m_slavePath, m_linkPath)) {
+            throw std::runtime_error("cannot create the symlink " + m_linkPath.toStdString());
+        }
+    }
+    m_readNotifier = std::make_unique<QSocketNotifier>(m_master, QSocketNotifier::Read);
+    connect(m_readNotifier.get(), &QSocketNotifier::activated, this, &ShimmerEmulatorPty::onReadable);
+    m_writeNotifier = std::make_unique<QSocketNotifier>(m_master, QSocketNotifier::Write);
+    m_writeNotifier->setEnabled(false);
+    connect(m_writeNotifier.get(), &QSocketNotifier::activated, this, &ShimmerEmulatorPty::flushOut);
+}
+
+void ShimmerEmulatorPty::closePty() {
+    m_readNotifier.reset();
+    m_writeNotifier.reset();
+    if (m_master >= 0) ::close(m_master);
+    if (m_slave >= 0) ::close(m_slave);
+    m_master = m_slave = -1;
+    m_out.clear();
+}
+
+void ShimmerEmulatorPty::disconnectFor(double trueSeconds) {
+    if (m_master < 0) return;
+    closePty();
+    m_emulator.connectionLost();
+    m_reconnectAtS = trueTimeS() + trueSeconds;
+    emit disconnected();
+}
+
+void ShimmerEmulatorPty::stallFor(double trueSeconds) { m_stallUntilS = trueTimeS() + trueSeconds; }
+
+void ShimmerEmulatorPty::onReadable() {
+    std::uint8_t buf[512];
+    for (;;) {
+        const ssize_t n = ::read(m_master, buf, sizeof buf);
+        if (n <= 0) {
+            // EIO: no host has the slave open (our own slave fd keeps it alive); EAGAIN: drained.
+            break;
+        }
+        const auto due = m_emulator.advance(trueTimeS());  // packets due before the command go first
+        m_out.insert(m_out.end(), due.begin(), due.end());
+        const auto reply = m_emulator.receive(std::span<const std::uint8_t>(buf, static_cast<std::size_t>(n)));
+        m_out.insert(m_out.end(), reply.begin(), reply.end());
+    }
+    flushOut();
+}
+
+void ShimmerEmulatorPty::onTick() {
+    const double now = trueTimeS();
+    if (m_master < 0) {
+        m_emulator.advance(now);  // time passes while disconnected (nothing is streaming)
+        if (m_reconnectAtS >= 0 && now >= m_reconnectAtS) {
+            m_reconnectAtS = -1.0;
+            openPty();
+            emit reconnected();
+        }
+        return;
+    }
+    const auto bytes = m_emulator.advance(now);
+    m_out.insert(m_out.end(), bytes.begin(), bytes.end());
+    flushOut();
+}
+
+void ShimmerEmulatorPty::flushOut() {
+    if (m_master < 0 || m_out.empty()) {
+        if (m_writeNotifier) m_writeNotifier->setEnabled(false);
+        return;
+    }
+    if (m_stallUntilS >= 0 && trueTimeS() < m_stallUntilS) return;
+    const ssize_t n = ::write(m_master, m_out.data(), m_out.size());
+    if (n > 0) m_out.erase(m_out.begin(), m_out.begin() + n);
+    m_writeNotifier->setEnabled(!m_out.empty());
+}
+
+}  // namespace armrehab::devices::shimmer

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Serves a ShimmerEmulator on a pseudo-terminal, so a driver opens it exactly
+// like a bound RFCOMM device (/dev/rfcomm0) with QSerialPort.
+//
+// The emulator's true time runs `speed` times faster than the wall clock (an
+// accelerated clock lets a 60 s stream run in a few seconds). A stable symlink
+// (`linkPath`) points at the current pty slave; `disconnectFor()` closes the pty
+// (the host sees a hang-up, like an RFCOMM drop), and after the outage a new pty
+// appears behind the same symlink. Lives in the thread that created it.
+
+#include "devices/shimmer/shimmer_emulator.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QSocketNotifier>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+
+namespace armrehab::devices::shimmer {
+
+class ShimmerEmulatorPty : public QObject {
+    Q_OBJECT
+public:
+    /// @param speed true-time seconds per wall-clock second (> 0).
+    ShimmerEmulatorPty(ShimmerEmulator& emulator, double speed = 1.0, QObject* parent = nullptr);
+    ~ShimmerEmulatorPty() override;
+
+    /// Opens the pty; `linkPath` (optional) becomes a symlink to the slave.
+    /// @throws std::runtime_error naming the failing call.
+    void open(const QString& linkPath = {});
+    /// Path a host should open: the symlink if given, else the slave device.
+    [[nodiscard]] QString devicePath() const { return m_linkPath.isEmpty() ? m_slavePath : m_linkPath; }
+    /// Emulator true time now, seconds.
+    [[nodiscard]] double trueTimeS() const;
+    /// Drops the link for `trueSeconds` of emulator time, then offers a new pty.
+    void disconnectFor(double trueSeconds);
+    /// Holds back all output for `trueSeconds` (a Bluetooth stall); it then arrives in a burst.
+    void stallFor(double trueSeconds);
+    [[nodiscard]] bool connected() const { return m_master >= 0; }
+    [[nodiscard]] ShimmerEmulator& emulator() { return m_emulator; }
+
+signals:
+    void disconnected();
+    void reconnected();
+
+private:
+    void openPty();
+    void closePty();
+    void onReadable();
+    void onTick();
+    void flushOut();
+
+    ShimmerEmulator& m_emulator;
+    double m_speed;
+    QElapsedTimer m_clock;
+    QTimer m_tick;
+    QString m_linkPath;
+    QString m_slavePath;
+    int m_master = -1;
+    int m_slave = -1;
+    std::unique_ptr<QSocketNotifier> m_readNotifier;
+    std::unique_ptr<QSocketNotifier> m_writeNotifier;
+    std::vector<std::uint8_t> m_out;
+    double m_reconnectAtS = -1.0;
+    double m_stallUntilS = -1.0;
+};
+
+}  // namespace armrehab::devices::shimmer

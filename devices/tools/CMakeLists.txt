@@ -1,0 +1,4 @@
+# Device tools: emulator and simulator executables (thin mains over library code).
+add_executable(armrehab-shimmer-emu shimmer_emu_main.cpp shimmer_emu_app.cpp shimmer_emu_app.h)
+target_link_libraries(armrehab-shimmer-emu PRIVATE armrehab_devices)
+armrehab_set_warnings(armrehab-shimmer-emu)
