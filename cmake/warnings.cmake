@@ -15,6 +15,11 @@ function(armrehab_set_warnings target)
     -Wdouble-promotion # float sensor data silently promoted hides precision bugs
     -Wformat=2
     -Wimplicit-fallthrough)
+  # GCC 12 reports -Wrestrict false positives inside libstdc++'s std::string
+  # at -O2/-O3 (GCC bug 105329, fixed in 13): not our code, so off for it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(ARMREHAB_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/reconstruction/ik_integrator.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -42,9 +42,11 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
     Twist rhs = twistDesired + m_params.gainPerS * e;
     rhs.tail<3>() *= w;
 
-    // σ_min of the weighted Jacobian decides the damping.
-    const Eigen::JacobiSVD<ArmJacobian> svd(Jw);
-    const double sigmaMin = svd.singularValues()(kArmDof - 1);
+    // σ_min of the weighted Jacobian decides the damping: σ_min² is the
+    // smallest eigenvalue of JᵀJ (5×5, cheaper than an SVD of J).
+    const Eigen::Matrix<double, kArmDof, kArmDof> JtJ = Jw.transpose() * Jw;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kArmDof, kArmDof>> eig(JtJ, Eigen::EigenvaluesOnly);
+    const double sigmaMin = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
     m_diag.sigmaMinM = sigmaMin;
     double lambda2 = 0.0;
     const double eps = m_params.singularValueThresholdM;
@@ -55,7 +57,7 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
     }
     m_diag.dampingM = std::sqrt(lambda2);
     const Eigen::Matrix<double, kArmDof, kArmDof> H =
-        Jw.transpose() * Jw + lambda2 * Eigen::Matrix<double, kArmDof, kArmDof>::Identity();
+        JtJ + lambda2 * Eigen::Matrix<double, kArmDof, kArmDof>::Identity();
     JointVector qdot = H.ldlt().solve(Jw.transpose() * rhs);
 
     const double maxRate = qdot.cwiseAbs().maxCoeff();

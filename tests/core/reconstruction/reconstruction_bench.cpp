@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Speed of the reconstruction (issue 3): one step of each stage, and a whole
+// session end to end (read + reconstruct) when ARMREHAB_BENCH_SESSION names a
+// session folder (e.g. one written by `armrehab-cli simulate`).
+#include "core/orientation/shoulder_marg_filter.h"
+#include "core/reconstruction/arm_solver.h"
+#include "core/reconstruction/ik_integrator.h"
+#include "core/reconstruction/session_reconstructor.h"
+#include "core/session/session_io.h"
+
+#include "synthetic_arm.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+
+using namespace armrehab;
+using namespace armrehab::core;
+
+namespace {
+
+struct Fixture {
+    ArmGeometry geometry;
+    std::vector<test::SyntheticArm> arms;
+    Fixture() {
+        std::mt19937 rng(99);
+        geometry.T_ee_w.translation() = Eigen::Vector3d(0, 0, 0.02);
+        geometry.R_e_acc = test::randomRotation(rng, 1.0);
+        for (int i = 0; i < 256; ++i) {
+            arms.push_back(test::makeArm(geometry, test::randomWorkingJoints(rng), test::seatedShoulder(rng, 0.2)));
+        }
+    }
+};
+
+const Fixture& fixture() {
+    static const Fixture f;
+    return f;
+}
+
+void BM_ClosedFormStep(benchmark::State& state) {
+    const Fixture& f = fixture();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const auto& a = f.arms[i++ & 255U];
+        benchmark::DoNotOptimize(solveArmClosedForm(f.geometry, a.T_r_ee, a.specAcc, a.T_r_s0.linear(),
+                                                    a.T_r_s0.translation()));
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ClosedFormStep);
+
+void BM_ClikStep(benchmark::State& state) {
+    const Fixture& f = fixture();
+    ArmIkIntegrator ik(f.geometry.model);
+    ik.reset(f.arms[0].q);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const auto& a = f.arms[i++ & 255U];
+        const Eigen::Isometry3d T = a.T_r_s0.inverse() * a.T_r_w;
+        benchmark::DoNotOptimize(ik.step(T, Twist::Zero(), 0.01));
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ClikStep);
+
+/// What one robot sample costs live: a MARG filter update, the closed form
+/// and a CLIK step.
+void BM_FullStep(benchmark::State& state) {
+    const Fixture& f = fixture();
+    ArmIkIntegrator ik(f.geometry.model);
+    ik.reset(f.arms[0].q);
+    ShoulderMargFilter filter;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const auto& a = f.arms[i++ & 255U];
+        filter.update(Eigen::Vector3d(0.01, -0.02, 0.005), Eigen::Vector3d(0.1, 0.2, 9.8),
+                      Eigen::Vector3d(20.0, 1.0, -40.0), 0.01);
+        const ArmPoseEstimate est =
+            solveArmClosedForm(f.geometry, a.T_r_ee, a.specAcc, a.T_r_s0.linear(), a.T_r_s0.translation());
+        Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
+        T_r_s0.linear() = est.R_r_s0;
+        T_r_s0.translation() = est.p_s_r;
+        benchmark::DoNotOptimize(ik.step(T_r_s0.inverse() * est.T_r_w, Twist::Zero(), 0.01));
+        benchmark::DoNotOptimize(filter.quaternion());
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_FullStep);
+
+void BM_SessionEndToEnd(benchmark::State& state) {
+    const char* dir = std::getenv("ARMREHAB_BENCH_SESSION");
+    if (dir == nullptr) {
+        state.SkipWithError("set ARMREHAB_BENCH_SESSION to a session folder");
+        return;
+    }
+    std::size_t samples = 0;
+    for (auto _ : state) {
+        const SessionData session = readSession(dir);
+        const ReconstructionResult r = reconstructSession(session);
+        samples = session.robot.size();
+        benchmark::DoNotOptimize(r.samples.data());
+    }
+    state.counters["robot_samples"] = static_cast<double>(samples);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples));
+}
+BENCHMARK(BM_SessionEndToEnd)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
