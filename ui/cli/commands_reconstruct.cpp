@@ -121,7 +121,11 @@ int runRom(const QStringList& args, CliIo& io) {
     core::io::JsonValue doc = core::io::JsonValue::object();
     doc.set("format", "armrehab-rom");
     doc.set("version", 1);
-    doc.set("units", core::io::JsonValue(core::io::JsonObject{}).set("angles", "rad").set("lengths", "m").set("times", "s"));
+    core::io::JsonValue units = core::io::JsonValue::object();
+    units.set("angles", "rad");
+    units.set("lengths", "m");
+    units.set("times", "s");
+    doc.set("units", units);
     doc.set("joints", rangesJson(ex.joints));
     doc.set("movements", static_cast<double>(ex.movements.size()));
     doc.set("max_shoulder_displacement", number(ex.maxShoulderDisplacementM));
