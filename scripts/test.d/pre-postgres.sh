@@ -16,7 +16,7 @@
 
 armrehab_pg_start() {
   local bindir
-  bindir=$(ls -d /usr/lib/postgresql/*/bin 2>/dev/null | sort -V | tail -n 1)
+  bindir=$( (ls -d /usr/lib/postgresql/*/bin 2>/dev/null || true) | sort -V | tail -n 1)
   if [[ -z "$bindir" || ! -x "$bindir/initdb" ]]; then
     echo "pre-postgres: PostgreSQL server binaries not found (expected /usr/lib/postgresql/*/bin);" \
          "run scripts/install-deps.sh --with-test-tools" >&2
