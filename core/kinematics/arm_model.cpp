@@ -106,31 +106,31 @@ Eigen::Vector3d orientationError(const Eigen::Matrix3d& R_desired, const Eigen::
 
 ArmIkResult inverseKinematics(const ArmModel& model, const Eigen::Matrix3d& R_s0_e, const Eigen::Isometry3d& T_s0_w) {
     ArmIkResult result;
-    const Eigen::Vector3d shoulder = shoulderAnglesFromElbowRotation(R_s0_e);
-    result.qRad.head<3>() = shoulder;
+    const auto table = model.dhTable();
+    JointVector& q = result.qRad;
+    q.head<3>() = shoulderAnglesFromElbowRotation(R_s0_e);
 
-    // Elbow: build frame 3 from q1..q3, then the wrist lies at
-    // l_f (cos q4, sin q4, 0) in it (from A4·A5 of Table 1). This is the signed
-    // form of the cosine law of Eq. 23.
-    JointVector q = result.qRad;
-    q[kElbowFlexion] = 0.0;
-    q[kForearmPronation] = 0.0;
-    ArmKinematics k;
-    forwardKinematics(model, q, k);
-    const Eigen::Vector3d w_e = k.T_s0_e().inverse() * T_s0_w.translation();
-    result.qRad[kElbowFlexion] = std::atan2(w_e.y(), w_e.x());
+    // Frame 3 (elbow) from q1..q3; the wrist lies at l_f (cos q4, sin q4, 0) in
+    // it (A4·A5 of Table 1): the signed form of the cosine law of Eq. 23.
+    const Eigen::Isometry3d T_s0_3 = dhTransform(table[0], q[0]) * dhTransform(table[1], q[1]) * dhTransform(table[2], q[2]);
+    const Eigen::Vector3d w_3 = T_s0_3.inverse() * T_s0_w.translation();
+    q[kElbowFlexion] = std::atan2(w_3.y(), w_3.x());
 
     // Forearm: R_4_5 = Rot_z(q5) by Table 1 (row 5 has α = 0).
-    q[kElbowFlexion] = result.qRad[kElbowFlexion];
-    forwardKinematics(model, q, k);
-    const Eigen::Matrix3d R_4_5 = k.T_s0_i[4].linear().transpose() * T_s0_w.linear();
-    result.qRad[kForearmPronation] = std::atan2(R_4_5(1, 0), R_4_5(0, 0));
+    const Eigen::Isometry3d T_s0_4 = T_s0_3 * dhTransform(table[3], q[kElbowFlexion]);
+    const Eigen::Matrix3d R_4_5 = T_s0_4.linear().transpose() * T_s0_w.linear();
+    q[kForearmPronation] = std::atan2(R_4_5(1, 0), R_4_5(0, 0));
 
-    for (int i = 0; i < kArmDof; ++i) result.qRad[i] = wrapToPi(result.qRad[i]);
-    forwardKinematics(model, result.qRad, k);
-    result.wristOrientationResidualRad = orientationError(T_s0_w.linear(), k.T_s0_w().linear()).norm();
-    result.wristPositionResidualM = (T_s0_w.translation() - k.T_s0_w().translation()).norm();
-    result.withinLimits = model.limits.contains(result.qRad);
+    for (int i = 0; i < kArmDof; ++i) q[i] = wrapToPi(q[i]);
+    const Eigen::Isometry3d T_fk = T_s0_4 * dhTransform(table[4], q[kForearmPronation]);
+    // Rotation angle of the residual without its axis: atan2 of the sine (from
+    // the skew part) and the cosine (from the trace) stays exact near zero.
+    const Eigen::Matrix3d D = T_s0_w.linear().transpose() * T_fk.linear();
+    const double sinA = 0.5 * Eigen::Vector3d(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)).norm();
+    const double cosA = 0.5 * (D.trace() - 1.0);
+    result.wristOrientationResidualRad = std::atan2(sinA, cosA);
+    result.wristPositionResidualM = (T_s0_w.translation() - T_fk.translation()).norm();
+    result.withinLimits = model.limits.contains(q);
     return result;
 }
 

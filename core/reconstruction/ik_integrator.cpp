@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/reconstruction/ik_integrator.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -42,14 +43,28 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
     Twist rhs = twistDesired + m_params.gainPerS * e;
     rhs.tail<3>() *= w;
 
-    // σ_min of the weighted Jacobian decides the damping: σ_min² is the
-    // smallest eigenvalue of JᵀJ (5×5, cheaper than an SVD of J).
+    // σ_min of the weighted Jacobian decides the damping; σ_min² is the
+    // smallest eigenvalue of JᵀJ. Fast path: 1/trace((JᵀJ)⁻¹) is a lower bound
+    // of it, so when that bound is above the threshold no damping is needed and
+    // the eigenvalue problem is skipped (almost every sample in practice).
     const Eigen::Matrix<double, kArmDof, kArmDof> JtJ = Jw.transpose() * Jw;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kArmDof, kArmDof>> eig(JtJ, Eigen::EigenvaluesOnly);
-    const double sigmaMin = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
+    const double eps = m_params.singularValueThresholdM;
+    const Eigen::LLT<Eigen::Matrix<double, kArmDof, kArmDof>> llt(JtJ);
+    double sigmaMin = 0.0;
+    bool needExact = llt.info() != Eigen::Success;
+    if (!needExact) {
+        const Eigen::Matrix<double, kArmDof, kArmDof> inv =
+            llt.solve(Eigen::Matrix<double, kArmDof, kArmDof>::Identity());
+        const double lowerBound2 = 1.0 / inv.trace();
+        needExact = !(lowerBound2 >= eps * eps);
+        sigmaMin = std::sqrt(lowerBound2);  // a lower bound; exact below
+    }
+    if (needExact) {
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kArmDof, kArmDof>> eig(JtJ, Eigen::EigenvaluesOnly);
+        sigmaMin = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
+    }
     m_diag.sigmaMinM = sigmaMin;
     double lambda2 = 0.0;
-    const double eps = m_params.singularValueThresholdM;
     if (sigmaMin < eps) {
         const double r = sigmaMin / eps;
         lambda2 = m_params.dampingMaxM * m_params.dampingMaxM * (1.0 - r * r);
@@ -58,7 +73,8 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
     m_diag.dampingM = std::sqrt(lambda2);
     const Eigen::Matrix<double, kArmDof, kArmDof> H =
         JtJ + lambda2 * Eigen::Matrix<double, kArmDof, kArmDof>::Identity();
-    JointVector qdot = H.ldlt().solve(Jw.transpose() * rhs);
+    const bool undamped = lambda2 == 0.0 && llt.info() == Eigen::Success;
+    JointVector qdot = undamped ? JointVector(llt.solve(Jw.transpose() * rhs)) : JointVector(H.ldlt().solve(Jw.transpose() * rhs));
 
     const double maxRate = qdot.cwiseAbs().maxCoeff();
     if (maxRate > m_params.maxJointRateRadPerS) {

@@ -60,7 +60,9 @@ public:
     struct Diagnostics {
         double positionErrorM = 0.0;       ///< |e_p| before the step
         double orientationErrorRad = 0.0;  ///< |e_o| before the step
-        double sigmaMinM = 0.0;            ///< smallest singular value of W^½ J
+        /// Smallest singular value of W^½ J when near the threshold (exact), else
+        /// a lower bound of it (1/√trace((JᵀJ)⁻¹), within a factor √5).
+        double sigmaMinM = 0.0;
         double dampingM = 0.0;             ///< λ used
     };
 
