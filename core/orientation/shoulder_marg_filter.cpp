@@ -57,6 +57,11 @@ std::size_t samplesOf(double tauS, double dtS) {
 
 double wrapPi(double a) {
     constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    // Per-sample inputs are differences of two wrapped angles: one step suffices
+    // (and is much cheaper than fmod).
+    if (a > std::numbers::pi && a <= 3.0 * std::numbers::pi) return a - kTwoPi;
+    if (a < -std::numbers::pi && a >= -3.0 * std::numbers::pi) return a + kTwoPi;
+    if (std::abs(a) <= std::numbers::pi) return a;
     a = std::fmod(a + std::numbers::pi, kTwoPi);
     if (a < 0.0) a += kTwoPi;
     return a - std::numbers::pi;
@@ -170,10 +175,13 @@ Eigen::Vector3d ShoulderMargFilter::updateAcc(const Eigen::Vector3d& accMPerS2) 
     s.q_A_I.normalize();
     // Rotation vector of the correction (A frame), for the bias estimate in motion.
     const double sinHalf = std::sqrt(corr.x() * corr.x() + corr.y() * corr.y());
-    const double angle = 2.0 * std::atan2(sinHalf, corr.w());
-    m_diag.accCorrectionRad = angle;
-    if (sinHalf <= 0.0) return Eigen::Vector3d::Zero();
-    return Eigen::Vector3d(corr.x(), corr.y(), 0.0) * (angle / sinHalf);
+    // angle / sin(angle/2); per-sample corrections are tiny, where the series
+    // 2·asin(s)/s = 2 + s²/3 + 3s⁴/20 is exact to 1e-12 and avoids an atan2.
+    const double s2 = sinHalf * sinHalf;
+    const double anglePerSin =
+        sinHalf < 1e-2 ? 2.0 + s2 / 3.0 + 0.15 * s2 * s2 : 2.0 * std::atan2(sinHalf, corr.w()) / sinHalf;
+    m_diag.accCorrectionRad = anglePerSin * sinHalf;
+    return Eigen::Vector3d(corr.x(), corr.y(), 0.0) * anglePerSin;
 }
 
 double ShoulderMargFilter::updateMag(const Eigen::Vector3d& magUT, double gyrNormRadPerS, double dtS) {
@@ -182,7 +190,7 @@ double ShoulderMargFilter::updateMag(const Eigen::Vector3d& magUT, double gyrNor
     const Coefficients& c = m_coeff;
     const double normUT = magUT.norm();
     const Eigen::Vector3d m_A = s.q_A_I * (s.q_I_s * magUT);
-    const double horizontal = std::hypot(m_A.x(), m_A.y());
+    const double horizontal = std::sqrt(m_A.x() * m_A.x() + m_A.y() * m_A.y());  // not std::hypot: slow, and no overflow risk here
     if (horizontal <= 1e-9 * normUT) {
         m_diag.flags |= kMargMagUnused;
         return 0.0;

@@ -3,6 +3,7 @@
 
 #include "core/io/csv_reader.h"
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -39,7 +40,10 @@ const BroadTrial& broadTrial(const std::string& name) {
     options.columns.push_back({"movement"});
     options.strictlyIncreasing = "t";
     options.minRows = 1;
-    const auto table = core::io::readCsv(std::string(ARMREHAB_SHARED_DIR) + "/data/broad/" + name + ".csv", options);
+    // path composition rather than a chain of string operator+ (GCC 12 -O2 reports a
+    // false -Wrestrict on the latter).
+    const std::filesystem::path file = std::filesystem::path(ARMREHAB_SHARED_DIR) / "data" / "broad" / (name + ".csv");
+    const auto table = core::io::readCsv(file, options);
 
     auto trial = std::make_unique<BroadTrial>();
     trial->name = name;
