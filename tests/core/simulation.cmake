@@ -1,2 +1,4 @@
 # Tests (and benchmarks) of core/simulation.
-# target_sources(core_tests PRIVATE simulation/xxx_test.cpp)
+target_sources(core_tests PRIVATE
+  simulation/virtual_patient_test.cpp
+)
