@@ -17,6 +17,14 @@ add_library(armrehab_devices STATIC
   shimmer/shimmer_emulator_pty.h
   shimmer/shimmer_driver.cpp
   shimmer/shimmer_driver.h
+  robot/robot_protocol.cpp
+  robot/robot_protocol.h
+  robot/robot_link.cpp
+  robot/robot_link.h
+  robot/robot_simulator.cpp
+  robot/robot_simulator.h
+  robot/replay_path.cpp
+  robot/replay_path.h
 )
 add_library(ArmRehab::devices ALIAS armrehab_devices)
 set_target_properties(armrehab_devices PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

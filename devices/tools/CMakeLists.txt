@@ -2,3 +2,7 @@
 add_executable(armrehab-shimmer-emu shimmer_emu_main.cpp shimmer_emu_app.cpp shimmer_emu_app.h)
 target_link_libraries(armrehab-shimmer-emu PRIVATE armrehab_devices)
 armrehab_set_warnings(armrehab-shimmer-emu)
+
+add_executable(armrehab-robot-sim robot_sim_main.cpp robot_sim_app.cpp robot_sim_app.h)
+target_link_libraries(armrehab-robot-sim PRIVATE armrehab_devices)
+armrehab_set_warnings(armrehab-robot-sim)

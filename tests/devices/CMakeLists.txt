@@ -2,6 +2,8 @@
 add_executable(devices_tests
   shimmer_protocol_test.cpp
   shimmer_driver_test.cpp
+  robot_test.cpp
+  clock_aligner_test.cpp
   wait_for.h
 )
 target_link_libraries(devices_tests PRIVATE armrehab_devices armrehab_qt_gtest_main GTest::gtest)

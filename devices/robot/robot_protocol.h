@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// ArmRehab robot link protocol, version 1 (docs/robot-protocol.md): UDP
+// datagrams, one message each, little-endian, CRC-32 trailer. Pure parser and
+// serialiser (no I/O) so they can be fuzzed.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace armrehab::devices::robot {
+
+inline constexpr std::array<std::uint8_t, 4> kMagic{'A', 'R', 'R', 'B'};
+inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::size_t kHeaderBytes = 16;
+inline constexpr std::size_t kTrailerBytes = 4;
+inline constexpr std::size_t kMaxDatagramBytes = 1200;  ///< below any LAN MTU
+inline constexpr std::uint16_t kDefaultPort = 47800;
+
+enum class MessageType : std::uint8_t {
+    Hello = 1,      ///< app → robot: subscribe to the pose stream
+    Pose = 2,       ///< robot → app: one end-effector sample
+    Heartbeat = 3,  ///< both ways, ≥ 1 Hz
+    Event = 4,      ///< app → robot: exercise event
+    EventAck = 5,   ///< robot → app: event received
+    Bye = 6,        ///< either side: leaving
+};
+
+/// Pose flags (header `flags`).
+inline constexpr std::uint16_t kFlagForce = 0x0001;
+inline constexpr std::uint16_t kFlagButtons = 0x0002;
+
+struct HelloPayload {
+    std::string clientName;         ///< UTF-8, ≤ 64 bytes
+    std::uint16_t requestedRateHz = 100;
+};
+struct PosePayload {
+    std::uint64_t robotTimeUs = 0;                ///< robot clock, µs
+    std::array<double, 3> p_r_ee{};               ///< m, robot frame r
+    std::array<double, 4> q_r_ee{1, 0, 0, 0};     ///< Hamilton (w, x, y, z), ee → r
+    std::optional<std::array<float, 3>> forceN;   ///< handle force in r, N
+    std::optional<std::uint32_t> buttons;         ///< bit mask, bit 0 = handle button
+};
+struct HeartbeatPayload {
+    std::uint64_t timeUs = 0;  ///< sender's clock, µs
+    std::uint8_t state = 0;    ///< 0 idle, 1 running, 2 fault
+};
+enum class EventKind : std::uint16_t {
+    ExerciseStart = 1, ExerciseEnd = 2, TargetShown = 3, TargetReached = 4, Pause = 5, Resume = 6,
+};
+struct EventPayload {
+    std::uint64_t sessionTimeUs = 0;  ///< application's session clock, µs
+    EventKind kind = EventKind::ExerciseStart;
+    std::int16_t target = -1;         ///< target index or −1
+    std::string text;                 ///< UTF-8, ≤ 200 bytes
+};
+struct EventAckPayload {
+    std::uint32_t eventSeq = 0;  ///< seq of the acknowledged Event
+};
+struct ByePayload {};
+
+using Payload = std::variant<HelloPayload, PosePayload, HeartbeatPayload, EventPayload, EventAckPayload, ByePayload>;
+
+struct Message {
+    std::uint32_t seq = 0;  ///< per sender, +1 per message sent
+    Payload payload;
+    [[nodiscard]] MessageType type() const;
+};
+
+enum class ParseError : std::uint8_t {
+    None, TooShort, BadMagic, UnsupportedVersion, BadLength, BadCrc, UnknownType, BadPayload,
+};
+const char* toString(ParseError e);
+
+/// Parses one datagram. Never throws; on failure returns nullopt and sets `error`.
+/// Payloads longer than this version's fields are accepted (later minor additions
+/// are appended and ignored); shorter ones are BadPayload.
+std::optional<Message> parseMessage(std::span<const std::uint8_t> datagram, ParseError* error = nullptr);
+/// Serialises a message. @throws std::invalid_argument when a text field is too long.
+std::vector<std::uint8_t> serializeMessage(const Message& message);
+/// CRC-32 (IEEE 802.3, reflected, init and final XOR 0xFFFFFFFF).
+std::uint32_t crc32(std::span<const std::uint8_t> bytes);
+
+}  // namespace armrehab::devices::robot

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "devices/robot/robot_simulator.h"
+
+#include <QNetworkDatagram>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace armrehab::devices {
+
+using namespace robot;
+
+RobotPose roulettePath(double t) {
+    constexpr double kPi = 3.14159265358979323846;
+    const double c[3] = {0.0, 0.45, 0.10};
+    const double radius = 0.18;
+    const double movement = std::floor(t / 2.0);
+    const double tau = t - 2.0 * movement;  // 0..2 s: out, then back
+    const double u = tau < 1.0 ? tau : 2.0 - tau;
+    const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);  // minimum jerk 0→1
+    const int target = static_cast<int>(std::fmod(movement * 3.0, 8.0));
+    const double theta = 2.0 * kPi * target / 8.0;
+    RobotPose pose;
+    pose.p_r_ee = {c[0] + s * radius * std::cos(theta), c[1] + s * radius * std::sin(theta), c[2]};
+    const double yaw = 0.2 * s * std::sin(theta);
+    pose.q_r_ee = {std::cos(yaw / 2), 0.0, 0.0, std::sin(yaw / 2)};
+    return pose;
+}
+
+RobotSimulator::RobotSimulator(RobotSimParams params, RobotPath path, QObject* parent)
+    : QObject(parent), m_params(params), m_path(std::move(path)), m_rng(params.seed) {
+    connect(&m_socket, &QUdpSocket::readyRead, this, &RobotSimulator::onReadyRead);
+    connect(&m_tick, &QTimer::timeout, this, &RobotSimulator::onTick);
+    m_tick.setTimerType(Qt::PreciseTimer);
+}
+
+void RobotSimulator::listen() {
+    if (!m_socket.bind(QHostAddress(QHostAddress::AnyIPv4), m_params.port)) {
+        throw std::runtime_error("robot simulator: cannot bind UDP port " + std::to_string(m_params.port) + ": " +
+                                 m_socket.errorString().toStdString());
+    }
+    m_clock.start();
+    m_tick.start(2);
+}
+
+void RobotSimulator::close() {
+    if (m_haveClient) send(ByePayload{}, m_ctrlSeq++);
+    m_tick.stop();
+    m_socket.close();
+    m_haveClient = false;
+}
+
+double RobotSimulator::robotTimeOfSeq(std::uint32_t seq) const {
+    const auto it = m_seqTime.find(seq);
+    return it == m_seqTime.end() ? -1.0 : it->second;
+}
+
+void RobotSimulator::send(const Payload& payload, std::uint32_t seq) {
+    if (!m_haveClient) return;
+    Message m;
+    m.seq = seq;
+    m.payload = payload;
+    const auto bytes = serializeMessage(m);
+    m_socket.writeDatagram(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()), m_client, m_clientPort);
+}
+
+void RobotSimulator::onReadyRead() {
+    while (m_socket.hasPendingDatagrams()) {
+        const QNetworkDatagram dg = m_socket.receiveDatagram(static_cast<qint64>(kMaxDatagramBytes) * 2);
+        const QByteArray data = dg.data();
+        const auto msg = parseMessage(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(data.constData()),
+                                                                    static_cast<std::size_t>(data.size())));
+        if (!msg) continue;
+        const double now = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
+        if (std::holds_alternative<HelloPayload>(msg->payload)) {
+            const bool fresh = !m_haveClient || dg.senderAddress() != m_client || dg.senderPort() != m_clientPort;
+            m_client = dg.senderAddress();
+            m_clientPort = static_cast<quint16>(dg.senderPort());
+            m_haveClient = true;
+            m_lastClientS = now;
+            if (fresh) emit clientConnected(m_client, m_clientPort);
+        } else if (std::holds_alternative<ByePayload>(msg->payload)) {
+            m_haveClient = false;
+        } else if (const auto* ev = std::get_if<EventPayload>(&msg->payload)) {
+            m_lastClientS = now;
+            if (m_seenEvents.insert(msg->seq).second) {  // retransmissions are acknowledged, not repeated
+                m_events.push_back(*ev);
+                emit eventReceived(*ev);
+            }
+            send(EventAckPayload{msg->seq}, m_ctrlSeq++);
+        } else {
+            m_lastClientS = now;
+        }
+    }
+}
+
+void RobotSimulator::onTick() {
+    const double now = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
+    if (m_haveClient && now - m_lastClientS > m_params.clientTimeoutMs * 1e-3) m_haveClient = false;
+    const double skew = 1.0 + m_params.clockSkewPpm * 1e-6;
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    while (static_cast<double>(m_sampleIndex) / m_params.rateHz <= now) {
+        const double tTrue = static_cast<double>(m_sampleIndex) / m_params.rateHz;
+        ++m_sampleIndex;
+        if (!m_haveClient) continue;
+        PosePayload p;
+        const double robotTime = tTrue * skew;
+        p.robotTimeUs = static_cast<std::uint64_t>(std::llround(robotTime * 1e6));
+        const RobotPose pose = m_path(tTrue);
+        p.p_r_ee = pose.p_r_ee;
+        p.q_r_ee = pose.q_r_ee;
+        if (m_params.withForce) p.forceN = std::array<float, 3>{0.5f, -0.25f, 2.0f};
+        p.buttons = 0u;
+        const std::uint32_t seq = m_seq++;
+        m_seqTime[seq] = tTrue;
+        if (m_seqTime.size() > 200000) m_seqTime.erase(m_seqTime.begin());  // bounded: last ~30 min at 100 Hz
+        if (u01(m_rng) < m_params.dropProbability) {
+            ++m_dropped;
+            continue;
+        }
+        send(p, seq);
+        ++m_sent;
+    }
+    if (m_haveClient && now - m_lastHeartbeatS >= 0.5) {
+        m_lastHeartbeatS = now;
+        send(HeartbeatPayload{static_cast<std::uint64_t>(std::llround(now * skew * 1e6)), 1}, m_ctrlSeq++);
+    }
+}
+
+}  // namespace armrehab::devices

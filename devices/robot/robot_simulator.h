@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Robot side of the robot link: serves a hand path over the protocol of
+// docs/robot-protocol.md (`armrehab-robot-sim`, and loopback tests).
+
+#include "devices/robot/robot_protocol.h"
+
+#include <QElapsedTimer>
+#include <QHostAddress>
+#include <QObject>
+#include <QTimer>
+#include <QUdpSocket>
+
+#include <functional>
+#include <random>
+#include <set>
+
+namespace armrehab::devices {
+
+/// End-effector pose T_r_ee at a time.
+struct RobotPose {
+    std::array<double, 3> p_r_ee{};
+    std::array<double, 4> q_r_ee{1, 0, 0, 0};  ///< (w, x, y, z)
+};
+using RobotPath = std::function<RobotPose(double tS)>;
+
+/// Synthetic roulette exercise (session-format.md example): centre (0, 0.45, 0.10) m,
+/// radius 0.18 m, 8 targets; each movement goes out to a target and back with a
+/// minimum-jerk profile (1 s each way); the handle yaws slightly with the reach.
+RobotPose roulettePath(double tS);
+
+struct RobotSimParams {
+    quint16 port = 0;               ///< 0: any free port (see port())
+    double rateHz = 100.0;
+    double clockSkewPpm = 0.0;      ///< robot clock error
+    double dropProbability = 0.0;   ///< datagrams not sent (sequence numbers still used)
+    bool withForce = true;
+    int clientTimeoutMs = 3000;     ///< stop streaming to a client that went silent
+    std::uint64_t seed = 1;
+};
+
+class RobotSimulator : public QObject {
+    Q_OBJECT
+public:
+    explicit RobotSimulator(RobotSimParams params = {}, RobotPath path = roulettePath, QObject* parent = nullptr);
+    /// Binds the UDP port. @throws std::runtime_error when it is taken.
+    void listen();
+    void close();
+    [[nodiscard]] quint16 port() const { return m_socket.localPort(); }
+    [[nodiscard]] bool streaming() const { return m_haveClient; }
+    [[nodiscard]] const std::vector<robot::EventPayload>& events() const { return m_events; }
+    [[nodiscard]] std::uint64_t posesSent() const { return m_sent; }
+    [[nodiscard]] std::uint64_t posesDropped() const { return m_dropped; }
+    /// Robot time (s) of the sample with sequence number `seq`.
+    [[nodiscard]] double robotTimeOfSeq(std::uint32_t seq) const;
+    [[nodiscard]] const RobotPath& path() const { return m_path; }
+
+signals:
+    void clientConnected(const QHostAddress& address, quint16 port);
+    void eventReceived(const armrehab::devices::robot::EventPayload& event);
+
+private:
+    void onReadyRead();
+    void onTick();
+    void send(const robot::Payload& payload, std::uint32_t seq);
+
+    RobotSimParams m_params;
+    RobotPath m_path;
+    QUdpSocket m_socket;
+    QTimer m_tick;
+    QElapsedTimer m_clock;
+    bool m_haveClient = false;
+    QHostAddress m_client;
+    quint16 m_clientPort = 0;
+    double m_lastClientS = 0.0;
+    double m_lastHeartbeatS = -1e300;
+    std::uint32_t m_seq = 1;
+    std::uint32_t m_firstPoseSeq = 0;
+    std::uint64_t m_sampleIndex = 0;  // next sample k at true time k / rate
+    std::uint32_t m_ctrlSeq = 1;
+    std::uint64_t m_sent = 0, m_dropped = 0;
+    std::map<std::uint32_t, double> m_seqTime;
+    std::set<std::uint32_t> m_seenEvents;
+    std::vector<robot::EventPayload> m_events;
+    std::mt19937_64 m_rng;
+};
+
+}  // namespace armrehab::devices
