@@ -1,2 +1,2 @@
 # Process tests of armrehab-cli simulate.
-# target_sources(cli_tests PRIVATE simulate_cli_test.cpp)
+target_sources(cli_tests PRIVATE simulate_cli_test.cpp)
