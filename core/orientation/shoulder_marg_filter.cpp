@@ -301,8 +301,10 @@ MargFlags ShoulderMargFilter::update(const Eigen::Vector3d& gyrRadPerS, const Ei
         m_diag.flags = kMargInvalidGyr;
         return m_diag.flags;
     }
-    // Coefficients depend on dt; recompute only when it changes noticeably.
-    if (std::abs(dtS - m_coeff.dtS) > 1e-3 * dtS) updateCoefficients(dtS);
+    // Coefficients (gains of the time constants) depend on dt. Time-stamp jitter of a
+    // few percent changes them by as little, so they are recomputed only when dt moves
+    // by more than 5 % (the integration always uses the actual dt).
+    if (std::abs(dtS - m_coeff.dtS) > 0.05 * m_coeff.dtS) updateCoefficients(dtS);
 
     updateRest(gyrRadPerS, accMPerS2, dtS);
     integrateGyr(gyrRadPerS, dtS);

@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 #include <stdexcept>
 
 namespace armrehab::core {
@@ -110,6 +112,41 @@ TEST(ShoulderMargFilter, tracks_known_rotation_rates) {
         sum2 += e * e;
     });
     EXPECT_LT(std::sqrt(sum2 / static_cast<double>(noisy.q_ENU_s.size())), 0.5 * kDeg);
+}
+
+TEST(ShoulderMargFilter, works_at_51_2_hz_with_jittered_time_stamps) {
+    // A Shimmer3 at 51.2 Hz over Bluetooth: time stamps jitter by ±15 %, with a
+    // 0.2 s gap. Truth is generated on the jittered clock.
+    const double dtNominalS = 1.0 / 51.2;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> jitter(0.85, 1.15);
+    std::vector<double> dts;
+    double t = 0.0;
+    while (t < 60.0) {
+        const double dt = (dts.size() == 1000) ? 0.2 : dtNominalS * jitter(rng);
+        dts.push_back(dt);
+        t += dt;
+    }
+    const auto rate = [](double tt) {
+        return Eigen::Vector3d(1.0 * std::sin(0.9 * tt), 0.6 * std::cos(0.5 * tt), 0.4 * std::sin(0.25 * tt + 1.0));
+    };
+    const Eigen::Vector3d up(0.0, 0.0, test::kGravityMPerS2);
+    Eigen::Quaterniond q = kStart;
+    ShoulderMargFilter f;
+    double sum2 = 0.0;
+    t = 0.0;
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const auto noise = [&](double sigma) { return Eigen::Vector3d(sigma * normal(rng), sigma * normal(rng), sigma * normal(rng)); };
+    for (std::size_t k = 0; k < dts.size(); ++k) {
+        const double dt = dts[k];
+        const Eigen::Vector3d w = rate(t + 0.5 * dt);  // held over the step: exact rotation
+        q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * dt, w.normalized()))).normalized();
+        t += dt;
+        f.update(w + noise(0.004), q.conjugate() * up + noise(0.03), q.conjugate() * test::earthFieldEnuUT() + noise(0.4), dt);
+        const double e = angleBetweenRad(f.quaternion(), q);
+        sum2 += e * e;
+    }
+    EXPECT_LT(std::sqrt(sum2 / static_cast<double>(dts.size())), 0.5 * kDeg);
 }
 
 TEST(ShoulderMargFilter, learns_a_constant_gyroscope_bias_at_rest) {
