@@ -129,6 +129,7 @@ TEST(OrientCli, malformed_input_names_file_line_and_problem_and_exits_1) {
         writeFile(in, c.text);
         const CliResult r = runCli({QStringLiteral("orient"), in, QStringLiteral("--filter"),
                                     QStringLiteral("madgwick"), QStringLiteral("--out"), dir.filePath("out.csv")});
+        EXPECT_FALSE(QFile::exists(dir.filePath("out.csv"))) << c.name << ": bad input must leave no output";
         EXPECT_EQ(r.exitCode, 1) << c.name << ": " << r.err.toStdString();
         EXPECT_TRUE(r.err.contains(QString::fromLatin1(c.name))) << c.name << ": " << r.err.toStdString();
         EXPECT_TRUE(r.err.contains(QString::fromLatin1(c.expectInError))) << c.name << ": " << r.err.toStdString();
@@ -137,6 +138,14 @@ TEST(OrientCli, malformed_input_names_file_line_and_problem_and_exits_1) {
                                       QStringLiteral("default"), QStringLiteral("--out"), dir.filePath("out.csv")});
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_TRUE(missing.err.contains(QStringLiteral("nope.csv"))) << missing.err.toStdString();
+
+    // An output that cannot be created is a run failure naming it.
+    writeFile(dir.filePath("good.csv"), header + row0 + row1);
+    const QString badOut = dir.filePath("no_such_dir/out.csv");
+    const CliResult unwritable = runCli({QStringLiteral("orient"), dir.filePath("good.csv"), QStringLiteral("--filter"),
+                                         QStringLiteral("default"), QStringLiteral("--out"), badOut});
+    EXPECT_EQ(unwritable.exitCode, 1);
+    EXPECT_TRUE(unwritable.err.contains(QStringLiteral("no_such_dir"))) << unwritable.err.toStdString();
 }
 
 TEST(OrientCli, usage_errors_exit_2) {

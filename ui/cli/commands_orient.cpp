@@ -84,9 +84,18 @@ int runOrient(const QStringList& args, CliIo& io) {
     const core::io::CsvTable table = core::io::readCsv(inPath, read);  // FileFormatError: exit 1
     const std::size_t n = table.rows();
 
-    core::io::CsvWriter writer(outPath, {"t", "qw", "qx", "qy", "qz"});
     core::MadgwickFilter madgwick(madgwickParams);
     core::ShoulderMargFilter shoulder;
+    if (kind == FilterKind::Madgwick) {
+        const auto v = table.row(0);
+        if (!madgwick.initFromSample(Eigen::Vector3d(v[4], v[5], v[6]), Eigen::Vector3d(v[7], v[8], v[9]))) {
+            throw RunError(inPath + ":" + std::to_string(table.lineOfRow[0]) +
+                           ": expected a first sample with non-zero acceleration and a magnetic field "
+                           "not parallel to it (the filter is initialised from it)");
+        }
+    }
+    // Created only once the input is known to be good: bad input leaves no output file.
+    core::io::CsvWriter writer(outPath, {"t", "qw", "qx", "qy", "qz"});
     Counts counts;
     for (std::size_t r = 0; r < n; ++r) {
         const auto v = table.row(r);
@@ -97,11 +106,6 @@ int runOrient(const QStringList& args, CliIo& io) {
         const double dtS = r > 0 ? v[0] - table.at(r - 1, 0) : table.at(1, 0) - v[0];
         Eigen::Quaterniond q;
         if (kind == FilterKind::Madgwick) {
-            if (r == 0 && !madgwick.initFromSample(acc, mag)) {
-                throw RunError(inPath + ":" + std::to_string(table.lineOfRow[0]) +
-                               ": expected a first sample with non-zero acceleration and a magnetic field "
-                               "not parallel to it (the filter is initialised from it)");
-            }
             count(counts, madgwick.update(gyr, acc, mag, dtS));
             q = madgwick.quaternion();
         } else {
