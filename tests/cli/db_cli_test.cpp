@@ -247,3 +247,64 @@ TEST(DbCli, postgres_init_and_check_through_pg_connection_string) {
     EXPECT_EQ(backup.exitCode, 0) << show(backup);
     EXPECT_TRUE(backup.out.contains(".pgdump")) << show(backup);
 }
+
+TEST(DbCli, a_simulated_session_analysed_by_rom_imports_with_the_same_numbers) {
+    // End to end through the contract: simulate writes a session folder, rom
+    // analyses it, import-session stores rom's JSON; the export must give
+    // back rom's numbers.
+    QTemporaryDir dir;
+    const QString session = dir.filePath("sim");
+    const CliResult sim = runCli({"simulate", armrehab::test::cliTestDataDir() + "/simulate_short.json", "--out",
+                                  session, "--truth", dir.filePath("truth.csv")});
+    ASSERT_EQ(sim.exitCode, 0) << show(sim);
+    const CliResult rom = runCli({"rom", session});
+    ASSERT_EQ(rom.exitCode, 0) << show(rom);
+    ASSERT_TRUE(armrehab::test::writeFile(session + "/rom.json", rom.out.toUtf8()));
+    const QJsonObject romDoc = QJsonDocument::fromJson(rom.out.toUtf8()).object();
+
+    const QString file = dir.filePath("clinic.sqlite");
+    const QString password = QStringLiteral("a long admin password");
+    ASSERT_EQ(runWithPassword(withDb(file, {"db", "init", "--admin", "boss"}), password).exitCode, 0);
+    ASSERT_EQ(runCli(withDb(file, {"db", "add-patient", "SIM-1", "--family-name", "Simulated"})).exitCode, 0);
+    const CliResult imp = runCli(withDb(file, {"db", "import-session", session, "--patient", "SIM-1"}));
+    ASSERT_EQ(imp.exitCode, 0) << show(imp);
+    EXPECT_TRUE(imp.out.contains("results imported")) << show(imp);
+    const QString out = dir.filePath("export");
+    ASSERT_EQ(runWithPassword(withDb(file, {"db", "export-patient", "SIM-1", "--out", out, "--user", "boss"}), password)
+                  .exitCode,
+              0);
+    QFile json(out + "/patient.json");
+    ASSERT_TRUE(json.open(QIODevice::ReadOnly));
+    const QJsonObject results = QJsonDocument::fromJson(json.readAll())
+                                    .object()
+                                    .value("sessions")
+                                    .toArray()
+                                    .at(0)
+                                    .toObject()
+                                    .value("trials")
+                                    .toArray()
+                                    .at(0)
+                                    .toObject()
+                                    .value("results")
+                                    .toObject();
+    EXPECT_EQ(results.value("movements_detected").toInt(), romDoc.value("movements").toInt());
+    EXPECT_EQ(results.value("compensation_events").toArray().size(),
+              romDoc.value("compensation_events").toArray().size());
+    const QStringList names = {"shoulder_abduction", "shoulder_flexion", "shoulder_rotation", "elbow_flexion",
+                               "forearm_pronation"};
+    int compared = 0;
+    for (const QJsonValue& v : results.value("rom").toArray()) {
+        const QJsonObject j = v.toObject();
+        const qsizetype q = names.indexOf(j.value("joint").toString());
+        ASSERT_GE(q, 0);
+        const QJsonObject expected = romDoc.value("joints").toObject().value(QStringLiteral("q%1").arg(q + 1)).toObject();
+        EXPECT_DOUBLE_EQ(j.value("min_rad").toDouble(), expected.value("min").toDouble());
+        EXPECT_DOUBLE_EQ(j.value("max_rad").toDouble(), expected.value("max").toDouble());
+        ++compared;
+    }
+    EXPECT_EQ(compared, 5);
+    if (romDoc.value("max_shoulder_displacement").isDouble()) {
+        EXPECT_DOUBLE_EQ(results.value("max_shoulder_displacement_m").toDouble(),
+                         romDoc.value("max_shoulder_displacement").toDouble());
+    }
+}
