@@ -3,6 +3,8 @@
 // shoulder MARG 102.4 Hz: ~12k rows each), from memory and from files.
 #include "core/io/csv_reader.h"
 #include "core/io/csv_writer.h"
+#include "core/session/session_io.h"
+#include "core/simulation/virtual_patient.h"
 
 #include <benchmark/benchmark.h>
 
@@ -57,13 +59,13 @@ void BM_ParseSessionStreamsFromMemory(benchmark::State& state) {
     const auto oMarg = optionsFor(kMarg);
     std::size_t rows = 0;
     for (auto _ : state) {
-        const auto a = parseCsv(robot, "robot.csv", oRobot);
-        const auto b = parseCsv(acc, "arm_acc.csv", oAcc);
-        const auto c = parseCsv(marg, "shoulder_marg.csv", oMarg);
-        rows = a.rows() + b.rows() + c.rows();
-        benchmark::DoNotOptimize(a.values.data());
-        benchmark::DoNotOptimize(b.values.data());
-        benchmark::DoNotOptimize(c.values.data());
+        rows = 0;
+        for (const auto* job : {&robot, &acc, &marg}) {
+            const auto& options = job == &robot ? oRobot : job == &acc ? oAcc : oMarg;
+            const auto t = parseCsv(*job, "stream.csv", options);
+            rows += t.rows();
+            benchmark::DoNotOptimize(t.values.data());
+        }
     }
     state.counters["rows"] = static_cast<double>(rows);
     state.counters["rows/s"] = benchmark::Counter(static_cast<double>(rows) * static_cast<double>(state.iterations()),
@@ -94,6 +96,27 @@ void BM_ReadSessionStreamsFromFiles(benchmark::State& state) {
     fs::remove_all(dir);
 }
 BENCHMARK(BM_ReadSessionStreamsFromFiles)->Unit(benchmark::kMillisecond);
+
+/// readSession() of the simulated still-trunk scenario (2 minutes, contract
+/// format, 10 significant digits): meta.json + the three streams into samples.
+void BM_ReadSimulatedSession(benchmark::State& state) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("armrehab_session_bench_" + std::to_string(::getpid()));
+    const auto scenario = armrehab::core::sim::readScenarioFile(fs::path(ARMREHAB_TEST_DATA_DIR) / "scenarios" /
+                                                                "still_trunk.json");
+    const auto out = armrehab::core::sim::simulate(scenario);
+    armrehab::core::writeSession(dir, out.session);
+    std::size_t samples = 0;
+    for (auto _ : state) {
+        const auto s = armrehab::core::readSession(dir);
+        samples = s.robot.size() + s.armAcc.size() + s.shoulderMarg.size();
+        benchmark::DoNotOptimize(s.robot.data());
+    }
+    state.counters["samples"] = static_cast<double>(samples);
+    state.counters["session_s"] = out.facts.sessionEndS;
+    fs::remove_all(dir);
+}
+BENCHMARK(BM_ReadSimulatedSession)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
