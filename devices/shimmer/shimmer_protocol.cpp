@@ -573,6 +573,8 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
         return v;
     };
     const std::uint32_t raw = rawTs(p + 1);
+    // The same timestamp twice is a duplicate (or a candidate inside one), never a new sample.
+    if (m_haveLastTicks && raw == m_lastRaw) return Step::Skip;
     std::uint64_t gap = 0;  // in dividers, 0 = unknown
     bool onGrid = false;
     if (m_haveLastTicks) {

@@ -4,6 +4,9 @@ add_executable(devices_tests
   shimmer_driver_test.cpp
   robot_test.cpp
   clock_aligner_test.cpp
+  fuzz_corpus_test.cpp
+  fuzz/fuzz_targets.cpp
+  fuzz/fuzz_targets.h
   wait_for.h
 )
 target_link_libraries(devices_tests PRIVATE armrehab_devices armrehab_qt_gtest_main GTest::gtest)

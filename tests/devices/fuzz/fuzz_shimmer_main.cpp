@@ -1,0 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// libFuzzer target: Shimmer3 packet layer (built by scripts/test.d/post-fuzz.sh).
+#include "fuzz_targets.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return armrehab::devices::fuzz::shimmerParserOne(data, size);
+}
