@@ -51,7 +51,7 @@ void createPrivateEmptyFile(const QString& path) {
         throw DatabaseError(QStringLiteral("cannot create the backup folder %1").arg(info.absolutePath()).toStdString());
     }
     QFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
+    if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly)) {
         throw DatabaseError(QStringLiteral("cannot create %1: %2").arg(path, file.errorString()).toStdString());
     }
     file.close();
@@ -202,10 +202,12 @@ Database Database::openSqlite(const QString& path) {
                                 .arg(info.absolutePath())
                                 .toStdString());
     }
-    // Create the file ourselves first so that it is private from its first byte.
+    // Create the file ourselves first so that it is private from its first
+    // byte. NewOnly: never truncate a database another process has just
+    // created between our check and our open.
     if (!info.exists()) {
         QFile file(path);
-        if (!file.open(QIODevice::WriteOnly)) {
+        if (!file.open(QIODevice::WriteOnly | QIODevice::NewOnly) && !QFileInfo::exists(path)) {
             throw DatabaseError(QStringLiteral("cannot create %1: %2").arg(path, file.errorString()).toStdString());
         }
         file.close();
@@ -277,7 +279,16 @@ Database Database::openPostgres(const PgParams& params) {
     execRaw(db, QStringLiteral("SET TIME ZONE 'UTC'"), location);
     if (!params.schema.isEmpty()) {
         // The name was validated above: identifiers cannot be bound parameters.
-        execRaw(db, QStringLiteral("CREATE SCHEMA IF NOT EXISTS \"%1\"").arg(params.schema), location);
+        try {
+            execRaw(db, QStringLiteral("CREATE SCHEMA IF NOT EXISTS \"%1\"").arg(params.schema), location);
+        } catch (const DatabaseError&) {
+            // Two first-time opens at once: IF NOT EXISTS is not atomic in
+            // PostgreSQL, the loser gets a unique violation. Fine if it exists now.
+            QSqlQuery exists(db);
+            exists.prepare(QStringLiteral("SELECT COUNT(*) FROM pg_namespace WHERE nspname = ?"));
+            exists.addBindValue(params.schema);
+            if (!exists.exec() || !exists.next() || exists.value(0).toInt() != 1) throw;
+        }
         execRaw(db, QStringLiteral("SET search_path TO \"%1\"").arg(params.schema), location);
     }
     return result;

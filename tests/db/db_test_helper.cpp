@@ -8,6 +8,8 @@
 //   db_test_helper (--database FILE | --pg CONNINFO) write TAG N
 //       writes N sessions (each with a trial and results, one transaction
 //       each) for the patient with record number "CONC", notes "TAG-i".
+//   db_test_helper (--database FILE | --pg CONNINFO) migrate
+//       opens (migrating) and prints "version N".
 #include "db/repository.h"
 #include "db/schema.h"
 
@@ -64,6 +66,10 @@ int main(int argc, char** argv) {
     try {
         const Database db = openClinicDatabase(spec);
         Repository repo(db, Actor::tool(QStringLiteral("helper")));
+        if (args[2] == QLatin1String("migrate")) {
+            say(QStringLiteral("version %1").arg(schemaVersion(db)));
+            return 0;
+        }
         if (args[2] == QLatin1String("crash")) {
             const qint64 patient = patientId(repo, QStringLiteral("CRASH"));
             int committed = 0;

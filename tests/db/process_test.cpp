@@ -2,12 +2,16 @@
 // Several processes on one database: a writer killed with SIGKILL in the
 // middle of a long transaction, and two writers at once.
 #include "db/repository.h"
+#include "db/schema.h"
 
 #include "test_support.h"
 
 #include <QElapsedTimer>
 #include <QProcess>
 #include <QThread>
+
+#include <memory>
+#include <vector>
 
 using namespace armrehab::db;
 using armrehab::test::EngineTest;
@@ -98,6 +102,23 @@ TEST_P(ProcessTest, two_processes_writing_sessions_at_once_lose_nothing) {
                         {"B-37", 37 % 25})
                   .toInt(),
               1);
+}
+
+TEST_P(ProcessTest, three_processes_opening_a_new_database_at_once_migrate_it_once) {
+    std::vector<std::unique_ptr<QProcess>> children;
+    for (int i = 0; i < 3; ++i) {
+        children.push_back(std::make_unique<QProcess>());
+        children.back()->start(helperPath(), cliArgs() << "migrate");
+    }
+    for (auto& c : children) {
+        ASSERT_TRUE(c->waitForFinished(60000));
+        EXPECT_EQ(c->exitCode(), 0) << c->readAllStandardError().toStdString();
+        EXPECT_EQ(QString::fromUtf8(c->readAllStandardOutput()).trimmed(),
+                  QStringLiteral("version %1").arg(latestSchemaVersion()));
+    }
+    const Database db = openMigrated();
+    EXPECT_EQ(db.scalar("SELECT COUNT(*) FROM schema_migrations").toInt(), latestSchemaVersion());
+    EXPECT_TRUE(db.integrityProblems().isEmpty());
 }
 
 ARMREHAB_ON_BOTH_ENGINES(ProcessTest);
