@@ -199,10 +199,27 @@ SessionImportResult importSessionFolder(Repository& repository, const QString& s
                                 .toStdString());
     }
     if (const auto existing = repository.findSessionByFolder(dir.absolutePath())) {
-        throw DatabaseError(QStringLiteral("%1 is already registered as session %2")
-                                .arg(dir.absolutePath())
-                                .arg(*existing)
-                                .toStdString());
+        // Registered earlier without results and rom.json has appeared since:
+        // add the results to the existing trial instead of refusing.
+        const QVariant trialId = db.scalar(
+            QStringLiteral("SELECT t.id FROM trials t JOIN sessions s ON s.id = t.session_id WHERE s.id = ? "
+                           "AND s.patient_id = ? AND t.trial_index = 0 AND NOT EXISTS "
+                           "(SELECT 1 FROM trial_results r WHERE r.trial_id = t.id)"),
+            {*existing, patient->id});
+        if (!results || trialId.isNull()) {
+            throw DatabaseError(QStringLiteral("%1 is already registered as session %2")
+                                    .arg(dir.absolutePath())
+                                    .arg(*existing)
+                                    .toStdString());
+        }
+        results->source = QFileInfo(resultsFile).fileName();
+        repository.storeTrialResults(trialId.toLongLong(), *results);
+        tx.commit();
+        result.patientId = patient->id;
+        result.sessionId = *existing;
+        result.trialId = trialId.toLongLong();
+        result.resultsImported = true;
+        return result;
     }
     Session session;
     session.patientId = patient->id;

@@ -49,7 +49,9 @@ SessionMeta readSessionMeta(const QString& metaFile);
 /// Registers `sessionDir` for the patient with `recordNumber`. The session
 /// time is meta.json's "recorded_at" if present, else the time meta.json was
 /// last modified. The three stream files must exist. A folder can be
-/// registered once. Everything happens in one transaction.
+/// registered once; importing it again only adds results, when the folder now
+/// has a results file and the session has none yet. Everything happens in one
+/// transaction.
 /// @throws NotFoundError (no such patient), DatabaseError (bad folder,
 ///   meta.json or results; already imported).
 SessionImportResult importSessionFolder(Repository& repository, const QString& sessionDir, const QString& recordNumber,

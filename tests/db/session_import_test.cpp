@@ -97,6 +97,15 @@ TEST_P(SessionImportTest, a_folder_without_results_is_registered_without_them) {
     EXPECT_FALSE(r.resultsImported);
     EXPECT_THROW(repo.trialResults(r.trialId), NotFoundError);
     EXPECT_TRUE(repo.sessionHistory(patientId).at(0).anyTrunkRestraint);
+    // rom.json appears later: importing again adds the results to the same session.
+    ASSERT_TRUE(armrehab::test::writeFile(dir + "/rom.json", kRomJson));
+    const auto again = importSessionFolder(repo, dir, "IMP-1");
+    EXPECT_EQ(again.sessionId, r.sessionId);
+    EXPECT_EQ(again.trialId, r.trialId);
+    EXPECT_TRUE(again.resultsImported);
+    EXPECT_EQ(repo.trialResults(r.trialId).movementsDetected, 24);
+    EXPECT_EQ(repo.sessionHistory(patientId).size(), 1u);
+    EXPECT_THROW(importSessionFolder(repo, dir, "IMP-1"), DatabaseError) << "results are never imported twice";
 }
 
 TEST_P(SessionImportTest, bad_folders_give_errors_naming_the_file_and_the_problem_and_store_nothing) {

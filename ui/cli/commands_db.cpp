@@ -310,8 +310,9 @@ int runImportSession(const QStringList& args, CliIo& io) {
     if (r.resultsImported) {
         io.out << "results imported from " << r.resultsFile << '\n';
     } else {
-        io.out << "no results file (" << options.resultsFileName << "); run 'armrehab-cli rom SESSION_DIR > "
-               << options.resultsFileName << "' and import again after removing the session\n";
+        io.out << "no results file (" << options.resultsFileName << "): registered without results; run "
+               << "'armrehab-cli rom SESSION_DIR > SESSION_DIR/" << options.resultsFileName
+               << "' and import again to add them\n";
     }
     return 0;
 }
