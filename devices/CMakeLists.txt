@@ -3,6 +3,8 @@
 add_library(armrehab_devices STATIC
   link_inventory.cpp
   link_inventory.h
+  device_manager.cpp
+  device_manager.h
   clock/clock_aligner.cpp
   clock/clock_aligner.h
   shimmer/shimmer_protocol.cpp
