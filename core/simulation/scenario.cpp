@@ -175,7 +175,7 @@ Scenario parseScenario(const JsonValue& doc) {
         vector3(*ex, "center_r", e.center_r, 3.0);
         positive(*ex, "radius_m", e.radiusM, 0.5);
         integer(*ex, "targets", e.targets, 1, 360);
-        integer(*ex, "movements", e.movements, 0, 10000);
+        integer(*ex, "movements", e.movements, 1, 10000);
         number(*ex, "first_target_deg", e.firstTargetRad, -360.0, 360.0, kDeg);
         if (const JsonValue* o = ex->find("order")) {
             if (o->asString() == "random") {

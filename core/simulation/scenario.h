@@ -106,7 +106,7 @@ struct ExerciseParams {
     Eigen::Vector3d center_r = Eigen::Vector3d(0.0, 0.45, 0.10);
     double radiusM = 0.18;
     int targets = 8;
-    int movements = 24;
+    int movements = 24;  ///< ≥ 1
     double firstTargetRad = 0.0;  ///< angle of target 0 from +x of r, counter-clockwise
     bool randomOrder = false;     ///< false: targets in turn; true: random (seeded)
     double outS = 1.3;            ///< centre → target duration (minimum jerk)

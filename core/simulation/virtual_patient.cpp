@@ -152,7 +152,7 @@ struct WorldState {
 class World {
 public:
     /// `s` is the right-arm twin scenario (already mirrored for a left arm).
-    World(const Scenario& s, bool leftOriginal);
+    explicit World(const Scenario& s);
 
     WorldState at(double t) const;
 
@@ -200,7 +200,7 @@ private:
     std::vector<JointVector> m_grid;
 };
 
-World::World(const Scenario& s, bool leftOriginal) : m_s(s) {
+World::World(const Scenario& s) : m_s(s) {
     m_model.upperArmLengthM = s.upperArmLengthM;
     m_model.forearmLengthM = s.forearmLengthM;
     m_model.validate();
@@ -247,7 +247,6 @@ World::World(const Scenario& s, bool leftOriginal) : m_s(s) {
     }
     m_R_s0_m = m_R_r_s0_ref.transpose() * m_R_r_P * s.marg.R_P_m;
     m_p_s0_m = m_R_r_s0_ref.transpose() * m_R_r_P * s.marg.offsetP;
-    (void)leftOriginal;
 
     Rng wobbleRng(s.seed, kWobble);
     for (double& p : m_wobblePhase) p = wobbleRng.uniform(0.0, 2.0 * kPi);
@@ -630,7 +629,7 @@ SimulationOutput simulate(const Scenario& scenario) {
         twin.marg.R_r_m_dock = mirrorRotation(scenario.marg.R_r_m_dock);
         for (MagneticDisturbance& d : twin.disturbances) d.field_r_UT = mirrorVector(d.field_r_UT);
     }
-    const World world(twin, left);
+    const World world(twin);
     const double tEnd = world.sessionEnd();
 
     // Earth field in the real r, then as the twin sees it.
