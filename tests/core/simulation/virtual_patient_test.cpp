@@ -408,6 +408,44 @@ TEST(VirtualPatient, left_arm_is_the_exact_mirror_image_of_its_right_twin) {
     }
 }
 
+TEST(VirtualPatient, reference_handle_away_from_the_centre_adds_an_approach_move) {
+    Scenario s = shortScenario();
+    s.exercise.movements = 2;
+    s.referenceHandle_r = s.exercise.center_r + Eigen::Vector3d(0.02, -0.04, 0.0);
+    const SimulationOutput out = simulate(s);
+    const SessionData& d = out.session;
+    // Reference pose: the handle at the reference position, q = 0.
+    for (std::size_t i = 0; i < d.robot.size(); ++i) {
+        if (d.meta.referencePose.contains(d.robot[i].t) && d.robot[i].t < d.meta.referencePose.tEndS) {
+            EXPECT_LT((d.robot[i].p_r_ee - s.referenceHandle_r).norm(), 1e-12);
+        }
+    }
+    // The first movement starts from the centre, after the approach and a hold.
+    ASSERT_EQ(out.movements.size(), 2u);
+    EXPECT_NEAR(out.movements[0].tStartS, d.meta.exercise->startS + s.exercise.approachS + s.exercise.holdCenterS, 1e-9);
+    for (std::size_t i = 0; i < d.robot.size(); ++i) {
+        const double t = d.robot[i].t;
+        if (t > out.movements[0].tStartS - 0.5 && t < out.movements[0].tStartS) {
+            EXPECT_LT((d.robot[i].p_r_ee - s.exercise.center_r).norm(), 1e-12);
+            EXPECT_EQ(out.truth[i].phase, Phase::Exercise);
+            EXPECT_EQ(out.truth[i].movement, 0);
+        }
+    }
+    // Shoulder reference: FK of q = 0 from it reaches the reference wrist pose.
+    const Eigen::Isometry3d T_r_w = d.robot.front().T_r_ee() * d.meta.T_ee_w;
+    Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
+    T_r_s0.linear() = d.meta.R_r_s0_ref;
+    T_r_s0.translation() = out.facts.p_shoulder_ref_r;
+    EXPECT_LT((T_r_w.translation() - (T_r_s0 * fk(d.meta, JointVector::Zero(), 5)).translation()).norm(), 1e-12);
+    // Phases in order.
+    int lastPhase = 0;
+    for (const TruthSample& t : out.truth) {
+        EXPECT_GE(static_cast<int>(t.phase), lastPhase);
+        lastPhase = static_cast<int>(t.phase);
+    }
+    EXPECT_EQ(lastPhase, static_cast<int>(Phase::Tail));
+}
+
 TEST(VirtualPatient, session_and_truth_files_are_written_in_the_contract_format) {
     const SimulationOutput& out = shortRun();
     const fs::path dir = fs::temp_directory_path() / ("armrehab_sim_" + std::to_string(::getpid()));
