@@ -384,20 +384,23 @@ std::vector<SessionSummary> Repository::sessionHistory(qint64 patientId) {
     std::vector<SessionSummary> out;
     {
         QSqlQuery q = m_db.exec(
+            // One pass with joins (not a subquery per column and session): the
+            // history of a patient with hundreds of sessions stays a few ms.
             QStringLiteral(
                 "SELECT s.id, s.started_at, COALESCE(u.display_name, ''), s.arm_side, "
-                "COALESCE(s.recording_folder, ''), "
-                "(SELECT COUNT(*) FROM trials t WHERE t.session_id = s.id), "
-                "(SELECT COALESCE(SUM(r.movements_detected), 0) FROM trials t "
-                "   JOIN trial_results r ON r.trial_id = t.id WHERE t.session_id = s.id), "
-                "(SELECT COALESCE(MAX(t.trunk_restraint), 0) FROM trials t WHERE t.session_id = s.id), "
-                "(SELECT MAX(r.max_shoulder_displacement_m) FROM trials t "
-                "   JOIN trial_results r ON r.trial_id = t.id WHERE t.session_id = s.id), "
-                "(SELECT COUNT(*) FROM trials t JOIN compensation_events c ON c.trial_id = t.id "
-                "   WHERE t.session_id = s.id) "
-                "FROM sessions s LEFT JOIN users u ON u.id = s.therapist_id "
-                "WHERE s.patient_id = ? ORDER BY s.started_at DESC, s.id DESC"),
-            {patientId});
+                "COALESCE(s.recording_folder, ''), COUNT(t.id), COALESCE(SUM(r.movements_detected), 0), "
+                "COALESCE(MAX(t.trunk_restraint), 0), MAX(r.max_shoulder_displacement_m), COALESCE(SUM(ce.n), 0) "
+                "FROM sessions s "
+                "LEFT JOIN users u ON u.id = s.therapist_id "
+                "LEFT JOIN trials t ON t.session_id = s.id "
+                "LEFT JOIN trial_results r ON r.trial_id = t.id "
+                "LEFT JOIN (SELECT c.trial_id, COUNT(*) AS n FROM compensation_events c "
+                "  JOIN trials t2 ON t2.id = c.trial_id JOIN sessions s2 ON s2.id = t2.session_id "
+                "  WHERE s2.patient_id = ? GROUP BY c.trial_id) ce ON ce.trial_id = t.id "
+                "WHERE s.patient_id = ? "
+                "GROUP BY s.id, s.started_at, u.display_name, s.arm_side, s.recording_folder "
+                "ORDER BY s.started_at DESC, s.id DESC"),
+            {patientId, patientId});
         while (q.next()) {
             SessionSummary s;
             s.id = q.value(0).toLongLong();
