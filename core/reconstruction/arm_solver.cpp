@@ -12,6 +12,11 @@ namespace {
 /// sin of ~3° between the forearm and the vertical / the arm plane normal.
 constexpr double kConditionThreshold = 0.05;
 
+/// Metres of shoulder-prediction distance one radian of wrist-orientation
+/// residual is worth when choosing between the elbow solutions: about the
+/// lever arm of the upper arm, so both terms measure centimetres at the shoulder.
+constexpr double kResidualWeightM = 0.3;
+
 Eigen::Matrix3d rotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
 }  // namespace
@@ -85,18 +90,31 @@ ArmPoseEstimate solveArmClosedForm(const ArmGeometry& geometry, const Eigen::Iso
     est.flags = elbowOrientationCandidates(geometry.R_e_acc * spec_acc, est.p_e_r, est.T_r_w.translation(), candA,
                                            candB);
     const Eigen::Vector3d shoulder_e(0.0, lu, 0.0);
-    const Eigen::Vector3d sA = est.p_e_r + candA * shoulder_e;
-    const Eigen::Vector3d sB = est.p_e_r + candB * shoulder_e;
-    const bool pickA = (sA - p_s_predicted_r).squaredNorm() <= (sB - p_s_predicted_r).squaredNorm();
+    // Choose between the two elbow orientations. Both agree with gravity and
+    // the arm plane, but only the true one lets the 5-joint chain reproduce
+    // the wrist orientation that the robot and the MARG report: the other one
+    // turns the upper arm, and q5 alone cannot undo that. The residual decides;
+    // near the double root (where the residuals meet) the shoulder nearer the
+    // prediction does. Choosing by the prediction alone would let one wrong
+    // choice at a branch crossing persist.
+    const auto evaluate = [&](const Eigen::Matrix3d& R_r_e, Eigen::Vector3d& p_s, ArmIkResult& ik) {
+        p_s = est.p_e_r + R_r_e * shoulder_e;
+        Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
+        T_r_s0.linear() = R_r_s0;
+        T_r_s0.translation() = p_s;
+        ik = inverseKinematics(geometry.model, R_r_s0.transpose() * R_r_e, T_r_s0.inverse() * est.T_r_w);
+        return ik.wristOrientationResidualRad * kResidualWeightM + (p_s - p_s_predicted_r).norm();
+    };
+    Eigen::Vector3d sA, sB;
+    ArmIkResult ikA, ikB;
+    const double costA = evaluate(candA, sA, ikA);
+    const double costB = evaluate(candB, sB, ikB);
+    const bool pickA = costA <= costB;
     est.R_r_e = pickA ? candA : candB;
     est.p_s_r = pickA ? sA : sB;
-
-    Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
-    T_r_s0.linear() = R_r_s0;
-    T_r_s0.translation() = est.p_s_r;
-    const ArmIkResult ik =
-        inverseKinematics(geometry.model, R_r_s0.transpose() * est.R_r_e, T_r_s0.inverse() * est.T_r_w);
+    const ArmIkResult& ik = pickA ? ikA : ikB;
     est.qRad = ik.qRad;
+    est.wristOrientationResidualRad = ik.wristOrientationResidualRad;
     if (!ik.withinLimits) est.flags |= kArmSolveOutsideLimits;
     return est;
 }

@@ -7,9 +7,10 @@
 //  3. elbow orientation (Eqs. 3–10): the accelerometer gives the up direction
 //     in the elbow frame; the rotation about the vertical is the one that puts
 //     the wrist in the elbow frame's x–y plane (the arm plane). Of the two
-//     solutions, the one whose shoulder lies nearer a predicted shoulder
-//     position is kept (the paper's cross-product rule needs the shoulder
-//     too, so the prediction is the robust form of it).
+//     solutions, the one with which the 5-joint chain reproduces the wrist
+//     orientation is kept (the paper's cross-product rule needs the unknown
+//     shoulder; this one uses the MARG instead), with the distance to a
+//     predicted shoulder position as tie-breaker near the double root.
 //  4. shoulder position (Eq. 16):    p_s = T_r_e · (0, l_u, 0)
 //  5. joints (Eqs. 19–26):           from R_s0_e = R_r_s0ᵀ R_r_e (R_r_s0 from
 //     the MARG, Eq. 17) and T_s0_w = T_r_s0⁻¹ T_r_w.
@@ -56,6 +57,9 @@ struct ArmPoseEstimate {
     Eigen::Matrix3d R_r_e = Eigen::Matrix3d::Identity();
     Eigen::Matrix3d R_r_s0 = Eigen::Matrix3d::Identity();
     JointVector qRad = JointVector::Zero();
+    /// Wrist orientation the chain could not reproduce with these joints (rad):
+    /// MARG, accelerometer and robot disagreeing (noise, drift, a bad sample).
+    double wristOrientationResidualRad = 0.0;
     ArmSolveFlags flags = kArmSolveOk;
 };
 

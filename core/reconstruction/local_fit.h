@@ -3,7 +3,8 @@
 // Smoothing and differentiation of irregularly sampled 3-D signals by local
 // quadratic least squares (a Savitzky–Golay filter that accepts jitter and
 // gaps): at each sample, fit p(τ) = c0 + c1 τ + c2 τ² to the neighbours within
-// ±halfWindowS (tricube-weighted) and report p(0), p'(0), p''(0).
+// ±halfWindowS (tricube-weighted) and report p(0), p'(0), p''(0). At the ends
+// of a stretch of data the fit falls back to a straight line.
 //
 // Used for the elbow's acceleration from the robot path (to remove the
 // upper-arm sensor's own acceleration from its gravity reading) and for the
@@ -21,6 +22,18 @@ struct LocalFit {
     Eigen::Vector3d firstDerivative = Eigen::Vector3d::Zero();   ///< per second
     Eigen::Vector3d secondDerivative = Eigen::Vector3d::Zero();  ///< per second²
     bool valid = false;  ///< false when fewer than 3 distinct samples lay in the window
+    /// How far the samples used reach before and after the evaluated time, s.
+    /// A one-sided fit (at the ends of a stretch of data) extrapolates: its
+    /// derivatives, above all the second, are then unreliable.
+    double reachBeforeS = 0.0;
+    double reachAfterS = 0.0;
+    /// The fit fell back to a straight line (reach below a quarter of the half
+    /// window on one side, or only two samples): secondDerivative is zero.
+    bool linear = false;
+    /// True when the fit reaches at least `fraction` of `halfWindowS` on both sides.
+    bool balanced(double halfWindowS, double fraction = 0.5) const {
+        return valid && reachBeforeS >= fraction * halfWindowS && reachAfterS >= fraction * halfWindowS;
+    }
 };
 
 /// Fits every sample. `timesS` strictly increasing, same length as `values`;

@@ -20,6 +20,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// The first MARG sample has no predecessor; it lies on the dock at rest, so
 /// its integration step hardly matters. Offline and online use the same value.
 constexpr double kFirstMargDtS = 0.01;
+/// The CLIK integration restarts from the closed form when any joint differs
+/// from it by more than this (rad): far above the noise of either (~0.01 rad),
+/// well below a jump to another IK branch.
+constexpr double kClikReinitRad = 0.25;
+/// Half window of the first-pass shoulder fit whose second derivative is the
+/// shoulder's acceleration, s.
+constexpr double kShoulderAccHalfWindowS = 0.25;
+/// Upper bound of a plausible upper-arm sensor acceleration, m/s².
+constexpr double kMaxSensorAccMPerS2 = 3.0;
 
 /// Where t falls in a sorted time vector, for interpolation.
 struct Bracket {
@@ -59,25 +68,64 @@ struct MargTrack {
     std::vector<Eigen::Quaterniond> q_E_m;
 };
 
+/// Feeds MARG samples to the chosen filter. A sample that follows a gap (more
+/// than 2.5 typical sampling periods) is fed in sub-steps with the angular rate
+/// interpolated between the samples around the gap and without accelerometer
+/// and magnetometer corrections until the last sub-step: integrating one
+/// sample's rate over the whole gap would turn the estimate by the wrong angle.
+class MargFeeder {
+public:
+    explicit MargFeeder(const ReconstructionParams& params)
+        : m_kind(params.filter), m_default(params.defaultFilter), m_madgwick(madgwickParams(params.madgwickBeta)) {}
+
+    Eigen::Quaterniond feed(const MargSample& s) {
+        double dt = m_havePrev ? s.t - m_prev.t : kFirstMargDtS;
+        if (m_havePrev && m_typicalDt > 0.0 && dt > 2.5 * m_typicalDt) {
+            const int steps = static_cast<int>(std::ceil(dt / m_typicalDt));
+            const double h = dt / steps;
+            for (int j = 1; j < steps; ++j) {
+                const double a = static_cast<double>(j) / steps;
+                update((1.0 - a) * m_prev.gyrRadPerS + a * s.gyrRadPerS, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), h);
+            }
+            dt = h;
+        } else if (m_havePrev) {
+            m_typicalDt = m_typicalDt > 0.0 ? 0.95 * m_typicalDt + 0.05 * dt : dt;
+        }
+        update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
+        m_prev = s;
+        m_havePrev = true;
+        return m_kind == MargFilterKind::Madgwick ? m_madgwick.quaternion() : m_default.quaternion();
+    }
+
+private:
+    static MadgwickFilter::Params madgwickParams(double beta) {
+        MadgwickFilter::Params p;
+        p.beta = beta;
+        return p;
+    }
+    void update(const Eigen::Vector3d& gyr, const Eigen::Vector3d& acc, const Eigen::Vector3d& mag, double dt) {
+        if (m_kind == MargFilterKind::Madgwick) {
+            m_madgwick.update(gyr, acc, mag, dt);
+        } else {
+            m_default.update(gyr, acc, mag, dt);
+        }
+    }
+    MargFilterKind m_kind;
+    ShoulderMargFilter m_default;
+    MadgwickFilter m_madgwick;
+    MargSample m_prev;
+    bool m_havePrev = false;
+    double m_typicalDt = 0.0;
+};
+
 MargTrack runMargFilter(const std::vector<MargSample>& samples, const ReconstructionParams& params) {
     MargTrack track;
     track.t.reserve(samples.size());
-    for (const auto& s : samples) track.t.push_back(s.t);
     track.q_E_m.reserve(samples.size());
-    ShoulderMargFilter defaultFilter(params.defaultFilter);
-    MadgwickFilter::Params mp;
-    mp.beta = params.madgwickBeta;
-    MadgwickFilter madgwick(mp);
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        const double dt = i == 0 ? kFirstMargDtS : samples[i].t - samples[i - 1].t;
-        const MargSample& s = samples[i];
-        if (params.filter == MargFilterKind::Madgwick) {
-            madgwick.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
-            track.q_E_m.push_back(madgwick.quaternion());
-        } else {
-            defaultFilter.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
-            track.q_E_m.push_back(defaultFilter.quaternion());
-        }
+    MargFeeder feeder(params);
+    for (const MargSample& s : samples) {
+        track.t.push_back(s.t);
+        track.q_E_m.push_back(feeder.feed(s));
     }
     return track;
 }
@@ -173,7 +221,15 @@ Pass closedFormPass(const std::vector<Instant>& in, const ArmGeometry& geometry,
         Eigen::Vector3d spec = x.spec;
         if (params.compensateSensorAcceleration) {
             Eigen::Vector3d a_sensor = (1.0 - lambda) * x.a_elbow;
-            if (shoulderFit != nullptr && (*shoulderFit)[k].valid) a_sensor += lambda * (*shoulderFit)[k].secondDerivative;
+            // Only a two-sided fit's second derivative is trusted (see LocalFit).
+            if (shoulderFit != nullptr && (*shoulderFit)[k].balanced(kShoulderAccHalfWindowS)) {
+                a_sensor += lambda * (*shoulderFit)[k].secondDerivative;
+            }
+            // A sensor strapped to a patient's upper arm in slow therapy
+            // reaching does not accelerate by more than this; a larger
+            // estimate is a numerical artefact and is clipped.
+            const double aNorm = a_sensor.norm();
+            if (aNorm > kMaxSensorAccMPerS2) a_sensor *= kMaxSensorAccMPerS2 / aNorm;
             // The sensor's orientation: this instant's from the previous pass, or the last one.
             const bool fromPrevious = previous != nullptr && previous->ok[k];
             if (fromPrevious || havePrev) {
@@ -283,7 +339,7 @@ WindowResult processWindow(std::span<const RobotSample> robot, std::span<const A
     Cursor accCursor(accT), margCursor(margTimes);
     for (std::size_t k = 0; k < n; ++k) {
         Instant& x = w.inst[k];
-        if (elbowFit[k].valid) x.a_elbow = elbowFit[k].secondDerivative;
+        if (elbowFit[k].balanced(params.elbowAccHalfWindowS)) x.a_elbow = elbowFit[k].secondDerivative;
         const Bracket a = accCursor.at(x.t, params.maxSensorGapS);
         if (a.valid) {
             x.spec = (1.0 - a.alpha) * accValues[a.lo] + a.alpha * accValues[a.hi];
@@ -298,12 +354,20 @@ WindowResult processWindow(std::span<const RobotSample> robot, std::span<const A
             x.flags |= kReconMargMissing;
         }
     }
+    // Samples shortly after a MARG gap: the filter is re-converging.
+    double lastMargGapEnd = -1e300;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (w.inst[k].flags & kReconMargMissing) {
+            lastMargGapEnd = w.inst[k].t;
+        } else if (w.inst[k].t - lastMargGapEnd < params.margRecoveryS) {
+            w.inst[k].flags |= kReconMargRecovering;
+        }
+    }
 
     // Two closed-form passes: the second knows the shoulder's acceleration
     // and each instant's sensor orientation from the first.
     const Pass pass1 = closedFormPass(w.inst, nominal, cal, params, nullptr, nullptr);
-    const auto shoulder1 = smoothShoulder(w.inst, pass1, std::max(params.shoulderSmoothingHalfWindowS, 0.2),
-                                          params.maxSensorGapS);
+    const auto shoulder1 = smoothShoulder(w.inst, pass1, kShoulderAccHalfWindowS, params.maxSensorGapS);
     w.pass = closedFormPass(w.inst, nominal, cal, params, &pass1, &shoulder1);
     w.shoulder = smoothShoulder(w.inst, w.pass, params.shoulderSmoothingHalfWindowS, params.maxSensorGapS);
 
@@ -347,6 +411,11 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
             // Initial conditions by the spherical-joint method (Section 2.6).
             ik.reset(w.pass.est[k].qRad);
             running = true;
+        }
+        if ((ik.joints() - w.pass.est[k].qRad).cwiseAbs().maxCoeff() > kClikReinitRad) {
+            // The integration has left the closed form's branch (e.g. after a
+            // stretch of bad input): start again from the closed form.
+            ik.reset(w.pass.est[k].qRad);
         }
         out.qRad = ik.joints();
         if (k + 1 < n && w.usable[k + 1]) {
@@ -411,21 +480,16 @@ ReconstructionResult reconstructSession(const SessionData& original, const Recon
 
 // --- OnlineReconstructor -----------------------------------------------------
 
-namespace {
-MadgwickFilter::Params madgwickParams(double beta) {
-    MadgwickFilter::Params p;
-    p.beta = beta;
-    return p;
-}
-}  // namespace
+struct OnlineReconstructor::Feeder : MargFeeder {
+    using MargFeeder::MargFeeder;
+};
 
 OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
     : m_meta(meta),
       m_left(meta.side == ArmSide::Left),
       m_params(params),
       m_nominal(),
-      m_filter(params.reconstruction.defaultFilter),
-      m_madgwick(madgwickParams(params.reconstruction.madgwickBeta)),
+      m_feeder(std::make_shared<Feeder>(params.reconstruction)),
       m_ik(ArmModel(), params.reconstruction.ik) {
     if (!(params.latencyS >= 0.0) || !(params.windowS >= 1.0)) {
         throw std::invalid_argument("OnlineReconstructor: expected latencyS >= 0 and windowS >= 1 s");
@@ -474,14 +538,7 @@ void OnlineReconstructor::addShoulderMarg(const MargSample& sample) {
         s.magUT = mirrorVector(s.magUT);
     }
     // The filter runs at the MARG's own rate as samples arrive (as offline).
-    const double dt = m_margT.empty() ? kFirstMargDtS : s.t - m_margT.back();
-    if (m_params.reconstruction.filter == MargFilterKind::Madgwick) {
-        m_madgwick.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
-        m_margQ.push_back(m_madgwick.quaternion());
-    } else {
-        m_filter.update(s.gyrRadPerS, s.accMPerS2, s.magUT, dt);
-        m_margQ.push_back(m_filter.quaternion());
-    }
+    m_margQ.push_back(m_feeder->feed(s));
     m_marg.push_back(s);
     m_margT.push_back(s.t);
 }
@@ -564,7 +621,8 @@ std::vector<ArmTrackPoint> toTrack(const ReconstructionResult& result) {
         p.qRad = s.qRad;
         p.p_s_r = s.p_s_r;
         p.p_hand_r = s.p_hand_r;
-        p.valid = s.valid();
+        // Statistics (ROM, compensation) use only settled samples.
+        p.valid = s.valid() && (s.flags & kReconMargRecovering) == 0;
         track.push_back(p);
     }
     return track;

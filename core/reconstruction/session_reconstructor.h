@@ -31,6 +31,7 @@
 #include "core/session/session_data.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct ReconstructionParams {
     /// Longest time without a sample of a sensor that is still bridged by
     /// interpolation, s. Longer: the output is flagged invalid.
     double maxSensorGapS = 0.25;
+    /// After a MARG gap longer than maxSensorGapS, samples within this time are
+    /// flagged kReconMargRecovering and left out of ROM statistics, s ≥ 0.
+    double margRecoveryS = 3.0;
     /// Half window of the accelerometer's noise smoothing, s (0: none).
     double accSmoothingHalfWindowS = 0.06;
     /// Half window for the elbow acceleration from the robot path, s.
@@ -70,6 +74,9 @@ enum ReconstructionFlag : ReconstructionFlags {
     kReconMargMissing = 1U << 1,   ///< MARG gap longer than the limit
     kReconIllConditioned = 1U << 2,///< elbow orientation poorly determined
     kReconOutsideLimits = 1U << 3, ///< closed-form joints outside the model limits
+    /// Within margRecoveryS after a MARG gap: output, but the orientation filter is
+    /// still re-converging, so ROM and compensation statistics leave it out.
+    kReconMargRecovering = 1U << 4,
 };
 
 struct ReconstructedSample {
@@ -141,8 +148,8 @@ private:
     bool m_left = false;
     Params m_params;
     ArmGeometry m_nominal;
-    ShoulderMargFilter m_filter;
-    MadgwickFilter m_madgwick;
+    struct Feeder;
+    std::shared_ptr<Feeder> m_feeder;
     std::vector<RobotSample> m_robot;
     std::vector<AccSample> m_acc;
     std::vector<MargSample> m_marg;

@@ -4,4 +4,15 @@ target_sources(core_tests PRIVATE
   reconstruction/calibration_test.cpp
   reconstruction/ik_integrator_test.cpp
   reconstruction/local_fit_test.cpp
+  reconstruction/session_accuracy_test.cpp
 )
+
+if(ARMREHAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  # core_reconstruction_bench: one closed-form step, one CLIK step, one full
+  # step, and a whole simulated 2-minute session read from disk and reconstructed.
+  add_executable(core_reconstruction_bench reconstruction/reconstruction_bench.cpp)
+  target_link_libraries(core_reconstruction_bench PRIVATE armrehab_core benchmark::benchmark)
+  target_include_directories(core_reconstruction_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/reconstruction")
+  armrehab_set_warnings(core_reconstruction_bench)
+endif()

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End-to-end accuracy of the reconstruction on the virtual patient (issue 3):
+// every scenario in tests/core/data/scenarios is simulated, reconstructed and
+// compared with its ground truth. Targets, in every scenario: mean joint RMSE
+// ≤ 0.010 rad, shoulder position RMSE ≤ 0.35 cm, ROM error ≤ 2° per joint.
+#include "core/analysis/movement_analysis.h"
+#include "core/reconstruction/session_mirror.h"
+#include "core/reconstruction/session_reconstructor.h"
+#include "core/simulation/scenario.h"
+#include "core/simulation/virtual_patient.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+using namespace armrehab::core;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = EIGEN_PI / 180.0;
+
+fs::path scenarioDir() { return fs::path(ARMREHAB_TEST_DATA_DIR) / "scenarios"; }
+
+std::vector<std::string> scenarioNames() {
+    std::vector<std::string> names;
+    if (!fs::exists(scenarioDir())) return names;
+    for (const auto& e : fs::directory_iterator(scenarioDir())) {
+        if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+struct Accuracy {
+    std::array<double, kArmDof> jointRmseRad{};
+    double meanJointRmseRad = 0.0;
+    double shoulderRmseM = 0.0;
+    Eigen::Vector3d shoulderRmseAxisM = Eigen::Vector3d::Zero();
+    std::array<double, kArmDof> romErrorRad{};
+    std::size_t compared = 0;
+    std::size_t flagged = 0;
+    std::size_t movementsFound = 0;
+    std::size_t movementsTrue = 0;
+};
+
+Accuracy evaluate(const sim::SimulationOutput& sim, const ReconstructionResult& rec) {
+    Accuracy acc;
+    std::map<double, const sim::TruthSample*> truthAt;
+    for (const auto& t : sim.truth) truthAt[t.t] = &t;
+    std::array<double, kArmDof> se{};
+    Eigen::Vector3d seAxis = Eigen::Vector3d::Zero();
+    std::vector<ArmTrackPoint> truthTrack;
+    for (const auto& s : rec.samples) {
+        const auto it = truthAt.find(s.tS);
+        if (it == truthAt.end()) continue;
+        const sim::TruthSample& t = *it->second;
+        ArmTrackPoint tp;
+        tp.tS = t.t;
+        tp.qRad = t.qRad;
+        tp.p_s_r = t.T_r_s0.translation();
+        tp.p_hand_r = t.T_r_ee.translation();
+        truthTrack.push_back(tp);
+        if (!s.valid()) {
+            ++acc.flagged;
+            continue;
+        }
+        for (int i = 0; i < kArmDof; ++i) {
+            const double d = s.qRad[i] - t.qRad[i];
+            se[static_cast<std::size_t>(i)] += d * d;
+        }
+        seAxis += (s.p_s_r - t.T_r_s0.translation()).cwiseAbs2();
+        ++acc.compared;
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(acc.compared, 1));
+    for (std::size_t i = 0; i < kArmDof; ++i) {
+        acc.jointRmseRad[i] = std::sqrt(se[i] / n);
+        acc.meanJointRmseRad += acc.jointRmseRad[i] / kArmDof;
+    }
+    acc.shoulderRmseAxisM = (seAxis / n).cwiseSqrt();
+    acc.shoulderRmseM = std::sqrt(seAxis.sum() / n);
+
+    const RouletteLayout layout = rouletteLayout(sim.session.meta);
+    const ExerciseResult est = analyseExercise(toTrack(rec), rec.calibration.p_s_ref_r, layout);
+    const ExerciseResult truth = analyseExercise(truthTrack, sim.facts.p_shoulder_ref_r, layout);
+    for (std::size_t i = 0; i < kArmDof; ++i) {
+        acc.romErrorRad[i] = std::abs(est.joints[i].rangeRad() - truth.joints[i].rangeRad());
+    }
+    acc.movementsFound = est.movements.size();
+    acc.movementsTrue = sim.movements.size();
+    return acc;
+}
+
+void print(const std::string& name, const Accuracy& a) {
+    std::cout << "[accuracy] " << name << ": mean joint RMSE " << a.meanJointRmseRad << " rad (";
+    for (double v : a.jointRmseRad) std::cout << v << ' ';
+    std::cout << "), shoulder RMSE " << a.shoulderRmseM * 100 << " cm (x/y/z " << a.shoulderRmseAxisM.transpose() * 100
+              << "), ROM error deg (";
+    for (double v : a.romErrorRad) std::cout << v / kDeg << ' ';
+    std::cout << "), compared " << a.compared << ", flagged " << a.flagged << ", movements " << a.movementsFound << "/"
+              << a.movementsTrue << '\n';
+}
+
+class ScenarioAccuracy : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(ScenarioAccuracy, meets_joint_shoulder_and_rom_targets) {
+    const sim::Scenario scenario = sim::readScenarioFile(scenarioDir() / (GetParam() + ".json"));
+    const sim::SimulationOutput sim = sim::simulate(scenario);
+    const ReconstructionResult rec = reconstructSession(sim.session);
+    const Accuracy a = evaluate(sim, rec);
+    print(GetParam(), a);
+    ASSERT_GT(a.compared, 1000U);
+    EXPECT_LE(a.meanJointRmseRad, 0.010);
+    EXPECT_LE(a.shoulderRmseM, 0.0035);
+    for (std::size_t i = 0; i < kArmDof; ++i) EXPECT_LE(a.romErrorRad[i], 2.0 * kDeg) << "joint q" << i + 1;
+    EXPECT_EQ(a.movementsFound, a.movementsTrue);
+    // Flags only where a sensor really was missing: at most the simulated gaps.
+    EXPECT_LT(static_cast<double>(a.flagged), 0.05 * static_cast<double>(a.compared));
+}
+
+INSTANTIATE_TEST_SUITE_P(VirtualPatients, ScenarioAccuracy, ::testing::ValuesIn(scenarioNames()),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                             std::string n = param.param;
+                             std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+                             return n;
+                         });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ScenarioAccuracy);
+
+TEST(SessionReconstruction, a_left_arm_session_gives_the_joints_of_its_mirrored_right_twin) {
+    const auto names = scenarioNames();
+    ASSERT_FALSE(names.empty());
+    const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(scenarioDir() / (names.front() + ".json")));
+    SessionData right = sim.session;
+    right.meta.side = ArmSide::Right;
+    const SessionData left = mirroredSession(right);
+    ASSERT_EQ(left.meta.side, ArmSide::Left);
+    const ReconstructionResult a = reconstructSession(right);
+    const ReconstructionResult b = reconstructSession(left);
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    double worstQ = 0.0, worstS = 0.0;
+    for (std::size_t i = 0; i < a.samples.size(); ++i) {
+        if (!a.samples[i].valid()) continue;
+        worstQ = std::max(worstQ, (a.samples[i].qRad - b.samples[i].qRad).cwiseAbs().maxCoeff());
+        worstS = std::max(worstS, (mirrorVector(a.samples[i].p_s_r) - b.samples[i].p_s_r).norm());
+    }
+    EXPECT_LT(worstQ, 1e-6);
+    EXPECT_LT(worstS, 1e-6);
+    // Mirroring twice is the identity.
+    const SessionData twice = mirroredSession(left);
+    EXPECT_TRUE(twice.meta.R_r_s0_ref.isApprox(right.meta.R_r_s0_ref, 0.0));
+    EXPECT_EQ(twice.shoulderMarg.back().gyrRadPerS, right.shoulderMarg.back().gyrRadPerS);
+}
+
+namespace {
+/// Feeds a session to the online reconstructor in arrival order, updating
+/// every `updateEveryS` of session time, as the application does.
+std::vector<ReconstructedSample> runOnline(const SessionData& s, OnlineReconstructor::Params params, double updateEveryS) {
+    OnlineReconstructor online(s.meta, params);
+    std::vector<ReconstructedSample> out;
+    std::size_t ir = 0, ia = 0, im = 0;
+    const double tEnd = std::max({s.robot.back().t, s.armAcc.back().t, s.shoulderMarg.back().t});
+    for (double t = updateEveryS; t < tEnd + updateEveryS; t += updateEveryS) {
+        while (ir < s.robot.size() && s.robot[ir].t <= t) online.addRobot(s.robot[ir++]);
+        while (ia < s.armAcc.size() && s.armAcc[ia].t <= t) online.addArmAcc(s.armAcc[ia++]);
+        while (im < s.shoulderMarg.size() && s.shoulderMarg[im].t <= t) online.addShoulderMarg(s.shoulderMarg[im++]);
+        auto some = online.update();
+        out.insert(out.end(), some.begin(), some.end());
+    }
+    EXPECT_TRUE(online.calibrated()) << online.calibrationStatus();
+    EXPECT_EQ(online.droppedSamples(), 0U);
+    return out;
+}
+}  // namespace
+
+TEST(OnlineReconstruction, with_enough_latency_reproduces_the_offline_result) {
+    const auto names = scenarioNames();
+    ASSERT_FALSE(names.empty());
+    const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(scenarioDir() / (names.front() + ".json")));
+    const ReconstructionResult offline = reconstructSession(sim.session);
+    OnlineReconstructor::Params params;
+    params.latencyS = 0.6;
+    const auto online = runOnline(sim.session, params, 0.1);
+    // Every sample up to the last latency window is emitted, in order, at the same times.
+    ASSERT_GE(online.size() + 70, offline.samples.size());
+    double worstQ = 0.0, worstS = 0.0;
+    for (std::size_t i = 0; i < online.size(); ++i) {
+        ASSERT_EQ(online[i].tS, offline.samples[i].tS);
+        if (!offline.samples[i].valid()) continue;
+        worstQ = std::max(worstQ, (online[i].qRad - offline.samples[i].qRad).cwiseAbs().maxCoeff());
+        worstS = std::max(worstS, (online[i].p_s_r - offline.samples[i].p_s_r).norm());
+    }
+    EXPECT_LT(worstQ, 1e-6);
+    EXPECT_LT(worstS, 1e-6);
+}
+
+TEST(OnlineReconstruction, at_low_latency_still_meets_the_accuracy_targets) {
+    const auto names = scenarioNames();
+    ASSERT_FALSE(names.empty());
+    for (const auto& name : names) {
+        const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(scenarioDir() / (name + ".json")));
+        OnlineReconstructor::Params params;
+        params.latencyS = 0.15;
+        ReconstructionResult rec;
+        rec.samples = runOnline(sim.session, params, 0.05);
+        rec.calibration = reconstructSession(sim.session).calibration;
+        const Accuracy a = evaluate(sim, rec);
+        print("online-0.15s " + name, a);
+        EXPECT_LE(a.meanJointRmseRad, 0.015) << name;
+        EXPECT_LE(a.shoulderRmseM, 0.005) << name;
+    }
+}
