@@ -167,6 +167,49 @@ TEST(VirtualPatient, sensors_at_rest_read_gravity_in_their_own_frames) {
     EXPECT_GT(checked, 500);
 }
 
+TEST(VirtualPatient, moving_arm_accelerometer_matches_second_differences_of_the_truth) {
+    // Independent of the simulator's own differentiation: the sensor position
+    // from FK of the 100 Hz truth joints, a plain second difference, gravity
+    // removed, rotated into the sensor, against the accelerometer samples
+    // linearly interpolated to the robot instants.
+    const SimulationOutput& out = shortRun();
+    const SessionData& s = out.session;
+    const auto& acc = s.armAcc;
+    double maxErr = 0.0;
+    double maxDynamic = 0.0;
+    int compared = 0;
+    std::size_t j = 0;
+    for (std::size_t i = 1; i + 1 < out.truth.size(); ++i) {
+        const TruthSample& a = out.truth[i - 1];
+        const TruthSample& b = out.truth[i];
+        const TruthSample& c = out.truth[i + 1];
+        if (b.phase != Phase::Exercise) continue;
+        auto sensor = [&](const TruthSample& t) {
+            Eigen::Isometry3d T_e_acc = Eigen::Isometry3d::Identity();
+            T_e_acc.linear() = out.facts.R_e_acc_true;
+            T_e_acc.translation() = out.facts.p_e_acc;
+            return t.T_r_s0 * fk(s.meta, t.qRad, 3) * T_e_acc;
+        };
+        const double h1 = b.t - a.t;
+        const double h2 = c.t - b.t;
+        const Eigen::Vector3d pa = sensor(a).translation();
+        const Eigen::Vector3d pb = sensor(b).translation();
+        const Eigen::Vector3d pc = sensor(c).translation();
+        const Eigen::Vector3d accR = 2.0 * ((pc - pb) / h2 - (pb - pa) / h1) / (h1 + h2);
+        const Eigen::Vector3d expected = sensor(b).linear().transpose() * (accR - Eigen::Vector3d(0, 0, -9.81));
+        while (j + 1 < acc.size() && acc[j + 1].t < b.t) ++j;
+        if (j + 1 >= acc.size() || acc[j].t > b.t) continue;
+        const double w = (b.t - acc[j].t) / (acc[j + 1].t - acc[j].t);
+        const Eigen::Vector3d measured = (1.0 - w) * acc[j].accMPerS2 + w * acc[j + 1].accMPerS2;
+        maxErr = std::max(maxErr, (measured - expected).norm());
+        maxDynamic = std::max(maxDynamic, accR.norm());
+        ++compared;
+    }
+    EXPECT_GT(compared, 1000);
+    EXPECT_GT(maxDynamic, 0.2);  // the check is meaningful: real movement accelerations
+    EXPECT_LT(maxErr, 0.01);
+}
+
 TEST(VirtualPatient, earth_field_has_the_configured_inclination_and_points_north) {
     const SimulationOutput& out = shortRun();
     const Eigen::Vector3d B_r = out.facts.earthField_r_UT;
