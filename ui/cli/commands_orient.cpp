@@ -79,7 +79,7 @@ int runOrient(const QStringList& args, CliIo& io) {
 
     core::io::CsvReadOptions read;
     for (const char* c : {"t", "gx", "gy", "gz", "ax", "ay", "az", "mx", "my", "mz"}) read.columns.push_back({c});
-    read.strictlyIncreasing = "t";
+    read.strictlyIncreasing = std::string("t");  // move-assign: GCC 12 -O3 false -Wrestrict on assign(const char*)
     read.minRows = 2;  // the sampling period comes from the time stamps
     const core::io::CsvTable table = core::io::readCsv(inPath, read);  // FileFormatError: exit 1
     const std::size_t n = table.rows();

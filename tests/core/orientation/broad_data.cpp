@@ -38,7 +38,7 @@ const BroadTrial& broadTrial(const std::string& name) {
     for (const char* c : {"t", "gx", "gy", "gz", "ax", "ay", "az", "mx", "my", "mz"}) options.columns.push_back({c});
     for (const char* c : {"qw", "qx", "qy", "qz"}) options.columns.push_back({c, true});
     options.columns.push_back({"movement"});
-    options.strictlyIncreasing = "t";
+    options.strictlyIncreasing = std::string("t");  // move-assign: GCC 12 -O3 false -Wrestrict on assign(const char*)
     options.minRows = 1;
     // path composition rather than a chain of string operator+ (GCC 12 -O2 reports a
     // false -Wrestrict on the latter).
