@@ -16,6 +16,8 @@ constexpr double kConditionThreshold = 0.05;
 /// residual is worth when choosing between the elbow solutions: about the
 /// lever arm of the upper arm, so both terms measure centimetres at the shoulder.
 constexpr double kResidualWeightM = 0.3;
+/// Metres of cost per radian outside the joint limits: decisive.
+constexpr double kLimitWeightMPerRad = 1.0;
 
 Eigen::Matrix3d rotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
@@ -103,7 +105,12 @@ ArmPoseEstimate solveArmClosedForm(const ArmGeometry& geometry, const Eigen::Iso
         T_r_s0.linear() = R_r_s0;
         T_r_s0.translation() = p_s;
         ik = inverseKinematics(geometry.model, R_r_s0.transpose() * R_r_e, T_r_s0.inverse() * est.T_r_w);
-        return ik.wristOrientationResidualRad * kResidualWeightM + (p_s - p_s_predicted_r).norm();
+        // Near the reference posture the other solution is the arm turned half
+        // a turn about its own axis with the elbow bent backwards: the same
+        // shoulder and wrist, told apart only by the anatomical limits.
+        const JointVector outside = (ik.qRad - geometry.model.limits.clamp(ik.qRad)).cwiseAbs();
+        return ik.wristOrientationResidualRad * kResidualWeightM + (p_s - p_s_predicted_r).norm() +
+               kLimitWeightMPerRad * outside.sum();
     };
     Eigen::Vector3d sA, sB;
     ArmIkResult ikA, ikB;

@@ -418,13 +418,16 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
             ik.reset(w.pass.est[k].qRad);
         }
         out.qRad = ik.joints();
-        if (k + 1 < n && w.usable[k + 1]) {
-            const double dt = w.inst[k + 1].t - w.inst[k].t;
+        const double dtNext = k + 1 < n ? w.inst[k + 1].t - w.inst[k].t : 0.0;
+        if (k + 1 < n && w.usable[k + 1] && dtNext <= params.maxSensorGapS) {
+            const double dt = dtNext;
             Twist twist;
             twist.head<3>() = (w.T_s0_w[k + 1].translation() - w.T_s0_w[k].translation()) / dt;
             twist.tail<3>() = orientationError(w.T_s0_w[k + 1].linear(), w.T_s0_w[k].linear()) / dt;
             ik.step(w.T_s0_w[k], twist, dt);
-        } else if (k + 1 < n) {
+        } else {
+            // A gap (or, live, the next sample has not arrived): restart from
+            // the closed form at the next usable sample rather than step blind.
             running = false;
         }
     }

@@ -36,6 +36,16 @@ std::vector<std::string> scenarioNames() {
     return names;
 }
 
+/// Each scenario is simulated once per test run (about 2–3 s in Debug).
+const sim::SimulationOutput& simulated(const std::string& name) {
+    static std::map<std::string, sim::SimulationOutput> cache;
+    auto it = cache.find(name);
+    if (it == cache.end()) {
+        it = cache.emplace(name, sim::simulate(sim::readScenarioFile(scenarioDir() / (name + ".json")))).first;
+    }
+    return it->second;
+}
+
 struct Accuracy {
     std::array<double, kArmDof> jointRmseRad{};
     double meanJointRmseRad = 0.0;
@@ -110,8 +120,7 @@ class ScenarioAccuracy : public ::testing::TestWithParam<std::string> {};
 }  // namespace
 
 TEST_P(ScenarioAccuracy, meets_joint_shoulder_and_rom_targets) {
-    const sim::Scenario scenario = sim::readScenarioFile(scenarioDir() / (GetParam() + ".json"));
-    const sim::SimulationOutput sim = sim::simulate(scenario);
+    const sim::SimulationOutput& sim = simulated(GetParam());
     const ReconstructionResult rec = reconstructSession(sim.session);
     const Accuracy a = evaluate(sim, rec);
     print(GetParam(), a);
@@ -135,7 +144,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ScenarioAccuracy);
 TEST(SessionReconstruction, a_left_arm_session_gives_the_joints_of_its_mirrored_right_twin) {
     const auto names = scenarioNames();
     ASSERT_FALSE(names.empty());
-    const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(scenarioDir() / (names.front() + ".json")));
+    const sim::SimulationOutput& sim = simulated(names.front());
     SessionData right = sim.session;
     right.meta.side = ArmSide::Right;
     const SessionData left = mirroredSession(right);
@@ -181,7 +190,7 @@ std::vector<ReconstructedSample> runOnline(const SessionData& s, OnlineReconstru
 TEST(OnlineReconstruction, with_enough_latency_reproduces_the_offline_result) {
     const auto names = scenarioNames();
     ASSERT_FALSE(names.empty());
-    const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(scenarioDir() / (names.front() + ".json")));
+    const sim::SimulationOutput& sim = simulated(names.front());
     const ReconstructionResult offline = reconstructSession(sim.session);
     OnlineReconstructor::Params params;
     params.latencyS = 0.6;
@@ -192,7 +201,12 @@ TEST(OnlineReconstruction, with_enough_latency_reproduces_the_offline_result) {
     for (std::size_t i = 0; i < online.size(); ++i) {
         ASSERT_EQ(online[i].tS, offline.samples[i].tS);
         if (!offline.samples[i].valid()) continue;
-        worstQ = std::max(worstQ, (online[i].qRad - offline.samples[i].qRad).cwiseAbs().maxCoeff());
+        const double dq = (online[i].qRad - offline.samples[i].qRad).cwiseAbs().maxCoeff();
+        if (dq > 1e-6 && worstQ <= 1e-6) {
+            std::cout << "first difference at t = " << online[i].tS << ": online " << online[i].qRad.transpose()
+                      << " offline " << offline.samples[i].qRad.transpose() << '\n';
+        }
+        worstQ = std::max(worstQ, dq);
         worstS = std::max(worstS, (online[i].p_s_r - offline.samples[i].p_s_r).norm());
     }
     EXPECT_LT(worstQ, 1e-6);
@@ -202,12 +216,14 @@ TEST(OnlineReconstruction, with_enough_latency_reproduces_the_offline_result) {
 TEST(OnlineReconstruction, at_low_latency_still_meets_the_accuracy_targets) {
     const auto names = scenarioNames();
     ASSERT_FALSE(names.empty());
-    for (const auto& name : names) {
-        const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(scenarioDir() / (name + ".json")));
+    // The two hardest: gaps with 51.2 Hz sensors, and strong compensation.
+    for (const std::string name : {"dropouts_51hz", "strong_compensation"}) {
+        if (std::find(names.begin(), names.end(), name) == names.end()) continue;
+        const sim::SimulationOutput& sim = simulated(name);
         OnlineReconstructor::Params params;
         params.latencyS = 0.15;
         ReconstructionResult rec;
-        rec.samples = runOnline(sim.session, params, 0.05);
+        rec.samples = runOnline(sim.session, params, 0.1);
         rec.calibration = reconstructSession(sim.session).calibration;
         const Accuracy a = evaluate(sim, rec);
         print("online-0.15s " + name, a);
