@@ -36,3 +36,6 @@ target_link_libraries(armrehab_devices
 armrehab_set_warnings(armrehab_devices)
 
 add_subdirectory(tools)
+if(ARMREHAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

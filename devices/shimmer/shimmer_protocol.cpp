@@ -628,8 +628,11 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
                     if (gridStep(raw, rawTs(p + q + 1))) return (endKnown || atEnd) ? Step::Skip : Step::NeedMore;
                     continue;
                 }
-                if (atEnd) continue;
-                for (std::uint64_t k = 1; k <= kMaxFastGap; ++k) {
+                // A 0x00 as the very last byte proves nothing yet; waiting for it would
+                // delay one packet in 256 by a whole period, so only a header that has
+                // begun to match makes the decoder wait.
+                if (atEnd || have == 0) continue;
+                for (std::uint64_t k = 1; k <= 2; ++k) {
                     const auto next = static_cast<std::uint32_t>((raw + k * m_divider) % modulus);
                     bool match = true;
                     for (std::size_t i = 0; i < have && match; ++i) {
