@@ -3,6 +3,7 @@
 
 #include "core/version.h"
 #include "db/database.h"
+#include "db/schema.h"
 #include "ui/app_environment.h"
 #include "ui/main_window.h"
 #include "ui/view3d/gl_support.h"
@@ -33,6 +34,11 @@ struct Options {
                                 QCoreApplication::translate("main", "SQLite database file (default: %1).")
                                     .arg(QStringLiteral("<data dir>/armrehab.sqlite")),
                                 QStringLiteral("file")};
+    QCommandLineOption pg{QStringLiteral("pg"),
+                          QCoreApplication::translate(
+                              "main", "PostgreSQL connection of a clinic server, e.g. \"host=db port=5432 dbname=armrehab "
+                                      "user=ws1\" (default: $ARMREHAB_DB_PG, else the embedded SQLite file)."),
+                          QStringLiteral("conninfo")};
     QCommandLineOption language{QStringLiteral("language"),
                                 QCoreApplication::translate("main", "User-interface language: en or es."),
                                 QStringLiteral("code")};
@@ -48,7 +54,7 @@ struct Options {
             "main", "ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction."));
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({platform, database, language, quitAfter, screenshot});
+        parser.addOptions({platform, database, pg, language, quitAfter, screenshot});
     }
 };
 
@@ -127,11 +133,23 @@ int runGuiApplication(int argc, char** argv) {
     qCInfo(lcApp) << "ArmRehab" << core::versionString() << "starting on platform"
                   << QGuiApplication::platformName() << "log" << logPath;
 
+    // The clinic database: a PostgreSQL server shared by several workstations
+    // when configured, else the embedded SQLite file. Opening migrates the
+    // schema to this program's version (with a backup first).
+    const QString pgConnInfo =
+        parser.isSet(options.pg) ? parser.value(options.pg) : qEnvironmentVariable("ARMREHAB_DB_PG");
     const QString databasePath =
         parser.isSet(options.database) ? parser.value(options.database) : db::defaultSqlitePath();
     std::optional<db::Database> database;
     try {
-        database.emplace(db::Database::openSqlite(databasePath));
+        const db::ConnectionSpec spec = pgConnInfo.isEmpty() ? db::ConnectionSpec::sqlite(databasePath)
+                                                             : db::ConnectionSpec::postgres(db::PgParams::parse(pgConnInfo));
+        db::MigrationReport report;
+        database.emplace(db::openClinicDatabase(spec, {}, &report));
+        if (report.fromVersion != report.toVersion) {
+            qCInfo(lcApp) << "database schema migrated from" << report.fromVersion << "to" << report.toVersion
+                          << "backup" << report.backupFile;
+        }
     } catch (const db::DatabaseError& error) {
         qCCritical(lcApp) << "database:" << error.what();
         std::fprintf(stderr, "armrehab: %s\n", error.what());
