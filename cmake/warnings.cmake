@@ -15,10 +15,13 @@ function(armrehab_set_warnings target)
     -Wdouble-promotion # float sensor data silently promoted hides precision bugs
     -Wformat=2
     -Wimplicit-fallthrough)
-  # GCC 12 reports -Wrestrict false positives inside libstdc++'s std::string
-  # at -O2/-O3 (GCC bug 105329, fixed in 13): not our code, so off for it.
+  # GCC 12 at -O2/-O3 reports false positives inside libstdc++ (std::string,
+  # std::copy/memmove of byte vectors): -Wrestrict (GCC bug 105329),
+  # -Warray-bounds and -Wstringop-overflow (bugs 107852, 106199), fixed in 13.
+  # They fire in inlined library code, not ours; the asan preset checks bounds
+  # at run time instead.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-restrict)
+    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)
   endif()
   if(ARMREHAB_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
