@@ -27,6 +27,8 @@ add_library(armrehab_devices STATIC
   robot/robot_simulator.h
   robot/replay_path.cpp
   robot/replay_path.h
+  recording/session_recorder.cpp
+  recording/session_recorder.h
 )
 add_library(ArmRehab::devices ALIAS armrehab_devices)
 set_target_properties(armrehab_devices PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

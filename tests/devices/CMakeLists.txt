@@ -6,6 +6,7 @@ add_executable(devices_tests
   clock_aligner_test.cpp
   fuzz_corpus_test.cpp
   device_manager_test.cpp
+  session_recorder_test.cpp
   fuzz/fuzz_targets.cpp
   fuzz/fuzz_targets.h
   wait_for.h

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "devices/recording/session_recorder.h"
+
+#include <stdexcept>
+#include <unistd.h>
+
+namespace armrehab::devices {
+namespace {
+
+std::string withState(const std::string& meta, const char* state) {
+    const auto close = meta.find_last_of('}');
+    if (close == std::string::npos) throw std::runtime_error("meta.json: expected a JSON object, got no closing brace");
+    std::string out = meta.substr(0, close);
+    while (!out.empty() && (out.back() == ' ' || out.back() == '\n')) out.pop_back();
+    out += std::string(",\n  \"recording\": { \"state\": \"") + state + "\" }\n}\n";
+    return out;
+}
+
+void writeAtomically(const std::filesystem::path& file, const std::string& text) {
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    {
+        std::FILE* f = std::fopen(tmp.c_str(), "wb");
+        if (!f) throw std::runtime_error(tmp.string() + ": cannot create");
+        std::fwrite(text.data(), 1, text.size(), f);
+        std::fflush(f);
+        ::fdatasync(::fileno(f));
+        std::fclose(f);
+    }
+    std::filesystem::rename(tmp, file);
+}
+
+std::string readText(const std::filesystem::path& file) {
+    std::string text;
+    std::FILE* f = std::fopen(file.c_str(), "rb");
+    if (!f) return text;
+    char buf[65536];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+    std::fclose(f);
+    return text;
+}
+
+std::FILE* openCsv(const std::filesystem::path& file, const char* header) {
+    std::FILE* f = std::fopen(file.c_str(), "ab");
+    if (!f) throw std::runtime_error(file.string() + ": cannot create");
+    std::setvbuf(f, nullptr, _IOLBF, 1 << 16);  // every row reaches the OS at its newline
+    std::fputs(header, f);
+    return f;
+}
+
+}  // namespace
+
+SessionRecorder::SessionRecorder(const std::filesystem::path& dir, const std::string& metaJson)
+    : m_dir(dir), m_metaJson(metaJson), m_lastSync(std::chrono::steady_clock::now()) {
+    std::filesystem::create_directories(dir);
+    if (std::filesystem::exists(dir / "meta.json")) {
+        throw std::runtime_error((dir / "meta.json").string() + ": a session is already recorded here");
+    }
+    writeAtomically(dir / "meta.json", withState(metaJson, "running"));
+    m_robot = openCsv(dir / "robot.csv", "t,px,py,pz,qw,qx,qy,qz\n");
+    m_arm = openCsv(dir / "arm_acc.csv", "t,ax,ay,az\n");
+    m_marg = openCsv(dir / "shoulder_marg.csv", "t,ax,ay,az,gx,gy,gz,mx,my,mz\n");
+}
+
+SessionRecorder::~SessionRecorder() {
+    try {
+        finish();
+    } catch (const std::exception&) {
+        // A destructor must not throw; the session stays "running" and is recovered next start.
+    }
+}
+
+void SessionRecorder::writeLine(std::FILE* f, const char* line) {
+    if (m_finished || !f) return;
+    std::fputs(line, f);
+    syncIfDue();
+}
+
+void SessionRecorder::appendRobot(double t, const double p[3], const double q[4]) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+    writeLine(m_robot, line);
+}
+
+void SessionRecorder::appendArmAcc(double t, const double a[3]) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", t, a[0], a[1], a[2]);
+    writeLine(m_arm, line);
+}
+
+void SessionRecorder::appendShoulderMarg(double t, const double a[3], const double g[3], const double m[3]) {
+    char line[320];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, a[0], a[1], a[2], g[0], g[1],
+                  g[2], m[0], m[1], m[2]);
+    writeLine(m_marg, line);
+}
+
+void SessionRecorder::syncIfDue(std::chrono::milliseconds maxAge) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - m_lastSync < maxAge) return;
+    m_lastSync = now;
+    for (std::FILE* f : {m_robot, m_arm, m_marg}) {
+        if (!f) continue;
+        std::fflush(f);
+        ::fdatasync(::fileno(f));
+    }
+}
+
+void SessionRecorder::finish() {
+    if (m_finished) return;
+    m_finished = true;
+    for (std::FILE** f : {&m_robot, &m_arm, &m_marg}) {
+        if (!*f) continue;
+        std::fflush(*f);
+        ::fdatasync(::fileno(*f));
+        std::fclose(*f);
+        *f = nullptr;
+    }
+    writeAtomically(m_dir / "meta.json", withState(m_metaJson, "complete"));
+}
+
+RecoveryResult recoverSession(const std::filesystem::path& dir) {
+    const auto metaPath = dir / "meta.json";
+    if (!std::filesystem::exists(metaPath)) return RecoveryResult::NotASession;
+    std::string meta = readText(metaPath);
+    const std::string running = "\"state\": \"running\"";
+    const auto at = meta.find(running);
+    if (at == std::string::npos) return RecoveryResult::Complete;
+    for (const char* name : {"robot.csv", "arm_acc.csv", "shoulder_marg.csv"}) {
+        const auto file = dir / name;
+        if (!std::filesystem::exists(file)) continue;
+        const std::string text = readText(file);
+        const auto lastNewline = text.find_last_of('\n');
+        const auto keep = lastNewline == std::string::npos ? 0 : lastNewline + 1;
+        if (keep != text.size()) std::filesystem::resize_file(file, keep);  // drop a torn last row
+    }
+    meta.replace(at, running.size(), "\"state\": \"interrupted\"");
+    writeAtomically(metaPath, meta);
+    return RecoveryResult::Recovered;
+}
+
+}  // namespace armrehab::devices
