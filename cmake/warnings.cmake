@@ -17,11 +17,11 @@ function(armrehab_set_warnings target)
     -Wimplicit-fallthrough)
   # GCC 12 at -O2/-O3 reports false positives inside libstdc++ (std::string,
   # std::copy/memmove of byte vectors): -Wrestrict (GCC bug 105329),
-  # -Warray-bounds and -Wstringop-overflow (bugs 107852, 106199), fixed in 13.
+  # -Warray-bounds, -Wstringop-overflow/-overread (bugs 107852, 106199), fixed in 13.
   # They fire in inlined library code, not ours; the asan preset checks bounds
   # at run time instead.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)
+    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
   endif()
   if(ARMREHAB_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
