@@ -376,6 +376,12 @@ void ShimmerDriver::onReadyRead() {
 void ShimmerDriver::handle(const StreamEvent& ev, double arrivalS) {
     switch (ev.kind) {
     case StreamEvent::Kind::Packet: {
+        // Packets while START_STREAMING is in flight mean its ACK was lost on the
+        // way: the device is streaming, so take the packet as the acknowledgement.
+        if (m_state == State::Configuring && m_inFlight && !m_commands.empty() &&
+            m_commands.front().bytes == std::vector<std::uint8_t>{op::kStartStreaming}) {
+            completeCommand(StreamEvent{});
+        }
         if (!m_inquiry || m_state != State::Streaming) return;  // trailing packets of an earlier stream
         const std::uint64_t modulus = m_decoder.layout().timestampBytes == 2 ? (1u << 16) : (1u << 24);
         std::uint64_t lost = ev.lostBefore;
