@@ -86,6 +86,29 @@
         <source>&lt;h3&gt;ArmRehab %1&lt;/h3&gt;&lt;p&gt;Robot-aided upper-limb rehabilitation with live reconstruction of the arm from the robot&apos;s handle and two wearable sensors.&lt;/p&gt;&lt;p&gt;Database: %2&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Simulated patient: a sensor is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated patient · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> — trunk compensation!</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SimulatedPatientPlayer</name>
+    <message>
+        <source>Simulated patient: preparing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated patient unavailable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::View3DPanel</name>
@@ -122,6 +145,10 @@
     </message>
     <message>
         <source>ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PostgreSQL connection of a clinic server, e.g. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (default: $ARMREHAB_DB_PG, else the embedded SQLite file).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -30,6 +30,8 @@ armrehab_set_warnings(armrehab_cli_lib)
 add_library(armrehab_ui STATIC
   gui_main.cpp
   gui_main.h
+  live/simulated_patient_player.cpp
+  live/simulated_patient_player.h
   main_window.cpp
   main_window.h
   view3d/arm_scene.cpp

@@ -3,7 +3,10 @@
 
 #include "core/version.h"
 #include "db/database.h"
+#include "ui/live/simulated_patient_player.h"
+#include "ui/view3d/arm_scene.h"
 #include "ui/view3d/gl_support.h"
+#include "ui/view3d/vtk_view_widget.h"
 #include "ui/view3d/view3d_panel.h"
 
 #include <QAction>
@@ -18,6 +21,8 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+
+#include <cmath>
 
 namespace armrehab::ui {
 
@@ -51,6 +56,36 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
                                        .arg(openGlSupport().renderer)
                                  : tr("3D view unavailable: %1").arg(openGlSupport().reason));
     restoreWindowState();
+
+    // No sensors can be paired yet: show the virtual patient, so that the whole
+    // chain (simulated devices → online reconstruction → 3D view) is visible.
+    m_statusLive = new QLabel(this);
+    m_statusLive->setObjectName(QStringLiteral("statusLive"));
+    statusBar()->addWidget(m_statusLive, 1);
+    m_player = new SimulatedPatientPlayer(this);
+    connect(m_player, &SimulatedPatientPlayer::frameReady, this, &MainWindow::showFrame);
+    connect(m_player, &SimulatedPatientPlayer::statusChanged, m_statusLive, &QLabel::setText);
+    if (QSettings().value(QStringLiteral("simulation/enabled"), true).toBool()) m_player->start();
+}
+
+void MainWindow::showFrame(const ArmFrame& frame) {
+    if (!frame.valid) {
+        m_statusLive->setText(tr("Simulated patient: a sensor is missing"));
+        return;
+    }
+    constexpr double kAlertM = 0.10;  // Passon et al. 2020 (docs/cli.md)
+    const bool alert = frame.shoulderDisplacementM > kAlertM;
+    const auto deg = [&](int i) { return QString::number(frame.qRad[i] * 180.0 / M_PI, 'f', 0); };
+    m_statusLive->setText(tr("Simulated patient · abduction %1° · flexion %2° · rotation %3° · elbow %4° · "
+                             "pronation %5° · shoulder moved %6 cm%7")
+                              .arg(deg(0), deg(1), deg(2), deg(3), deg(4))
+                              .arg(frame.shoulderDisplacementM * 100.0, 0, 'f', 1)
+                              .arg(alert ? tr(" — trunk compensation!") : QString()));
+    if (ArmScene* scene = m_view3d->scene()) {
+        scene->setArmPoints(frame.shoulder_r, frame.elbow_r, frame.wrist_r);
+        scene->setCompensationAlert(alert);
+        m_view3d->view()->renderNow();
+    }
 }
 
 MainWindow::~MainWindow() = default;

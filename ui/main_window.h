@@ -14,6 +14,8 @@ class Database;
 namespace armrehab::ui {
 
 class View3DPanel;
+class SimulatedPatientPlayer;
+struct ArmFrame;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -24,6 +26,8 @@ public:
     ~MainWindow() override;
 
     View3DPanel* view3d() const { return m_view3d; }
+    /// The virtual patient shown while no sensors are paired.
+    SimulatedPatientPlayer* simulatedPatient() const { return m_player; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -32,10 +36,13 @@ private:
     void createActions();
     void restoreWindowState();
     void showAbout();
+    void showFrame(const ArmFrame& frame);
 
     db::Database& m_database;
     View3DPanel* m_view3d = nullptr;
     QLabel* m_statusDatabase = nullptr;
+    QLabel* m_statusLive = nullptr;
+    SimulatedPatientPlayer* m_player = nullptr;
 };
 
 }  // namespace armrehab::ui

@@ -5,6 +5,7 @@
 
 #include "db/database.h"
 #include "ui/app_environment.h"
+#include "ui/live/simulated_patient_player.h"
 #include "ui/main_window.h"
 #include "ui/view3d/gl_support.h"
 #include "ui/view3d/view3d_panel.h"
@@ -16,6 +17,8 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 using namespace armrehab;
 
@@ -58,6 +61,29 @@ private slots:
         QVERIFY(window->close());
         QVERIFY(QSettings().contains(QStringLiteral("mainWindow/geometry")));
         delete window;
+    }
+
+    void the_virtual_patient_moves_while_no_sensor_is_paired() {
+        QTemporaryDir dir;
+        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        ui::MainWindow window(database);
+        ui::SimulatedPatientPlayer* player = window.simulatedPatient();
+        QVERIFY(player != nullptr);
+        QVERIFY(player->isPlaying());
+        player->setSpeed(4.0);
+        // Simulating the session takes a few seconds in a Debug build.
+        QTRY_VERIFY_WITH_TIMEOUT(player->framesEmitted() > 20, 60000);
+        const ui::ArmFrame first = player->lastFrame();
+        QTRY_VERIFY_WITH_TIMEOUT(player->lastFrame().tS > first.tS + 1.0, 20000);
+        const ui::ArmFrame f = player->lastFrame();
+        QVERIFY(f.valid);
+        // The reconstructed arm has the patient's segment lengths.
+        QVERIFY(std::abs((f.elbow_r - f.shoulder_r).norm() - 0.32) < 1e-9);
+        QVERIFY(std::abs((f.wrist_r - f.elbow_r).norm() - 0.25) < 1e-9);
+        QVERIFY(f.shoulderDisplacementM < 0.15);
+        auto* status = window.findChild<QLabel*>(QStringLiteral("statusLive"));
+        QVERIFY(status->text().contains(QStringLiteral("Simulated patient")));
+        QVERIFY(status->text().contains(QStringLiteral("elbow")));
     }
 
     void spanish_translation_is_compiled_in_and_used() {
