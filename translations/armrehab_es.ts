@@ -88,7 +88,7 @@
     </message>
     <message>
         <source>Simulated patient: a sensor is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente simulado: falta un sensor</translation>
     </message>
     <message>
         <source>Simulated patient · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
@@ -149,7 +149,7 @@
     </message>
     <message>
         <source>PostgreSQL connection of a clinic server, e.g. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (default: $ARMREHAB_DB_PG, else the embedded SQLite file).</source>
-        <translation type="unfinished"></translation>
+        <translation>Conexión PostgreSQL a un servidor de la clínica, p. ej. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (predeterminado: $ARMREHAB_DB_PG; si no, el archivo SQLite integrado).</translation>
     </message>
 </context>
 </TS>
