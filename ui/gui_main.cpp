@@ -45,6 +45,9 @@ struct Options {
     QCommandLineOption quitAfter{QStringLiteral("quit-after"),
                                  QCoreApplication::translate("main", "Close the window after this many milliseconds."),
                                  QStringLiteral("ms")};
+    QCommandLineOption screenshotAfter{QStringLiteral("screenshot-after"),
+                                       QCoreApplication::translate("main", "Delay before --screenshot, ms (default 500)."),
+                                       QStringLiteral("ms"), QStringLiteral("500")};
     QCommandLineOption screenshot{QStringLiteral("screenshot"),
                                   QCoreApplication::translate("main", "Save a PNG of the window once it is shown, then quit."),
                                   QStringLiteral("file")};
@@ -54,7 +57,7 @@ struct Options {
             "main", "ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction."));
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({platform, database, pg, language, quitAfter, screenshot});
+        parser.addOptions({platform, database, pg, language, quitAfter, screenshot, screenshotAfter});
     }
 };
 
@@ -162,8 +165,15 @@ int runGuiApplication(int argc, char** argv) {
 
     if (parser.isSet(options.screenshot)) {
         const QString file = parser.value(options.screenshot);
-        // Two event-loop turns after showing: layout done, first GL frame painted.
-        QTimer::singleShot(500, &window, [&window, file]() {
+        bool ok = false;
+        const int delayMs = parser.value(options.screenshotAfter).toInt(&ok);
+        if (!ok || delayMs < 0) {
+            std::fprintf(stderr, "armrehab: --screenshot-after expects milliseconds >= 0, got '%s'\n",
+                         qPrintable(parser.value(options.screenshotAfter)));
+            return 2;
+        }
+        // After the layout is done and the first GL frame painted.
+        QTimer::singleShot(delayMs, &window, [&window, file]() {
             const bool saved = window.grab().save(file, "PNG");
             if (!saved) qCCritical(lcApp) << "could not save screenshot" << file;
             QCoreApplication::exit(saved ? 0 : 1);

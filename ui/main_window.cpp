@@ -49,12 +49,14 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
     m_statusDatabase->setText(tr("Database: %1").arg(m_database.location()));
     statusBar()->addPermanentWidget(m_statusDatabase);
-    statusBar()->showMessage(m_view3d->hasLiveView()
-                                 ? tr("3D view: OpenGL %1.%2 (%3)")
-                                       .arg(openGlSupport().majorVersion)
-                                       .arg(openGlSupport().minorVersion)
-                                       .arg(openGlSupport().renderer)
-                                 : tr("3D view unavailable: %1").arg(openGlSupport().reason));
+    // The 3D view's state in a tooltip: a temporary status message would hide
+    // the live readout.
+    m_statusDatabase->setToolTip(m_view3d->hasLiveView()
+                                     ? tr("3D view: OpenGL %1.%2 (%3)")
+                                           .arg(openGlSupport().majorVersion)
+                                           .arg(openGlSupport().minorVersion)
+                                           .arg(openGlSupport().renderer)
+                                     : tr("3D view unavailable: %1").arg(openGlSupport().reason));
     restoreWindowState();
 
     // No sensors can be paired yet: show the virtual patient, so that the whole
