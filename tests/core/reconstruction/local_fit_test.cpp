@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace armrehab::core;
@@ -19,13 +20,26 @@ TEST(LocalQuadraticFit, reproduces_a_quadratic_and_its_derivatives_on_jittered_s
         x.emplace_back(1.0 + 2.0 * tk - 3.0 * tk * tk, -0.5 * tk * tk, 0.25 + tk);
     }
     const auto fits = localQuadraticFit(t, x, 0.1, 0.05);
+    std::size_t linearFits = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
         ASSERT_TRUE(fits[i].valid);
         const double tk = t[i];
+        if (fits[i].linear) {
+            // Ends of a stretch (session start/end, both sides of the gap): a
+            // straight line through one-sided data, no curvature.
+            ++linearFits;
+            EXPECT_LT(std::min(fits[i].reachBeforeS, fits[i].reachAfterS), 0.025 + 1e-12);
+            EXPECT_TRUE(fits[i].secondDerivative.isZero());
+            EXPECT_LT((fits[i].value - x[i]).norm(), 3.0 * 0.1 * 0.1);  // |c2|·(half window)²
+            continue;
+        }
         EXPECT_TRUE(fits[i].value.isApprox(x[i], 1e-9));
         EXPECT_TRUE(fits[i].firstDerivative.isApprox(Eigen::Vector3d(2.0 - 6.0 * tk, -tk, 1.0), 1e-6));
         EXPECT_TRUE(fits[i].secondDerivative.isApprox(Eigen::Vector3d(-6.0, -1.0, 0.0), 1e-6));
     }
+    // Only the few samples within a quarter window of the four stretch ends.
+    EXPECT_GT(linearFits, 4U);
+    EXPECT_LT(linearFits, 16U);
 }
 
 TEST(LocalQuadraticFit, does_not_mix_samples_across_a_long_gap) {
