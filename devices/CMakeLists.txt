@@ -29,6 +29,12 @@ add_library(armrehab_devices STATIC
   robot/replay_path.h
   recording/session_recorder.cpp
   recording/session_recorder.h
+  sources/sample_source.cpp
+  sources/sample_source.h
+  sources/session_replay_source.cpp
+  sources/session_replay_source.h
+  sources/virtual_patient_source.cpp
+  sources/virtual_patient_source.h
 )
 add_library(ArmRehab::devices ALIAS armrehab_devices)
 set_target_properties(armrehab_devices PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

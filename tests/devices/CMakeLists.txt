@@ -7,6 +7,7 @@ add_executable(devices_tests
   fuzz_corpus_test.cpp
   device_manager_test.cpp
   session_recorder_test.cpp
+  sample_source_test.cpp
   fuzz/fuzz_targets.cpp
   fuzz/fuzz_targets.h
   wait_for.h
