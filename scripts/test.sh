@@ -33,8 +33,8 @@ done
 export LIBGL_ALWAYS_SOFTWARE=1
 start=$(date +%s)
 set +e
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset dev -j2 "$@"
-rc=$?
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset dev -j2 "$@" 2>&1 | tee build/dev/ctest-last.log
+rc=${PIPESTATUS[0]}
 set -e
 echo "test.sh: tests took $(( $(date +%s) - start )) s"
 
@@ -50,5 +50,13 @@ if [[ $rc -eq 0 && $# -eq 0 ]]; then
       rc=$hook_rc
     fi
   done
+fi
+# One closing line for whoever reads the log: ctest's own summary scrolls away
+# under the hooks' output.
+summary=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" build/dev/ctest-last.log | tail -n 1 || true)
+if [[ -n "$summary" ]]; then
+  failed=$(sed -E 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\1/' <<<"$summary")
+  total=$(sed -E 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\2/' <<<"$summary")
+  echo "ctest: $((total - failed)) passed, $failed failed"
 fi
 exit $rc
