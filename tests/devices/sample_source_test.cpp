@@ -5,12 +5,16 @@
 #include "devices/sources/session_replay_source.h"
 #include "devices/sources/virtual_patient_source.h"
 
+#include "core/session/session_io.h"
 #include "wait_for.h"
 
 #include <gtest/gtest.h>
 
+#include <QTemporaryDir>
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -177,6 +181,43 @@ TEST(SessionReplaySource, SeekSkipsEarlierSamples) {
     };
     expectNondecreasing(got);
     expectCompleteFrom(got, s, firstIdx(s.robot), firstIdx(s.armAcc), firstIdx(s.shoulderMarg));
+}
+
+TEST(SessionReplaySource, ReplaysASessionFolder) {
+    core::SessionData s = syntheticSession();
+    s.meta.margDock = {0.0, 1.0};
+    s.meta.referencePose = {1.0, 2.0};
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    core::writeSession(dir.path().toStdString(), s, core::SessionWriteOptions{-1});
+    std::unique_ptr<SessionReplaySource> src(SessionReplaySource::fromFolder(dir.path().toStdString()));
+    src->setSpeed(100.0);
+    std::vector<Emitted> got;
+    record(*src, got);
+    Counter finished;
+    countInto(*src, &SampleSource::finished, finished);
+    src->start();
+    ASSERT_TRUE(test::waitFor([&] { return finished.count() > 0; }, 30000));
+    expectNondecreasing(got);
+    expectCompleteFrom(got, s, 0, 0, 0);
+}
+
+TEST(SessionReplaySource, SamplesCrossQueuedConnections) {
+    // Queued delivery copies the arguments through QMetaType: the payload
+    // must survive intact.
+    const core::SessionData s = syntheticSession();
+    SessionReplaySource src(s);
+    src.setSpeed(100.0);
+    QObject receiver;
+    std::vector<core::MargSample> got;
+    QObject::connect(&src, &SampleSource::shoulderMargSample, &receiver,
+                     [&got](const core::MargSample& m) { got.push_back(m); }, Qt::QueuedConnection);
+    src.start();
+    ASSERT_TRUE(test::waitFor([&] { return got.size() == s.shoulderMarg.size(); }, 30000));
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].t, s.shoulderMarg[i].t);
+        EXPECT_EQ(got[i].gyrRadPerS, s.shoulderMarg[i].gyrRadPerS);
+    }
 }
 
 TEST(SessionReplaySource, RejectsNonPositiveSpeed) {
