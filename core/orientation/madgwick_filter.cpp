@@ -51,14 +51,8 @@ Eigen::Quaterniond MadgwickFilter::quaternion() const { return q_ENU_NWU() * m_s
 MargFlags MadgwickFilter::update(const Eigen::Vector3d& gyrRadPerS, const Eigen::Vector3d& accMPerS2,
                                  const Eigen::Vector3d& magUT, double dtS) {
     m_diag = Diagnostics{};
-    if (!std::isfinite(dtS) || dtS <= 0.0) {
-        m_diag.flags = kMargInvalidDt;
-        return m_diag.flags;
-    }
-    if (!gyrRadPerS.allFinite()) {
-        m_diag.flags = kMargInvalidGyr;
-        return m_diag.flags;
-    }
+    m_diag.flags = checkMargStep(gyrRadPerS, dtS);
+    if (m_diag.flags != kMargOk) return m_diag.flags;
     const double q0 = m_state.q_NWU_s.w();
     const double q1 = m_state.q_NWU_s.x();
     const double q2 = m_state.q_NWU_s.y();

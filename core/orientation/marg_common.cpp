@@ -34,4 +34,10 @@ std::optional<Eigen::Quaterniond> alignFromAccMag_NWU(const Eigen::Vector3d& acc
     return q;
 }
 
+MargFlags checkMargStep(const Eigen::Vector3d& gyrRadPerS, double dtS) {
+    if (!std::isfinite(dtS) || dtS <= 0.0) return kMargInvalidDt;
+    if (!gyrRadPerS.allFinite()) return kMargInvalidGyr;
+    return kMargOk;
+}
+
 }  // namespace armrehab::core

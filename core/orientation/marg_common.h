@@ -28,6 +28,11 @@ enum MargFlag : MargFlags {
     kMargMagNewReference = 1U << 7, ///< a new magnetic reference field was accepted at this sample
 };
 
+/// Whether one filter step can run: kMargOk, or kMargInvalidDt (dt not finite
+/// or ≤ 0) / kMargInvalidGyr (gyroscope not finite), in which case the sample
+/// is ignored. Shared by every MARG filter so they treat bad input alike.
+MargFlags checkMargStep(const Eigen::Vector3d& gyrRadPerS, double dtS);
+
 /// Rotation of Madgwick's North–West–Up Earth frame into East–North–Up: +90° about z,
 /// `v_ENU = q_ENU_NWU ⊗ v_NWU ⊗ q_ENU_NWU*` (North = x_NWU = y_ENU, West = y_NWU = −x_ENU).
 Eigen::Quaterniond q_ENU_NWU();

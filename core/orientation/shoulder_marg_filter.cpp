@@ -293,14 +293,8 @@ double ShoulderMargFilter::updateMag(const Eigen::Vector3d& magUT, double gyrNor
 MargFlags ShoulderMargFilter::update(const Eigen::Vector3d& gyrRadPerS, const Eigen::Vector3d& accMPerS2,
                                      const Eigen::Vector3d& magUT, double dtS) {
     m_diag = Diagnostics{};
-    if (!std::isfinite(dtS) || dtS <= 0.0) {
-        m_diag.flags = kMargInvalidDt;
-        return m_diag.flags;
-    }
-    if (!gyrRadPerS.allFinite()) {
-        m_diag.flags = kMargInvalidGyr;
-        return m_diag.flags;
-    }
+    m_diag.flags = checkMargStep(gyrRadPerS, dtS);
+    if (m_diag.flags != kMargOk) return m_diag.flags;
     // Coefficients (gains of the time constants) depend on dt. Time-stamp jitter of a
     // few percent changes them by as little, so they are recomputed only when dt moves
     // by more than 5 % (the integration always uses the actual dt).
