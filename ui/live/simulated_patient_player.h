@@ -3,30 +3,28 @@
 // The virtual patient in real time: what the application shows when no
 // sensors are paired, so a new user can see the whole chain working.
 //
-// A default scenario (core/simulation) is simulated once in a worker thread;
-// its streams are then fed, at the pace of the wall clock (× speed), into the
-// same OnlineReconstructor the real devices feed, and every reconstructed
-// sample becomes a Frame for the 3D view and the status bar. The dock and
-// reference pose (calibration) are fed at once, so the arm moves as soon as
-// the simulation is ready. Playback loops. GUI thread only.
+// The devices layer's VirtualPatientSource simulates a default scenario in a
+// worker thread and replays it at the pace of the wall clock (× speed); its
+// samples go into the same OnlineReconstructor the real devices feed, and
+// every update becomes an ArmFrame for the 3D view and the status bar. The
+// dock and reference pose (calibration) are replayed fast, so the arm moves as
+// soon as the simulation is ready. Playback loops. GUI thread only.
 
 #include "core/kinematics/arm_model.h"
 
-#include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 
 #include <Eigen/Core>
 
-#include <future>
 #include <memory>
 
 namespace armrehab::core {
 class OnlineReconstructor;
-namespace sim {
-struct SimulationOutput;
 }
-}  // namespace armrehab::core
+namespace armrehab::devices {
+class VirtualPatientSource;
+}
 
 namespace armrehab::ui {
 
@@ -48,8 +46,8 @@ public:
     explicit SimulatedPatientPlayer(QObject* parent = nullptr);
     ~SimulatedPatientPlayer() override;
 
-    /// Playback speed factor (> 0; 1 = real time).
-    void setSpeed(double factor) { m_speed = factor > 0.0 ? factor : 1.0; }
+    /// Playback speed factor (> 0; 1 = real time) once calibration is done.
+    void setSpeed(double factor);
     /// Starts simulating (in a worker thread), then plays. Idempotent.
     void start();
     void stop();
@@ -63,17 +61,19 @@ signals:
 
 private:
     void tick();
-    void restartPlayback();
-    void feedUntil(double tS);
+    void onStarted();
+
+    /// Replay speed while the calibration phases play (they are not shown).
+    static constexpr double kCalibrationSpeed = 100.0;
 
     double m_speed = 1.0;
     QTimer m_timer;
-    QElapsedTimer m_clock;
-    double m_clockOffsetS = 0.0;  ///< session time at m_clock's start
-    std::future<std::shared_ptr<core::sim::SimulationOutput>> m_pending;
-    std::shared_ptr<core::sim::SimulationOutput> m_sim;
+    devices::VirtualPatientSource* m_source = nullptr;
     std::unique_ptr<core::OnlineReconstructor> m_online;
-    std::size_t m_robot = 0, m_acc = 0, m_marg = 0;
+    double m_calibrationEndS = 0.0;
+    bool m_leftArm = false;
+    double m_upperArmM = 0.32;
+    double m_forearmM = 0.25;
     quint64 m_frames = 0;
     ArmFrame m_last;
 };
