@@ -19,6 +19,8 @@ add_library(armrehab_devices STATIC
   shimmer/shimmer_emulator_pty.h
   shimmer/shimmer_driver.cpp
   shimmer/shimmer_driver.h
+  shimmer/session_motion.cpp
+  shimmer/session_motion.h
   robot/robot_protocol.cpp
   robot/robot_protocol.h
   robot/robot_link.cpp
@@ -35,6 +37,10 @@ add_library(armrehab_devices STATIC
   sources/session_replay_source.h
   sources/virtual_patient_source.cpp
   sources/virtual_patient_source.h
+  sources/live_device_source.cpp
+  sources/live_device_source.h
+  recording/session_recording.cpp
+  recording/session_recording.h
 )
 add_library(ArmRehab::devices ALIAS armrehab_devices)
 set_target_properties(armrehab_devices PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

@@ -6,6 +6,8 @@
 
 namespace armrehab::devices {
 
+const char* roleName(ShimmerRole role) { return role == ShimmerRole::UpperArm ? "upper-arm sensor" : "shoulder sensor"; }
+
 DeviceManager::DeviceManager(QObject* parent) : QObject(parent) {
     qRegisterMetaType<DiscoveredShimmer>();
     m_batteryTimer.setInterval(60000);
@@ -57,6 +59,9 @@ void DeviceManager::assign(ShimmerRole role, const QString& target, ShimmerConfi
     config.role = role;
     s.driver = std::make_unique<ShimmerDriver>(config);
     ShimmerDriver* d = s.driver.get();
+    if (m_clock) d->setSessionClock(m_clock);
+    connect(d, &ShimmerDriver::errorOccurred, this,
+            [this, role](const QString& m) { emit deviceError(QString::fromLatin1(roleName(role)) + QStringLiteral(": ") + m); });
     auto changed = [this, role] { emit linkQualityChanged(role); };
     connect(d, &ShimmerDriver::stateChanged, this, changed);
     connect(d, &ShimmerDriver::batteryChanged, this, changed);
@@ -71,7 +76,45 @@ void DeviceManager::startAll() {
         if (!address.isNull()) s.driver->connectBluetooth(address);
         else s.driver->connectSerial(s.target);
     }
+    if (m_robot) {
+        try {
+            m_robot->start();
+        } catch (const std::exception& e) {
+            emit deviceError(QStringLiteral("robot: ") + QString::fromStdString(e.what()));
+        }
+    }
     m_batteryTimer.start();
+}
+
+void DeviceManager::assignRobot(RobotLinkParams params) {
+    m_robot = std::make_unique<RobotLink>(std::move(params));
+    RobotLink* link = m_robot.get();
+    if (m_clock) link->setSessionClock(m_clock);
+    connect(link, &RobotLink::poseReceived, this, &DeviceManager::robotPose);
+    connect(link, &RobotLink::connectedChanged, this, &DeviceManager::robotQualityChanged);
+    connect(link, &RobotLink::statsChanged, this, &DeviceManager::robotQualityChanged);
+    connect(link, &RobotLink::linkLost, this, [this] {
+        emit deviceError(tr("robot: no data for %1 ms; resubscribing").arg(m_robot->params().timeoutMs));
+    });
+}
+
+RobotLinkQuality DeviceManager::robotQuality() const {
+    RobotLinkQuality q;
+    if (!m_robot) return q;
+    q.assigned = true;
+    q.connected = m_robot->isConnected();
+    q.packetLossPercent = m_robot->packetLossPercent();
+    q.latencyMs = m_robot->clockAligner().lastExcessDelayS() * 1e3;
+    q.linkLosses = m_robot->stats().linkLosses;
+    return q;
+}
+
+void DeviceManager::setSessionClock(std::function<double()> clock) {
+    m_clock = std::move(clock);
+    for (auto& s : m_slots) {
+        if (s.driver) s.driver->setSessionClock(m_clock);
+    }
+    if (m_robot) m_robot->setSessionClock(m_clock);
 }
 
 void DeviceManager::stopAll() {
@@ -79,6 +122,7 @@ void DeviceManager::stopAll() {
     for (auto& s : m_slots) {
         if (s.driver) s.driver->disconnectDevice();
     }
+    if (m_robot) m_robot->stop();
 }
 
 ShimmerDriver* DeviceManager::driver(ShimmerRole role) const { return m_slots[index(role)].driver.get(); }

@@ -7,6 +7,7 @@
 //
 // Thread: lives in one thread with an event loop; drivers are its children.
 
+#include "devices/robot/robot_link.h"
 #include "devices/shimmer/shimmer_driver.h"
 
 #include <QBluetoothDeviceDiscoveryAgent>
@@ -26,6 +27,18 @@ struct LinkQuality {
     double batteryMilliVolt = 0.0;  ///< 0 until the first reply
     std::uint64_t reconnects = 0;
 };
+
+/// Link quality of the robot, for the UI.
+struct RobotLinkQuality {
+    bool assigned = false;
+    bool connected = false;
+    double packetLossPercent = 0.0;
+    double latencyMs = 0.0;  ///< delay above the link minimum (see ClockAligner)
+    std::uint64_t linkLosses = 0;
+};
+
+/// Display name of a role ("upper-arm sensor", "shoulder sensor"), English; the UI translates its own.
+const char* roleName(ShimmerRole role);
 
 /// A discovered unit.
 struct DiscoveredShimmer {
@@ -50,6 +63,16 @@ public:
     void stopAll();
     [[nodiscard]] ShimmerDriver* driver(ShimmerRole role) const;
     [[nodiscard]] LinkQuality quality(ShimmerRole role) const;
+
+    /// Assigns the robot (address and port of its link, docs/robot-protocol.md).
+    /// startAll() starts it with the sensors; the link resubscribes by itself after a loss.
+    void assignRobot(RobotLinkParams params);
+    [[nodiscard]] RobotLink* robotLink() const { return m_robot.get(); }
+    [[nodiscard]] RobotLinkQuality robotQuality() const;
+
+    /// The session clock (s, monotonic) used by every link from now on: all
+    /// samples are mapped onto it. Default: each link's own elapsed time.
+    void setSessionClock(std::function<double()> clock);
     /// Battery poll period (default 60 s, as the protocol notes recommend).
     void setBatteryPollMs(int ms) { m_batteryTimer.setInterval(ms); }
 
@@ -59,6 +82,10 @@ signals:
     void discoveryFailed(const QString& message);
     void linkQualityChanged(armrehab::devices::ShimmerRole role);
     void sample(armrehab::devices::ShimmerRole role, const armrehab::devices::ShimmerSample& sample);
+    void robotPose(const armrehab::devices::RobotPoseSample& sample);
+    void robotQualityChanged();
+    /// A link reported a problem, prefixed with its role ("shoulder sensor: …", "robot: …").
+    void deviceError(const QString& message);
 
 private:
     struct Slot {
@@ -70,6 +97,8 @@ private:
     std::unique_ptr<QBluetoothDeviceDiscoveryAgent> m_agent;
     std::vector<DiscoveredShimmer> m_found;
     QTimer m_batteryTimer;
+    std::unique_ptr<RobotLink> m_robot;
+    std::function<double()> m_clock;
 };
 
 }  // namespace armrehab::devices

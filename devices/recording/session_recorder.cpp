@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "devices/recording/session_recorder.h"
 
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -16,17 +19,22 @@ std::string withState(const std::string& meta, const char* state) {
     return out;
 }
 
+std::string systemError(const std::filesystem::path& file, const char* what, int err) {
+    return file.string() + ": " + what + ": " + std::strerror(err);
+}
+
 void writeAtomically(const std::filesystem::path& file, const std::string& text) {
     const std::filesystem::path tmp = file.string() + ".tmp";
-    {
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw std::runtime_error(tmp.string() + ": cannot create");
-        std::fwrite(text.data(), 1, text.size(), f);
-        std::fflush(f);
-        ::fdatasync(::fileno(f));
-        std::fclose(f);
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw std::runtime_error(systemError(tmp, "cannot create", errno));
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && ::fdatasync(::fileno(f)) == 0;
+    const int err = errno;
+    std::fclose(f);
+    if (!ok) {
+        std::filesystem::remove(tmp);
+        throw std::runtime_error(systemError(tmp, "cannot write", err));
     }
-    std::filesystem::rename(tmp, file);
+    std::filesystem::rename(tmp, file);  // atomic: readers see the old or the new file, never a torn one
 }
 
 std::string readText(const std::filesystem::path& file) {
@@ -40,11 +48,24 @@ std::string readText(const std::filesystem::path& file) {
     return text;
 }
 
+/// Cuts a torn last row (bytes after the last newline) off a CSV file.
+void cutTornRow(const std::filesystem::path& file) {
+    if (!std::filesystem::exists(file)) return;
+    const std::string text = readText(file);
+    const auto lastNewline = text.find_last_of('\n');
+    const auto keep = lastNewline == std::string::npos ? 0 : lastNewline + 1;
+    if (keep != text.size()) std::filesystem::resize_file(file, keep);
+}
+
 std::FILE* openCsv(const std::filesystem::path& file, const char* header) {
     std::FILE* f = std::fopen(file.c_str(), "ab");
-    if (!f) throw std::runtime_error(file.string() + ": cannot create");
+    if (!f) throw std::runtime_error(systemError(file, "cannot create", errno));
     std::setvbuf(f, nullptr, _IOLBF, 1 << 16);  // every row reaches the OS at its newline
-    std::fputs(header, f);
+    if (std::fputs(header, f) < 0 || std::fflush(f) != 0) {
+        const int err = errno;
+        std::fclose(f);
+        throw std::runtime_error(systemError(file, "cannot write", err));
+    }
     return f;
 }
 
@@ -52,14 +73,40 @@ std::FILE* openCsv(const std::filesystem::path& file, const char* header) {
 
 SessionRecorder::SessionRecorder(const std::filesystem::path& dir, const std::string& metaJson)
     : m_dir(dir), m_metaJson(metaJson), m_lastSync(std::chrono::steady_clock::now()) {
+    // A file-size limit (RLIMIT_FSIZE) must fail the write with EFBIG, not kill the process.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::filesystem::create_directories(dir);
     if (std::filesystem::exists(dir / "meta.json")) {
         throw std::runtime_error((dir / "meta.json").string() + ": a session is already recorded here");
     }
     writeAtomically(dir / "meta.json", withState(metaJson, "running"));
-    m_robot = openCsv(dir / "robot.csv", "t,px,py,pz,qw,qx,qy,qz\n");
-    m_arm = openCsv(dir / "arm_acc.csv", "t,ax,ay,az\n");
-    m_marg = openCsv(dir / "shoulder_marg.csv", "t,ax,ay,az,gx,gy,gz,mx,my,mz\n");
+    try {
+        m_robot = openCsv(dir / "robot.csv", "t,px,py,pz,qw,qx,qy,qz\n");
+        m_arm = openCsv(dir / "arm_acc.csv", "t,ax,ay,az\n");
+        m_marg = openCsv(dir / "shoulder_marg.csv", "t,ax,ay,az,gx,gy,gz,mx,my,mz\n");
+    } catch (...) {
+        closeAll();
+        throw;
+    }
+}
+
+void SessionRecorder::closeAll() noexcept {
+    for (std::FILE** f : {&m_robot, &m_arm, &m_marg}) {
+        if (*f) std::fclose(*f);
+        *f = nullptr;
+    }
+}
+
+const char* SessionRecorder::fileName(const std::FILE* f) const {
+    if (f == m_robot) return "robot.csv";
+    if (f == m_arm) return "arm_acc.csv";
+    return "shoulder_marg.csv";
+}
+
+void SessionRecorder::updateMeta(const std::string& metaJson) {
+    if (m_finished) throw std::logic_error("SessionRecorder::updateMeta: the session is already finished");
+    writeAtomically(m_dir / "meta.json", withState(metaJson, "running"));
+    m_metaJson = metaJson;
 }
 
 SessionRecorder::~SessionRecorder() {
@@ -72,7 +119,23 @@ SessionRecorder::~SessionRecorder() {
 
 void SessionRecorder::writeLine(std::FILE* f, const char* line) {
     if (m_finished || !f) return;
-    std::fputs(line, f);
+    if (std::fputs(line, f) < 0 || std::ferror(f)) {
+        // Disk full, file too large, I/O error: everything appended before is in
+        // the file; the torn row (if any) is cut by recoverSession(). Stop here.
+        const int err = errno;
+        const std::filesystem::path file = m_dir / fileName(f);
+        const std::string message = systemError(file, "cannot append", err);
+        m_failed = true;
+        m_finished = true;
+        closeAll();
+        try {
+            cutTornRow(file);
+            writeAtomically(m_dir / "meta.json", withState(m_metaJson, "interrupted"));
+        } catch (const std::exception&) {
+            // Still "running" on disk: recoverSession() marks it interrupted next start.
+        }
+        throw std::runtime_error(message);
+    }
     syncIfDue();
 }
 
@@ -96,6 +159,7 @@ void SessionRecorder::appendShoulderMarg(double t, const double a[3], const doub
 }
 
 void SessionRecorder::syncIfDue(std::chrono::milliseconds maxAge) {
+    if (m_finished) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - m_lastSync < maxAge) return;
     m_lastSync = now;
@@ -126,14 +190,7 @@ RecoveryResult recoverSession(const std::filesystem::path& dir) {
     const std::string running = "\"state\": \"running\"";
     const auto at = meta.find(running);
     if (at == std::string::npos) return RecoveryResult::Complete;
-    for (const char* name : {"robot.csv", "arm_acc.csv", "shoulder_marg.csv"}) {
-        const auto file = dir / name;
-        if (!std::filesystem::exists(file)) continue;
-        const std::string text = readText(file);
-        const auto lastNewline = text.find_last_of('\n');
-        const auto keep = lastNewline == std::string::npos ? 0 : lastNewline + 1;
-        if (keep != text.size()) std::filesystem::resize_file(file, keep);  // drop a torn last row
-    }
+    for (const char* name : {"robot.csv", "arm_acc.csv", "shoulder_marg.csv"}) cutTornRow(dir / name);
     meta.replace(at, running.size(), "\"state\": \"interrupted\"");
     writeAtomically(metaPath, meta);
     return RecoveryResult::Recovered;

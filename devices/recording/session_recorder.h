@@ -29,6 +29,15 @@ public:
     SessionRecorder(const SessionRecorder&) = delete;
     SessionRecorder& operator=(const SessionRecorder&) = delete;
 
+    /// Rewrites meta.json (atomically, still "running"), e.g. when the calibration
+    /// phases have ended and their intervals are known. @throws std::runtime_error
+    /// on I/O errors (the previous meta.json stays), std::logic_error after finish().
+    void updateMeta(const std::string& metaJson);
+
+    /// Append one row each. @throws std::runtime_error naming the file and the
+    /// system error (e.g. "No space left on device") when the row cannot be
+    /// written; every earlier row stays on disk, the recorder is closed, meta.json
+    /// is marked "interrupted" when possible, and later appends do nothing.
     void appendRobot(double t, const double p[3], const double q[4]);
     void appendArmAcc(double t, const double acc[3]);
     void appendShoulderMarg(double t, const double acc[3], const double gyr[3], const double mag[3]);
@@ -36,9 +45,14 @@ public:
     void syncIfDue(std::chrono::milliseconds maxAge = std::chrono::milliseconds(1000));
     /// Syncs, closes and marks the session "complete".
     void finish();
+    /// True after a write failed (see the append functions).
+    [[nodiscard]] bool failed() const { return m_failed; }
+    [[nodiscard]] const std::filesystem::path& directory() const { return m_dir; }
 
 private:
     void writeLine(std::FILE* f, const char* line);
+    void closeAll() noexcept;
+    [[nodiscard]] const char* fileName(const std::FILE* f) const;
     std::filesystem::path m_dir;
     std::string m_metaJson;
     std::FILE* m_robot = nullptr;
@@ -46,6 +60,7 @@ private:
     std::FILE* m_marg = nullptr;
     std::chrono::steady_clock::time_point m_lastSync;
     bool m_finished = false;
+    bool m_failed = false;
 };
 
 /// State found by recoverSession().

@@ -6,16 +6,22 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 namespace armrehab::devices {
 
 RobotPath replayRobotCsv(const std::filesystem::path& robotCsv, bool loop, double* durationS) {
-    auto samples = std::make_shared<std::vector<core::RobotSample>>(core::readRobotCsv(robotCsv));
+    return replayRobotSamples(core::readRobotCsv(robotCsv), loop, durationS);
+}
+
+RobotPath replayRobotSamples(std::vector<core::RobotSample> robot, bool loop, double* durationS) {
+    if (robot.empty()) throw std::invalid_argument("robot replay: expected at least one robot sample, got none");
+    auto samples = std::make_shared<std::vector<core::RobotSample>>(std::move(robot));
     const double t0 = samples->front().t;
     const double duration = samples->back().t - t0;
     if (durationS) *durationS = duration;
     return [samples, t0, duration, loop](double t) {
-        double tt = t0 + (loop && duration > 0 ? std::fmod(t, duration) : std::min(t, duration));
+        double tt = t0 + (loop && duration > 0 ? std::fmod(std::max(t, 0.0), duration) : std::min(t, duration));
         const auto& v = *samples;
         auto it = std::upper_bound(v.begin(), v.end(), tt, [](double x, const core::RobotSample& s) { return x < s.t; });
         RobotPose pose;

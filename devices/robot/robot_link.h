@@ -64,7 +64,11 @@ class RobotLink : public QObject {
     Q_PROPERTY(double packetLossPercent READ packetLossPercent NOTIFY statsChanged)
 public:
     explicit RobotLink(RobotLinkParams params = {}, QObject* parent = nullptr);
-    void setSessionClock(std::function<double()> clock) { m_clock = std::move(clock); }
+    /// A new clock invalidates the mapping learnt so far: the aligner starts again.
+    void setSessionClock(std::function<double()> clock) {
+        m_clock = std::move(clock);
+        m_aligner.reset();
+    }
     void setSampleSink(std::function<void(const RobotPoseSample&)> sink) { m_sink = std::move(sink); }
     /// Binds a local UDP port and starts subscribing. @throws std::runtime_error if binding fails.
     void start();
@@ -72,6 +76,7 @@ public:
     /// Sends an exercise event; returns its sequence number (see eventAcknowledged / eventFailed).
     std::uint32_t sendEvent(robot::EventKind kind, std::int16_t target = -1, const QString& text = {});
     [[nodiscard]] bool isConnected() const { return m_connected; }
+    [[nodiscard]] const RobotLinkParams& params() const { return m_params; }
     [[nodiscard]] const RobotLinkStats& stats() const { return m_stats; }
     [[nodiscard]] double packetLossPercent() const { return m_stats.lossPercent(); }
     [[nodiscard]] const ClockAligner& clockAligner() const { return m_aligner; }

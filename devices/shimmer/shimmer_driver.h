@@ -88,7 +88,12 @@ public:
     ~ShimmerDriver() override;
 
     /// The session clock: seconds, monotonic. Default: time since construction.
-    void setSessionClock(std::function<double()> clock) { m_clock = std::move(clock); }
+    /// A new clock invalidates the mapping learnt so far: the aligner starts again.
+    void setSessionClock(std::function<double()> clock) {
+        m_clock = std::move(clock);
+        m_aligner.reset();
+        m_lastSessionS = -1e300;
+    }
     void setSampleSink(std::function<void(const ShimmerSample&)> sink) { m_sink = std::move(sink); }
 
     /// Opens a serial device (bound RFCOMM tty or emulator pty) and starts streaming.

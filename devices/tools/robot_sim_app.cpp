@@ -3,6 +3,9 @@
 
 #include "devices/robot/replay_path.h"
 #include "devices/robot/robot_simulator.h"
+#include "devices/tools/tool_session.h"
+
+#include <QDateTime>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -10,6 +13,7 @@
 #include <QTimer>
 
 #include <csignal>
+#include <memory>
 
 namespace armrehab::devices {
 
@@ -26,9 +30,10 @@ int runRobotSimApp(int argc, char** argv) {
     const QCommandLineOption rate(QStringLiteral("rate"), QStringLiteral("Samples per second."), QStringLiteral("HZ"), QStringLiteral("100"));
     const QCommandLineOption skew(QStringLiteral("skew-ppm"), QStringLiteral("Robot clock error."), QStringLiteral("PPM"), QStringLiteral("0"));
     const QCommandLineOption drop(QStringLiteral("drop"), QStringLiteral("Probability of a lost datagram."), QStringLiteral("P"), QStringLiteral("0"));
-    const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("Replay SESSION_DIR/robot.csv (loops)."), QStringLiteral("DIR"));
     const QCommandLineOption duration(QStringLiteral("duration"), QStringLiteral("Exit after S seconds (0 = never)."), QStringLiteral("S"), QStringLiteral("0"));
-    for (const auto* o : {&port, &rate, &skew, &drop, &session, &duration}) parser.addOption(*o);
+    for (const auto* o : {&port, &rate, &skew, &drop, &duration}) parser.addOption(*o);
+    const tools::SessionOptions sessionOptions;
+    sessionOptions.addTo(parser);
     parser.process(app);
     auto num = [&](const QCommandLineOption& o, double lo, double hi) {
         bool ok = false;
@@ -46,16 +51,19 @@ int runRobotSimApp(int argc, char** argv) {
     params.clockSkewPpm = num(skew, -10000, 10000);
     params.dropProbability = num(drop, 0, 1);
     RobotPath path = roulettePath;
-    if (parser.isSet(session)) {
-        try {
-            path = replayRobotCsv(std::filesystem::path(parser.value(session).toStdString()) / "robot.csv", true);
-        } catch (const std::exception& e) {
-            QTextStream(stderr) << "armrehab-robot-sim: " << e.what() << '\n';
-            return 1;
-        }
-    }
-    RobotSimulator sim(params, path);
+    auto offsetS = std::make_shared<double>(0.0);
     try {
+        if (auto data = tools::loadSession(parser, sessionOptions)) {
+            path = replayRobotSamples(data->robot, true);
+        }
+    } catch (const std::exception& e) {
+        QTextStream(stderr) << "armrehab-robot-sim: " << e.what() << '\n';
+        return 1;
+    }
+    // True time starts at listen(); with --epoch-ms the session began earlier.
+    RobotSimulator sim(params, [path, offsetS](double tS) { return path(tS + *offsetS); });
+    try {
+        *offsetS = tools::epochOffsetS(parser, sessionOptions, QDateTime::currentMSecsSinceEpoch(), 1.0);
         sim.listen();
     } catch (const std::exception& e) {
         QTextStream(stderr) << "armrehab-robot-sim: " << e.what() << '\n';

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "devices/tools/shimmer_emu_app.h"
 
+#include "devices/shimmer/session_motion.h"
 #include "devices/shimmer/shimmer_emulator_pty.h"
+#include "devices/tools/tool_session.h"
+
+#include <QDateTime>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -9,6 +13,7 @@
 #include <QTimer>
 
 #include <csignal>
+#include <memory>
 
 namespace armrehab::devices {
 namespace {
@@ -45,24 +50,53 @@ int runShimmerEmuApp(int argc, char** argv) {
     const QCommandLineOption disconnectFor(QStringLiteral("disconnect-for"), QStringLiteral("Outage length."), QStringLiteral("S"), QStringLiteral("3"));
     const QCommandLineOption duration(QStringLiteral("duration"), QStringLiteral("Exit after S real seconds (0 = never)."), QStringLiteral("S"), QStringLiteral("0"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
-    for (const auto* o : {&link, &speed, &skew, &gen, &garbage, &truncate, &corrupt, &drop, &disconnectAt, &disconnectFor, &duration, &seed}) {
+    const QCommandLineOption role(QStringLiteral("role"),
+                                  QStringLiteral("With --session/--scenario: which sensor of the session to replay, "
+                                                 "upper-arm (arm_acc.csv) or shoulder (shoulder_marg.csv)."),
+                                  QStringLiteral("ROLE"), QStringLiteral("shoulder"));
+    for (const auto* o : {&link, &speed, &skew, &gen, &garbage, &truncate, &corrupt, &drop, &disconnectAt, &disconnectFor, &duration, &seed, &role}) {
         parser.addOption(*o);
     }
+    const tools::SessionOptions sessionOptions;
+    sessionOptions.addTo(parser);
     parser.process(app);
+
+    const QString roleName = parser.value(role);
+    if (roleName != QLatin1String("upper-arm") && roleName != QLatin1String("shoulder")) {
+        QTextStream(stderr) << "armrehab-shimmer-emu: --role: expected upper-arm or shoulder, got '" << roleName << "'\n";
+        return 2;
+    }
+    const double clockSpeed = number(parser, speed, 0.01, 1000);
+    shimmer::MotionSource motion = shimmer::syntheticArmMotion;
+    try {
+        if (auto session = tools::loadSession(parser, sessionOptions)) {
+            motion = shimmer::sessionMotion(*session, roleName == QLatin1String("upper-arm") ? shimmer::MotionRole::UpperArm
+                                                                                              : shimmer::MotionRole::Shoulder,
+                                            true);
+        }
+    } catch (const std::exception& e) {
+        QTextStream(stderr) << "armrehab-shimmer-emu: " << e.what() << '\n';
+        return 1;
+    }
+    // The emulator's true time starts at pty.open(); the session may have started
+    // earlier (--epoch-ms), so the motion is read that much further on.
+    auto offsetS = std::make_shared<double>(0.0);
+    auto shifted = [motion, offsetS](double tS) { return motion(tS + *offsetS); };
 
     shimmer::EmulatorParams params;
     params.clockSkewPpm = number(parser, skew, -10000, 10000);
     params.boardMajor = number(parser, gen, 1, 2) >= 2 ? 7 : 5;
     params.seed = static_cast<std::uint64_t>(number(parser, seed, 0, 1e15));
-    shimmer::ShimmerEmulator emulator(params);
+    shimmer::ShimmerEmulator emulator(params, shifted);
     shimmer::FaultPlan faults;
     faults.garbageProbability = number(parser, garbage, 0, 1);
     faults.truncateProbability = number(parser, truncate, 0, 1);
     faults.corruptProbability = number(parser, corrupt, 0, 1);
     faults.dropProbability = number(parser, drop, 0, 1);
     emulator.setFaults(faults);
-    shimmer::ShimmerEmulatorPty pty(emulator, number(parser, speed, 0.01, 1000));
+    shimmer::ShimmerEmulatorPty pty(emulator, clockSpeed);
     try {
+        *offsetS = tools::epochOffsetS(parser, sessionOptions, QDateTime::currentMSecsSinceEpoch(), clockSpeed);
         pty.open(parser.value(link));
     } catch (const std::exception& e) {
         QTextStream(stderr) << "armrehab-shimmer-emu: " << e.what() << '\n';

@@ -8,6 +8,8 @@ add_executable(devices_tests
   device_manager_test.cpp
   session_recorder_test.cpp
   sample_source_test.cpp
+  live_session_test.cpp
+  session_motion_test.cpp
   fuzz/fuzz_targets.cpp
   fuzz/fuzz_targets.h
   wait_for.h

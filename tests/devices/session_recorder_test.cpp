@@ -13,7 +13,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace armrehab::devices {
 namespace {
@@ -121,6 +126,102 @@ TEST(SessionRecorder, RecoveryDropsATornLastRowAndFinishMarksComplete) {
     EXPECT_EQ(recoverSession(d), RecoveryResult::Recovered);
     EXPECT_EQ(core::readSession(d).armAcc.size(), 10u);
     EXPECT_THROW(SessionRecorder(d, kMeta), std::runtime_error);  // never overwrites a session
+}
+
+TEST(SessionRecorder, FullDiskAtCreationNamesTheFileAndTheCause) {
+    QTemporaryDir tmp;
+    const std::filesystem::path d = tmp.filePath(QStringLiteral("s")).toStdString();
+    std::filesystem::create_directories(d);
+    // /dev/full accepts open() and fails every write with ENOSPC, like a full disk.
+    std::filesystem::create_symlink("/dev/full", d / "arm_acc.csv");
+    try {
+        SessionRecorder rec(d, kMeta);
+        FAIL() << "expected an error";
+    } catch (const std::runtime_error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("arm_acc.csv"), std::string::npos) << m;
+        EXPECT_NE(m.find(std::strerror(ENOSPC)), std::string::npos) << m;
+    }
+}
+
+// A child process records under a 64 KiB file-size limit (RLIMIT_FSIZE: every
+// write beyond it fails with EFBIG, like a disk that fills up mid-session) and
+// reports how many rows of each stream were appended before the error.
+TEST(SessionRecorder, WriteFailureMidSessionKeepsEveryRowWrittenBefore) {
+    QTemporaryDir tmp;
+    const std::filesystem::path d = tmp.filePath(QStringLiteral("s")).toStdString();
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::close(fds[0]);
+        rlimit lim{64 * 1024, 64 * 1024};
+        ::setrlimit(RLIMIT_FSIZE, &lim);
+        std::string report;
+        long rows[3] = {0, 0, 0};
+        try {
+            SessionRecorder rec(d, kMeta);
+            const double p[3] = {0.012345678, 0.45, 0.1}, q[4] = {1, 0, 0, 0}, a[3] = {0.1, 0.2, 9.81};
+            const double g[3] = {0.001, 0.002, 0.003}, m[3] = {0.5, 20.25, -40.125};
+            for (int i = 0; i < 1000000; ++i) {
+                const double t = i * 0.01;
+                rec.appendRobot(t, p, q);
+                ++rows[0];
+                rec.appendArmAcc(t + 0.001, a);
+                ++rows[1];
+                rec.appendShoulderMarg(t + 0.002, a, g, m);
+                ++rows[2];
+            }
+            report = "no error";
+        } catch (const std::exception& e) {
+            report = e.what();
+        }
+        report = std::to_string(rows[0]) + " " + std::to_string(rows[1]) + " " + std::to_string(rows[2]) + " " + report;
+        (void)!::write(fds[1], report.data(), report.size());
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    std::string report;
+    char buf[1024];
+    ssize_t n = 0;
+    while ((n = ::read(fds[0], buf, sizeof buf)) > 0) report.append(buf, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "the child died instead of reporting the error";
+    long robot = 0, arm = 0, marg = 0;
+    char message[512] = {0};
+    ASSERT_EQ(std::sscanf(report.c_str(), "%ld %ld %ld %511[^\n]", &robot, &arm, &marg, message), 4) << report;
+    const std::string m = message;
+    EXPECT_NE(m.find("shoulder_marg.csv"), std::string::npos) << m;  // its rows are the longest: it fills first
+    EXPECT_NE(m.find(std::strerror(EFBIG)), std::string::npos) << m;
+    EXPECT_GT(marg, 100);
+    // Every row appended before the failure is there, the folder parses (no torn
+    // row) and is marked interrupted; recovery has nothing left to do.
+    const core::SessionData s = core::readSession(d);
+    EXPECT_EQ(static_cast<long>(s.robot.size()), robot);
+    EXPECT_EQ(static_cast<long>(s.armAcc.size()), arm);
+    EXPECT_EQ(static_cast<long>(s.shoulderMarg.size()), marg);
+    EXPECT_NE(readText(d / "meta.json").find("\"state\": \"interrupted\""), std::string::npos);
+    EXPECT_EQ(recoverSession(d), RecoveryResult::Complete);
+    ASSERT_FALSE(s.shoulderMarg.empty());
+    EXPECT_DOUBLE_EQ(s.shoulderMarg.back().magUT.z(), -40.125);
+}
+
+TEST(SessionRecorder, UpdateMetaReplacesTheFactsAndKeepsTheSessionRunning) {
+    QTemporaryDir tmp;
+    const std::filesystem::path d = tmp.filePath(QStringLiteral("s")).toStdString();
+    SessionRecorder rec(d, kMeta);
+    std::string updated = kMeta;
+    updated.replace(updated.find("\"t_end\": 5.0"), 12, "\"t_end\": 4.5");
+    rec.updateMeta(updated);
+    const std::string text = readText(d / "meta.json");
+    EXPECT_NE(text.find("\"t_end\": 4.5"), std::string::npos);
+    EXPECT_NE(text.find("\"state\": \"running\""), std::string::npos);
+    rec.finish();
+    EXPECT_NEAR(core::readSessionMeta(d / "meta.json").margDock.tEndS, 4.5, 1e-12);
+    EXPECT_THROW(rec.updateMeta(kMeta), std::logic_error);
 }
 
 }  // namespace

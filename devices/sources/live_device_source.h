@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Real devices behind SampleSource: the two Shimmer3 units and the robot of a
+// DeviceManager, all mapped onto one session clock (issue 4, item 4).
+//
+// start() starts the session clock (t = 0 s) and every assigned link; samples
+// then leave as robotSample / armAccSample / shoulderMargSample in the
+// contract's units and frames (sensor frames as the units report them; the
+// mounting is the calibration's business). A link that drops reconnects by
+// itself (ShimmerDriver backoff, RobotLink resubscription) while the others keep
+// streaming, so a session is never stopped by one sensor; the gap shows as
+// missing samples, which the reconstruction bridges or flags.
+//
+// Per stream the emitted times strictly increase (the contract): a sample not
+// later than the previous one of its stream is dropped and counted, and so is
+// a shoulder packet that lacks the gyroscope or magnetometer (a unit configured
+// for the wrong role).
+//
+// Thread: lives in the DeviceManager's thread (an event loop); signals are
+// emitted there, connect with queued connections from other threads.
+
+#include "devices/device_manager.h"
+#include "devices/sources/sample_source.h"
+
+#include <QElapsedTimer>
+
+#include <optional>
+
+namespace armrehab::devices {
+
+/// Counters of what a LiveDeviceSource emitted and dropped.
+struct LiveSourceStats {
+    std::uint64_t robot = 0, armAcc = 0, shoulderMarg = 0;  ///< samples emitted per stream
+    std::uint64_t nonIncreasing = 0;  ///< dropped: time not after the previous sample of its stream
+    std::uint64_t wrongSensors = 0;   ///< dropped: shoulder packet without gyroscope/magnetometer, or no accelerometer
+};
+
+class LiveDeviceSource : public SampleSource {
+    Q_OBJECT
+public:
+    /// The manager must outlive the source; its roles and robot are assigned
+    /// before start() (assignments made later take effect at the next start()).
+    explicit LiveDeviceSource(DeviceManager& manager, QObject* parent = nullptr);
+    ~LiveDeviceSource() override;
+
+    /// The session's facts (from the patient record and the calibration wizard).
+    void setMeta(const core::SessionMeta& meta) { m_meta = meta; }
+    [[nodiscard]] std::optional<core::SessionMeta> meta() const override { return m_meta; }
+
+    /// Starts the session clock at 0 and connects every assigned link. Emits
+    /// started() at once, error() for each link that cannot start.
+    /// Without any assigned link, error() and no started().
+    void start() override;
+    /// Disconnects every link; nothing is emitted until the next start().
+    void stop() override;
+
+    /// Session time now, s (0 before start()).
+    [[nodiscard]] double sessionTimeS() const;
+    [[nodiscard]] const LiveSourceStats& stats() const { return m_stats; }
+    [[nodiscard]] bool running() const { return m_running; }
+
+private:
+    void onShimmer(ShimmerRole role, const ShimmerSample& s);
+    void onRobot(const RobotPoseSample& s);
+
+    DeviceManager& m_manager;
+    std::optional<core::SessionMeta> m_meta;
+    QElapsedTimer m_clock;
+    bool m_running = false;
+    double m_lastRobotS = -1e300, m_lastArmS = -1e300, m_lastMargS = -1e300;
+    LiveSourceStats m_stats;
+};
+
+}  // namespace armrehab::devices

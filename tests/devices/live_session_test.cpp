@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The live path of a session, as the application runs it: emulated Shimmer3 units
+// (byte-level, on pseudo-terminals) and the robot simulator (UDP) replay the
+// virtual patient; DeviceManager + LiveDeviceSource put their samples on one
+// session clock; SessionRecording writes the contract folder while it runs. The
+// recording is then checked against the simulation's own truth.
+#include "core/analysis/movement_analysis.h"
+#include "core/reconstruction/session_reconstructor.h"
+#include "core/session/session_io.h"
+#include "core/simulation/virtual_patient.h"
+#include "devices/device_manager.h"
+#include "devices/recording/session_recording.h"
+#include "devices/robot/replay_path.h"
+#include "devices/robot/robot_simulator.h"
+#include "devices/shimmer/session_motion.h"
+#include "devices/shimmer/shimmer_emulator_pty.h"
+#include "devices/sources/live_device_source.h"
+#include "wait_for.h"
+
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace armrehab::devices {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// A short session: calibration phases of 9.5 s and four roulette movements (≈ 23 s).
+core::sim::Scenario shortScenario() {
+    core::sim::Scenario sc;
+    sc.name = "live_short";
+    sc.seed = 5;
+    sc.timeline.dockS = 3.0;
+    sc.timeline.carryS = 2.0;
+    sc.timeline.settleS = 1.5;
+    sc.timeline.referenceS = 3.0;
+    sc.exercise.movements = 4;
+    sc.exercise.outS = 1.0;
+    sc.exercise.backS = 1.0;
+    sc.exercise.holdTargetS = 0.3;
+    sc.exercise.holdCenterS = 0.5;
+    sc.exercise.tailS = 1.0;
+    return sc;
+}
+
+template <typename Sample, typename Get>
+Eigen::VectorXd interpolate(const std::vector<Sample>& v, double t, Get get) {
+    auto it = std::lower_bound(v.begin(), v.end(), t, [](const Sample& s, double x) { return s.t < x; });
+    if (it == v.begin()) return get(v.front());
+    if (it == v.end()) return get(v.back());
+    const Sample& b = *it;
+    const Sample& a = *(it - 1);
+    const double w = (t - a.t) / (b.t - a.t);
+    return (1 - w) * get(a) + w * get(b);
+}
+
+core::SessionMeta shifted(core::SessionMeta m, double dt) {
+    m.margDock.tStartS -= dt;
+    m.margDock.tEndS -= dt;
+    m.referencePose.tStartS -= dt;
+    m.referencePose.tEndS -= dt;
+    if (m.exercise) m.exercise->startS -= dt;
+    return m;
+}
+
+TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
+    const core::sim::SimulationOutput sim = core::sim::simulate(shortScenario());
+    const core::SessionData& original = sim.session;
+    QTemporaryDir dir;
+
+    // One epoch for every device: original session time = wall time − epoch.
+    const Clock::time_point epoch = Clock::now();
+    shimmer::EmulatorParams armParams, shoulderParams;
+    armParams.seed = 21;
+    shoulderParams.seed = 22;
+    shoulderParams.boardMajor = 7;  // second-generation board: the other magnetometer
+    auto armOffset = std::make_shared<double>(0.0), shoulderOffset = std::make_shared<double>(0.0),
+         robotOffset = std::make_shared<double>(0.0);
+    const auto armMotion = shimmer::sessionMotion(original, shimmer::MotionRole::UpperArm, false);
+    const auto shoulderMotion = shimmer::sessionMotion(original, shimmer::MotionRole::Shoulder, false);
+    const double t0 = original.robot.front().t;  // the motion's time 0 (session_motion.h)
+    shimmer::ShimmerEmulator armEmu(armParams, [&](double t) { return armMotion(t + *armOffset); });
+    shimmer::ShimmerEmulator shoulderEmu(shoulderParams, [&](double t) { return shoulderMotion(t + *shoulderOffset); });
+    shimmer::ShimmerEmulatorPty armPty(armEmu, 1.0), shoulderPty(shoulderEmu, 1.0);
+    *armOffset = secondsSince(epoch) - t0;
+    armPty.open(dir.filePath(QStringLiteral("arm")));
+    *shoulderOffset = secondsSince(epoch) - t0;
+    shoulderPty.open(dir.filePath(QStringLiteral("shoulder")));
+    const RobotPath robotPath = replayRobotSamples(original.robot, false);
+    RobotSimulator robot(RobotSimParams{}, [&](double t) { return robotPath(t + *robotOffset); });
+    *robotOffset = secondsSince(epoch) - t0;
+    robot.listen();
+
+    DeviceManager manager;
+    manager.assign(ShimmerRole::UpperArm, armPty.devicePath());
+    manager.assign(ShimmerRole::Shoulder, shoulderPty.devicePath());
+    RobotLinkParams rp;
+    rp.robotPort = robot.port();
+    manager.assignRobot(rp);
+    LiveDeviceSource source(manager);
+    QStringList errors;
+    QObject::connect(&source, &SampleSource::error, [&](const QString& e) { errors << e; });
+
+    // The recording starts with the patient's facts; the calibration intervals
+    // become known during the session (here: the simulation's, on this clock).
+    const std::filesystem::path out = dir.filePath(QStringLiteral("session")).toStdString();
+    source.start();
+    const double shift = secondsSince(epoch) - source.sessionTimeS();  // original time = recorded time + shift
+    SessionRecording recording(source, out, original.meta);
+    recording.updateMeta(shifted(original.meta, shift));
+    const double endOriginalS = original.robot.back().t;
+    ASSERT_TRUE(test::waitFor([&] { return secondsSince(epoch) > endOriginalS + 0.3; }, 60000));
+    recording.finish();
+    source.stop();
+    EXPECT_TRUE(errors.isEmpty()) << errors.join(QStringLiteral("; ")).toStdString();
+    EXPECT_FALSE(recording.hasFailed()) << recording.errorString().toStdString();
+
+    // The folder is a complete contract session.
+    const core::SessionData rec = core::readSession(out);
+    std::ostringstream metaText;
+    metaText << std::ifstream(out / "meta.json").rdbuf();
+    EXPECT_NE(metaText.str().find("\"state\": \"complete\""), std::string::npos);
+    EXPECT_EQ(rec.robot.size(), recording.stats().robot);
+    EXPECT_EQ(rec.armAcc.size(), source.stats().armAcc);
+    EXPECT_EQ(rec.shoulderMarg.size(), source.stats().shoulderMarg);
+
+    // Every stream covers the session at its rate, nothing lost on a clean link.
+    auto expectCovers = [&](const char* name, double first, double last, std::size_t count, double rateHz) {
+        EXPECT_LT(first, 0.5) << name;  // the links are up within half a second
+        EXPECT_GT(last, endOriginalS - shift) << name;
+        EXPECT_NEAR(static_cast<double>(count), rateHz * (last - first) + 1, 2.0) << name;
+    };
+    expectCovers("robot", rec.robot.front().t, rec.robot.back().t, rec.robot.size(), 100.0);
+    expectCovers("arm", rec.armAcc.front().t, rec.armAcc.back().t, rec.armAcc.size(), 102.4);
+    expectCovers("shoulder", rec.shoulderMarg.front().t, rec.shoulderMarg.back().t, rec.shoulderMarg.size(), 102.4);
+    EXPECT_EQ(manager.quality(ShimmerRole::UpperArm).packetLossPercent, 0.0);
+    EXPECT_EQ(manager.quality(ShimmerRole::Shoulder).packetLossPercent, 0.0);
+    EXPECT_TRUE(manager.robotQuality().assigned);
+    EXPECT_LT(manager.robotQuality().packetLossPercent, 0.5);
+
+    // Values: what the original session holds at the same instant, within the
+    // sensors' quantisation and the clock alignment (δmin of a local link ≲ 1 ms).
+    auto worst = [](auto&& f, const auto& v) {
+        double w = 0, wt = 0, sum = 0;
+        for (const auto& s : v) {
+            const double e = f(s);
+            sum += e * e;
+            if (e > w) {
+                w = e;
+                wt = s.t;
+            }
+        }
+        std::cout << "  worst " << w << " at " << wt << " s, rms " << std::sqrt(sum / static_cast<double>(v.size())) << "\n";
+        return w;
+    };
+    const double robotErrM = worst(
+        [&](const core::RobotSample& s) {
+            const auto p = interpolate(original.robot, s.t + shift, [](const core::RobotSample& o) -> Eigen::VectorXd { return o.p_r_ee; });
+            return (s.p_r_ee - p.head<3>()).norm();
+        },
+        rec.robot);
+    const double accErr = worst(
+        [&](const core::AccSample& s) {
+            const auto a = interpolate(original.armAcc, s.t + shift, [](const core::AccSample& o) -> Eigen::VectorXd { return o.accMPerS2; });
+            return (s.accMPerS2 - a.head<3>()).norm();
+        },
+        rec.armAcc);
+    const double gyrErr = worst(
+        [&](const core::MargSample& s) {
+            const auto g =
+                interpolate(original.shoulderMarg, s.t + shift, [](const core::MargSample& o) -> Eigen::VectorXd { return o.gyrRadPerS; });
+            return (s.gyrRadPerS - g.head<3>()).norm();
+        },
+        rec.shoulderMarg);
+    std::cout << "live session: " << rec.robot.size() << " robot, " << rec.armAcc.size() << " arm, " << rec.shoulderMarg.size()
+              << " shoulder samples; worst robot " << robotErrM * 1e3 << " mm, acc " << accErr << " m/s^2, gyro " << gyrErr
+              << " rad/s\n";
+    // Measured: 0.87 mm, 0.010 m/s², 0.0006 rad/s.
+    EXPECT_LT(robotErrM, 0.0015);  // the handle moves ≤ 0.35 m/s: ≤ 4 ms of clock error
+    EXPECT_LT(accErr, 0.05);       // 12-bit ±2 g quantisation ≈ 0.01 m/s² plus the noise between two sampling grids
+    EXPECT_LT(gyrErr, 0.005);
+
+    // The recording reconstructs like the original: joint angles against the truth.
+    const core::ReconstructionResult result = core::reconstructSession(rec);
+    ASSERT_GT(result.samples.size(), 500u);
+    double sq = 0;
+    std::size_t n = 0;
+    for (const auto& r : result.samples) {
+        if (!r.valid() || r.flags != core::kReconOk) continue;
+        const auto q = interpolate(sim.truth, r.tS + shift, [](const core::sim::TruthSample& o) -> Eigen::VectorXd { return o.qRad; });
+        sq += (r.qRad - q).squaredNorm() / core::kArmDof;
+        ++n;
+    }
+    ASSERT_GT(n, result.samples.size() * 9 / 10);
+    const double rmse = std::sqrt(sq / static_cast<double>(n));
+    const auto track = core::toTrack(result);
+    const core::ExerciseResult ex = core::analyseExercise(track, result.calibration.p_s_ref_r, core::rouletteLayout(rec.meta));
+    std::cout << "live session: joint RMSE " << rmse << " rad over " << n << " samples, " << ex.movements.size() << " movements\n";
+    EXPECT_LT(rmse, 0.01);  // the offline bound of the reconstruction tests; measured 0.0018 rad
+    EXPECT_EQ(ex.movements.size(), 4u);
+}
+
+TEST(LiveSession, RecordingKeepsEveryGoodSampleThroughFaultsAndADisconnect) {
+    QTemporaryDir dir;
+    shimmer::EmulatorParams params;
+    params.seed = 9;
+    shimmer::ShimmerEmulator emu(params);
+    shimmer::FaultPlan faults;
+    faults.garbageProbability = 0.02;
+    faults.truncateProbability = 0.01;
+    faults.corruptProbability = 0.01;
+    faults.dropProbability = 0.005;
+    emu.setFaults(faults);
+    shimmer::ShimmerEmulatorPty pty(emu, 10.0);
+    pty.open(dir.filePath(QStringLiteral("shoulder")));
+
+    DeviceManager manager;
+    ShimmerConfig config;
+    config.crcBytes = 2;
+    config.reconnectInitialMs = 20;
+    manager.assign(ShimmerRole::Shoulder, pty.devicePath(), config);
+    std::vector<ShimmerSample> delivered;
+    QObject::connect(&manager, &DeviceManager::sample, [&](ShimmerRole, const ShimmerSample& s) { delivered.push_back(s); });
+    int linkLost = 0;
+    QObject::connect(manager.driver(ShimmerRole::Shoulder), &ShimmerDriver::linkLost, [&] { ++linkLost; });
+    LiveDeviceSource source(manager);
+    const std::filesystem::path out = dir.filePath(QStringLiteral("session")).toStdString();
+    source.start();
+    SessionRecording recording(source, out, core::SessionMeta{});
+
+    ASSERT_TRUE(test::waitFor([&] { return pty.trueTimeS() > 15.0; }, 20000));
+    pty.disconnectFor(3.0);
+    ASSERT_TRUE(test::waitFor([&] { return linkLost == 1 && manager.quality(ShimmerRole::Shoulder).state == ShimmerDriver::State::Streaming; },
+                              20000));
+    const double restartedAt = pty.trueTimeS();
+    ASSERT_TRUE(test::waitFor([&] { return pty.trueTimeS() > restartedAt + 15.0; }, 20000));
+    recording.finish();
+    source.stop();
+
+    // Every sample the driver delivered is a row, in order, with its values.
+    const auto rows = core::readShoulderMargCsv(out / "shoulder_marg.csv");
+    ASSERT_EQ(rows.size(), delivered.size());
+    ASSERT_GT(rows.size(), 2000u);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto& d = delivered[i];
+        ASSERT_NEAR(rows[i].t, d.sessionTimeS, 1e-9 * std::max(1.0, d.sessionTimeS)) << i;
+        for (int k = 0; k < 3; ++k) {
+            const auto kk = static_cast<std::size_t>(k);
+            ASSERT_NEAR(rows[i].accMPerS2[k], d.value.accMPerS2[kk], 1e-8) << i;
+            ASSERT_NEAR(rows[i].gyrRadPerS[k], d.value.gyrRadPerS[kk], 1e-8) << i;
+            ASSERT_NEAR(rows[i].magUT[k], d.value.magUT[kk], 1e-7) << i;
+        }
+    }
+    // The loss was counted (faults and the outage) and reported.
+    const auto q = manager.quality(ShimmerRole::Shoulder);
+    EXPECT_GT(q.packetLossPercent, 1.0);
+    EXPECT_GE(q.reconnects, 1u);
+    EXPECT_EQ(source.stats().wrongSensors, 0u);
+}
+
+TEST(LiveSource, WithoutAnyAssignedDeviceReportsAnErrorAndDoesNotStart) {
+    DeviceManager manager;
+    LiveDeviceSource source(manager);
+    QString error;
+    bool started = false;
+    QObject::connect(&source, &SampleSource::error, [&](const QString& e) { error = e; });
+    QObject::connect(&source, &SampleSource::started, [&] { started = true; });
+    source.start();
+    EXPECT_FALSE(started);
+    EXPECT_FALSE(source.running());
+    EXPECT_TRUE(error.contains(QStringLiteral("No device is assigned"))) << error.toStdString();
+}
+
+TEST(LiveSource, ARobotThatStopsAnsweringIsReportedAndResubscribed) {
+    RobotSimulator robot;
+    robot.listen();
+    const quint16 port = robot.port();
+    DeviceManager manager;
+    RobotLinkParams rp;
+    rp.robotPort = port;
+    rp.timeoutMs = 300;
+    rp.heartbeatMs = 50;
+    manager.assignRobot(rp);
+    LiveDeviceSource source(manager);
+    QStringList errors;
+    std::size_t poses = 0;
+    QObject::connect(&source, &SampleSource::error, [&](const QString& e) { errors << e; });
+    QObject::connect(&source, &SampleSource::robotSample, [&](const core::RobotSample&) { ++poses; });
+    source.start();
+    ASSERT_TRUE(test::waitFor([&] { return poses > 50 && manager.robotQuality().connected; }, 5000));
+    robot.close();
+    ASSERT_TRUE(test::waitFor([&] { return !errors.isEmpty(); }, 5000));
+    EXPECT_TRUE(errors.front().startsWith(QStringLiteral("robot:"))) << errors.front().toStdString();
+    EXPECT_FALSE(manager.robotQuality().connected);
+    EXPECT_EQ(manager.robotQuality().linkLosses, 1u);
+    // The robot comes back on the same port: the link resubscribes by itself.
+    RobotSimParams again;
+    again.port = port;
+    RobotSimulator robot2(again);
+    robot2.listen();
+    const std::size_t before = poses;
+    ASSERT_TRUE(test::waitFor([&] { return poses > before + 50; }, 5000));
+    EXPECT_TRUE(manager.robotQuality().connected);
+    source.stop();
+}
+
+}  // namespace
+}  // namespace armrehab::devices
