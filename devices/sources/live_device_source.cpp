@@ -21,7 +21,7 @@ LiveDeviceSource::~LiveDeviceSource() {
 }
 
 double LiveDeviceSource::sessionTimeS() const {
-    return m_clock.isValid() ? static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 : 0.0;
+    return m_startTimeS + (m_clock.isValid() ? static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 : 0.0);
 }
 
 void LiveDeviceSource::start() {

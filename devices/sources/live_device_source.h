@@ -54,7 +54,10 @@ public:
     /// Disconnects every link; nothing is emitted until the next start().
     void stop() override;
 
-    /// Session time now, s (0 before start()).
+    /// Session time at the moment of start(), s (default 0): lets a recording share
+    /// its time origin with other tools (e.g. armrehab-cli record --epoch-ms).
+    void setStartTimeS(double t) { m_startTimeS = t; }
+    /// Session time now, s (the start time before start()).
     [[nodiscard]] double sessionTimeS() const;
     [[nodiscard]] const LiveSourceStats& stats() const { return m_stats; }
     [[nodiscard]] bool running() const { return m_running; }
@@ -67,6 +70,7 @@ private:
     std::optional<core::SessionMeta> m_meta;
     QElapsedTimer m_clock;
     bool m_running = false;
+    double m_startTimeS = 0.0;
     double m_lastRobotS = -1e300, m_lastArmS = -1e300, m_lastMargS = -1e300;
     LiveSourceStats m_stats;
 };

@@ -24,14 +24,18 @@ CliResult runCli(const QStringList& args, const QProcessEnvironment& env, int ti
     return result;
 }
 
-CliResult runCli(const QStringList& args, int timeoutMs) {
+QProcessEnvironment isolatedEnvironment() {
     static QTemporaryDir home;  // one private tree per test process
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("HOME"), home.path());
     env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
-    return runCli(args, env, timeoutMs);
+    return env;
 }
+
+CliResult runCli(const QStringList& args, int timeoutMs) { return runCli(args, isolatedEnvironment(), timeoutMs); }
+
+QString cliPath() { return QStringLiteral(ARMREHAB_CLI_PATH); }
 
 QString sharedDir() { return QStringLiteral(ARMREHAB_SHARED_DIR); }
 

@@ -21,6 +21,11 @@ struct CliResult {
 CliResult runCli(const QStringList& args, int timeoutMs = 120000);
 CliResult runCli(const QStringList& args, const QProcessEnvironment& env, int timeoutMs = 120000);
 
+/// This process's environment with HOME and the XDG folders in a private temporary tree.
+QProcessEnvironment isolatedEnvironment();
+/// Path of the armrehab-cli executable under test.
+QString cliPath();
+
 /// Path of the shared materials folder (paper, specs, BROAD data).
 QString sharedDir();
 /// Path of tests/cli/data.

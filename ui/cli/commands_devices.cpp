@@ -1,11 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Command group: shimmer-decode (docs/devices.md).
+// Command group: shimmer-decode, record, recover (docs/devices.md).
+#include "core/session/session_io.h"
+#include "devices/device_manager.h"
+#include "devices/recording/session_recording.h"
 #include "devices/shimmer/shimmer_capture_decoder.h"
+#include "devices/sources/live_device_source.h"
 #include "ui/cli/command.h"
 
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QThread>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
+#include <QHostInfo>
+#include <QTimer>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 
 namespace armrehab::cli {
@@ -96,12 +109,228 @@ int runShimmerDecode(const QStringList& args, CliIo& io) {
     return 0;
 }
 
+std::atomic<bool> g_stopRequested{false};
+
+/// "HOST[:PORT]" → robot link parameters (default port of docs/robot-protocol.md).
+devices::RobotLinkParams robotParams(const QString& spec) {
+    devices::RobotLinkParams p;
+    QString host = spec;
+    const qsizetype colon = spec.lastIndexOf(QLatin1Char(':'));
+    if (colon > 0) {
+        bool ok = false;
+        const uint port = spec.mid(colon + 1).toUInt(&ok);
+        if (!ok || port == 0 || port > 65535) {
+            throw UsageError(QStringLiteral("record: --robot: expected HOST[:PORT] with a port 1..65535, got '%1'").arg(spec).toStdString());
+        }
+        p.robotPort = static_cast<quint16>(port);
+        host = spec.left(colon);
+    }
+    QHostAddress address(host);
+    if (address.isNull()) {
+        const QHostInfo info = QHostInfo::fromName(host);
+        if (info.addresses().isEmpty()) throw RunError(QStringLiteral("record: --robot: cannot resolve host '%1'").arg(host).toStdString());
+        address = info.addresses().first();
+    }
+    p.robotAddress = address;
+    return p;
+}
+
+QString linkLine(const char* name, const devices::LinkQuality& q, std::uint64_t samples) {
+    return QStringLiteral("%1: %2 samples, %3 % lost, %4 reconnects%5")
+        .arg(QLatin1String(name))
+        .arg(samples)
+        .arg(q.packetLossPercent, 0, 'f', 2)
+        .arg(q.reconnects)
+        .arg(q.batteryMilliVolt > 0 ? QStringLiteral(", battery %1 mV").arg(q.batteryMilliVolt, 0, 'f', 0) : QString());
+}
+
+int runRecord(const QStringList& args, CliIo& io) {
+    QCommandLineParser parser;
+    const QCommandLineOption upperArm(QStringLiteral("upper-arm"),
+                                      QStringLiteral("Upper-arm Shimmer3: Bluetooth MAC or serial device (/dev/rfcomm0)."),
+                                      QStringLiteral("DEVICE"));
+    const QCommandLineOption shoulder(QStringLiteral("shoulder"), QStringLiteral("Shoulder Shimmer3 (MARG): Bluetooth MAC or serial device."),
+                                      QStringLiteral("DEVICE"));
+    const QCommandLineOption robot(QStringLiteral("robot"), QStringLiteral("Robot link, HOST[:PORT] (default port 47800)."),
+                                   QStringLiteral("HOST"));
+    const QCommandLineOption meta(QStringLiteral("meta"),
+                                  QStringLiteral("meta.json with the subject, mounting and calibration timeline of the session."),
+                                  QStringLiteral("FILE"));
+    const QCommandLineOption duration(QStringLiteral("duration"), QStringLiteral("Stop after S seconds (default: at Ctrl+C)."),
+                                      QStringLiteral("S"));
+    const QCommandLineOption crc(QStringLiteral("crc"), QStringLiteral("Shimmer checksum bytes 0, 1 or 2 (default 2 when supported)."),
+                                 QStringLiteral("N"), QStringLiteral("2"));
+    const QCommandLineOption rate(QStringLiteral("rate"), QStringLiteral("Shimmer sampling rate, Hz (default 102.4)."), QStringLiteral("HZ"),
+                                  QStringLiteral("102.4"));
+    const QCommandLineOption epoch(QStringLiteral("epoch-ms"),
+                                   QStringLiteral("Session time 0 is this instant (ms since 1970, UTC), shared with other tools; "
+                                                  "recording starts then, or at once with the elapsed time if it has passed."),
+                                   QStringLiteral("MS"));
+    for (const auto* o : {&upperArm, &shoulder, &robot, &meta, &duration, &crc, &rate, &epoch}) parser.addOption(*o);
+    parser.addPositionalArgument(QStringLiteral("SESSION_DIR"), QStringLiteral("Folder to create (must not hold a session)"));
+    parseOrThrow(parser, QStringLiteral("record"), args, 1, 1);
+    if (!parser.isSet(meta)) throw UsageError("record: expected --meta FILE (subject, mounting, calibration timeline), got none");
+    if (!parser.isSet(upperArm) && !parser.isSet(shoulder) && !parser.isSet(robot)) {
+        throw UsageError("record: expected at least one of --upper-arm, --shoulder, --robot, got none");
+    }
+    auto number = [&](const QCommandLineOption& o, double lo, double hi) {
+        bool ok = false;
+        const double v = parser.value(o).toDouble(&ok);
+        if (!ok || !(v >= lo && v <= hi)) {
+            throw UsageError(
+                QStringLiteral("record: --%1: expected a number in [%2, %3], got '%4'").arg(o.names().first()).arg(lo).arg(hi).arg(parser.value(o)).toStdString());
+        }
+        return v;
+    };
+    devices::ShimmerConfig config;
+    config.crcBytes = static_cast<int>(number(crc, 0, 2));
+    config.samplingRateHz = number(rate, 1, 1024);
+    const double runForS = parser.isSet(duration) ? number(duration, 0.1, 86400.0 * 7) : 0.0;
+    core::SessionMeta sessionMeta;
+    try {
+        sessionMeta = core::readSessionMeta(parser.value(meta).toStdString());
+    } catch (const std::exception& e) {
+        throw RunError(e.what());
+    }
+
+    devices::DeviceManager manager;
+    if (parser.isSet(upperArm)) manager.assign(devices::ShimmerRole::UpperArm, parser.value(upperArm), config);
+    if (parser.isSet(shoulder)) manager.assign(devices::ShimmerRole::Shoulder, parser.value(shoulder), config);
+    if (parser.isSet(robot)) manager.assignRobot(robotParams(parser.value(robot)));
+    devices::LiveDeviceSource source(manager);
+    source.setMeta(sessionMeta);
+    QObject::connect(&source, &devices::SampleSource::error, [&](const QString& m) {
+        io.err << "record: " << m << '\n';
+        io.err.flush();
+    });
+
+    if (parser.isSet(epoch)) {
+        bool ok = false;
+        const qint64 epochMs = parser.value(epoch).toLongLong(&ok);
+        if (!ok) throw UsageError(QStringLiteral("record: --epoch-ms: expected an integer, got '%1'").arg(parser.value(epoch)).toStdString());
+        const qint64 waitMs = epochMs - QDateTime::currentMSecsSinceEpoch();
+        if (waitMs > 600000) throw UsageError("record: --epoch-ms: expected an instant at most 10 minutes ahead");
+        if (waitMs > 0) QThread::msleep(static_cast<unsigned long>(waitMs));
+        source.setStartTimeS(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - epochMs) * 1e-3);
+    }
+    const std::filesystem::path dir = parser.positionalArguments().first().toStdString();
+    std::unique_ptr<devices::SessionRecording> recording;
+    source.start();
+    try {
+        recording = std::make_unique<devices::SessionRecording>(source, dir, sessionMeta);
+    } catch (const std::exception& e) {
+        source.stop();
+        throw RunError(e.what());
+    }
+    QEventLoop loop;
+    bool diskFailed = false;
+    QObject::connect(recording.get(), &devices::SessionRecording::recordingFailed, [&](const QString& m) {
+        io.err << "record: recording stopped: " << m << '\n';
+        diskFailed = true;
+        loop.quit();
+    });
+    // Every failure of a link is reported; a unit that cannot be opened or configured
+    // at all stops the recording (a link lost later reconnects and the session goes on).
+    QStringList failedUnits;
+    for (const auto role : {devices::ShimmerRole::UpperArm, devices::ShimmerRole::Shoulder}) {
+        if (auto* d = manager.driver(role)) {
+            QObject::connect(d, &devices::ShimmerDriver::stateChanged, [&loop, &failedUnits, d, role](devices::ShimmerDriver::State st) {
+                if (st == devices::ShimmerDriver::State::Failed) {
+                    failedUnits << QStringLiteral("%1: %2").arg(QLatin1String(devices::roleName(role)), d->lastError());
+                    loop.quit();
+                }
+            });
+        }
+    }
+    g_stopRequested = false;
+    std::signal(SIGINT, [](int) { g_stopRequested = true; });
+    std::signal(SIGTERM, [](int) { g_stopRequested = true; });
+    QElapsedTimer clock;
+    clock.start();
+    double lastReportS = source.sessionTimeS();
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        const double t = source.sessionTimeS();
+        if (g_stopRequested || (runForS > 0 && clock.elapsed() >= runForS * 1e3)) loop.quit();
+        if (t - lastReportS >= 5.0) {  // a progress line every 5 s
+            lastReportS = t;
+            const auto& st = recording->stats();
+            io.err << QStringLiteral("record: %1 s: robot %2, upper arm %3, shoulder %4 rows\n")
+                          .arg(t, 0, 'f', 0)
+                          .arg(st.robot)
+                          .arg(st.armAcc)
+                          .arg(st.shoulderMarg);
+            io.err.flush();
+        }
+    });
+    poll.start(20);
+    loop.exec();
+    poll.stop();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    const bool completed = !diskFailed && !recording->hasFailed();
+    if (completed) recording->finish();
+    source.stop();
+
+    const auto& st = source.stats();
+    io.err << "record: " << QString::fromStdString(dir.string()) << ": " << QString::number(source.sessionTimeS(), 'f', 1) << " s\n";
+    if (manager.driver(devices::ShimmerRole::UpperArm)) {
+        io.err << linkLine("upper arm", manager.quality(devices::ShimmerRole::UpperArm), st.armAcc) << '\n';
+    }
+    if (manager.driver(devices::ShimmerRole::Shoulder)) {
+        io.err << linkLine("shoulder", manager.quality(devices::ShimmerRole::Shoulder), st.shoulderMarg) << '\n';
+    }
+    if (manager.robotLink()) {
+        const auto q = manager.robotQuality();
+        io.err << QStringLiteral("robot: %1 samples, %2 % lost, %3 link losses\n").arg(st.robot).arg(q.packetLossPercent, 0, 'f', 2).arg(q.linkLosses);
+    }
+    if (st.nonIncreasing + st.wrongSensors > 0) {
+        io.err << "record: dropped " << st.nonIncreasing << " out-of-order and " << st.wrongSensors << " wrong-sensor samples\n";
+    }
+    if (!completed) throw RunError(("record: the session was kept up to the failure and is marked interrupted: " + dir.string()));
+    if (!failedUnits.isEmpty()) {
+        throw RunError(QStringLiteral("record: %1 (the samples recorded so far are kept in %2)")
+                           .arg(failedUnits.join(QStringLiteral("; ")), QString::fromStdString(dir.string()))
+                           .toStdString());
+    }
+    return 0;
+}
+
+int runRecover(const QStringList& args, CliIo& io) {
+    QCommandLineParser parser;
+    parser.addPositionalArgument(QStringLiteral("SESSION_DIR"), QStringLiteral("Recorded session folder(s)"), QStringLiteral("DIR..."));
+    parseOrThrow(parser, QStringLiteral("recover"), args, 1, 1 << 20);
+    int rc = 0;
+    for (const QString& d : parser.positionalArguments()) {
+        try {
+            switch (devices::recoverSession(d.toStdString())) {
+                case devices::RecoveryResult::Complete: io.out << d << ": complete, nothing to recover\n"; break;
+                case devices::RecoveryResult::Recovered: io.out << d << ": recovered, marked interrupted\n"; break;
+                case devices::RecoveryResult::NotASession:
+                    io.err << "recover: " << d << ": expected a session folder with meta.json, got none\n";
+                    rc = 1;
+                    break;
+            }
+        } catch (const std::exception& e) {
+            io.err << "recover: " << d << ": " << e.what() << '\n';
+            rc = 1;
+        }
+    }
+    return rc;
+}
+
 }  // namespace
 
 std::vector<Command> deviceCommands() {
     return {
         {QStringLiteral("shimmer-decode"), QStringLiteral("CAPTURE.bin --out FILE.csv [--crc N] [--timestamp-bytes N]"),
          QStringLiteral("Decode a raw Shimmer3 capture into calibrated samples (SI units)."), runShimmerDecode},
+        {QStringLiteral("record"),
+         QStringLiteral("SESSION_DIR --meta META.json [--upper-arm DEV] [--shoulder DEV] [--robot HOST[:PORT]] [--duration S] "
+                        "[--crc N] [--rate HZ]"),
+         QStringLiteral("Record a live session from the sensors and the robot into a session folder (crash-safe)."), runRecord},
+        {QStringLiteral("recover"), QStringLiteral("SESSION_DIR..."),
+         QStringLiteral("Repair sessions left by a crash or power loss (torn last rows cut, marked interrupted)."), runRecover},
     };
 }
 
