@@ -487,23 +487,28 @@ struct OnlineReconstructor::Feeder : MargFeeder {
     using MargFeeder::MargFeeder;
 };
 
+namespace {
+
+/// The meta of the right arm the reconstruction works on (a left arm is its mirror image).
+SessionMeta rightArmMeta(const SessionMeta& meta) {
+    if (meta.side != ArmSide::Left) return meta;
+    SessionData tmp;
+    tmp.meta = meta;
+    return mirroredSession(tmp).meta;
+}
+
+}  // namespace
+
 OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
-    : m_meta(meta),
+    : m_meta(rightArmMeta(meta)),
       m_left(meta.side == ArmSide::Left),
       m_params(params),
-      m_nominal(),
+      m_nominal(nominalGeometry(m_meta)),
       m_feeder(std::make_shared<Feeder>(params.reconstruction)),
-      m_ik(ArmModel(), params.reconstruction.ik) {
+      m_ik(m_nominal.model, params.reconstruction.ik) {
     if (!(params.latencyS >= 0.0) || !(params.windowS >= 1.0)) {
         throw std::invalid_argument("OnlineReconstructor: expected latencyS >= 0 and windowS >= 1 s");
     }
-    if (m_left) {
-        SessionData tmp;
-        tmp.meta = meta;
-        m_meta = mirroredSession(tmp).meta;
-    }
-    m_nominal = nominalGeometry(m_meta);
-    m_ik = ArmIkIntegrator(m_nominal.model, params.reconstruction.ik);
 }
 
 void OnlineReconstructor::addRobot(const RobotSample& sample) {
