@@ -191,6 +191,12 @@ CsvTable parseCsv(std::string_view text, const std::string& fileName, const CsvR
         for (std::size_t c = 0; c < wanted.size(); ++c) {
             if (wanted[c].name == options.strictlyIncreasing) increasingCol = c;
         }
+        if (increasingCol == wanted.size() && options.columns.empty()) {
+            // Reading all header columns, the required one is missing from the file: a
+            // problem of the input, not of the caller.
+            throw FileFormatError(fileName, 1, "missing column '" + options.strictlyIncreasing +
+                                                   "' (header: " + std::string(header.text.substr(0, 200)) + ")");
+        }
         if (increasingCol == wanted.size()) {
             throw std::invalid_argument("parseCsv: strictlyIncreasing column '" + options.strictlyIncreasing +
                                         "' is not among the requested columns");

@@ -62,7 +62,10 @@ struct CsvReadOptions {
     /// header columns, none allowing NaN.
     std::vector<CsvColumn> columns;
     /// Name of a required column whose values must be strictly increasing
-    /// (e.g. "t"); empty for no check. NaN is never allowed in it.
+    /// (e.g. "t"); empty for no check. NaN is never allowed in it. With
+    /// `columns` empty, a header without it is a FileFormatError ("missing
+    /// column"); otherwise it must be one of `columns` (std::invalid_argument:
+    /// a caller bug).
     std::string strictlyIncreasing;
     /// Minimum number of data rows; fewer is an error.
     std::size_t minRows = 0;

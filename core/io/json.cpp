@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/io/json.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -351,17 +352,42 @@ private:
         const auto [ptr, ec] = std::from_chars(m_text.data() + start, m_text.data() + p, value);
         if (ec == std::errc::result_out_of_range) {
             // Underflow to zero is harmless; overflow is not representable.
-            bool tiny = false;
             const std::string_view digits = m_text.substr(start, p - start);
-            const std::size_t e = digits.find_first_of("eE");
-            if (e != std::string_view::npos && e + 1 < digits.size() && digits[e + 1] == '-') tiny = true;
-            if (!tiny) failAt(start, "expected a number that fits a double, got " + std::string(digits));
+            if (!underflowsToZero(digits)) failAt(start, "expected a number that fits a double, got " + std::string(digits));
             value = 0.0;
         } else if (ec != std::errc() || ptr != m_text.data() + p) {
             failAt(start, "expected a number");
         }
         m_pos = p;
         return value;
+    }
+
+    /// For a number (JSON grammar) that std::from_chars reports out of range:
+    /// true if it is below the smallest subnormal, false if above the largest
+    /// double. from_chars does not say which and the exponent's sign alone
+    /// cannot (1000…0e-1 overflows, 0.000…01 underflows); the decimal
+    /// magnitude can: the value is 0.d… × 10^(magnitude + exponent) with a
+    /// non-zero d, so it is below 1 exactly when that power is <= 0.
+    static bool underflowsToZero(std::string_view number) noexcept {
+        if (!number.empty() && number.front() == '-') number.remove_prefix(1);
+        const std::size_t e = number.find_first_of("eE");
+        const std::string_view mantissa = number.substr(0, e);
+        long long exponent = 0;
+        if (e != std::string_view::npos) {
+            std::string_view digits = number.substr(e + 1);
+            const bool negative = !digits.empty() && digits.front() == '-';
+            if (!digits.empty() && (digits.front() == '-' || digits.front() == '+')) digits.remove_prefix(1);
+            // Saturated: far beyond any double, and no overflow of the accumulator.
+            for (const char c : digits) exponent = std::min(exponent * 10 + (c - '0'), 1'000'000'000LL);
+            if (negative) exponent = -exponent;
+        }
+        const std::size_t point = mantissa.find('.');
+        const std::size_t intLength = point == std::string_view::npos ? mantissa.size() : point;
+        const std::size_t first = mantissa.find_first_not_of("0.");
+        if (first == std::string_view::npos) return true;  // zero: never out of range
+        const long long magnitude = first < intLength ? static_cast<long long>(intLength - first)
+                                                      : -static_cast<long long>(first - intLength - 1);
+        return magnitude + exponent <= 0;
     }
 
     static void appendUtf8(std::string& out, std::uint32_t cp) {

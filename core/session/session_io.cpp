@@ -209,10 +209,16 @@ JsonValue sessionMetaToJson(const SessionMeta& meta) {
         const ExerciseInfo& e = *meta.exercise;
         JsonValue ex = JsonValue::object();
         ex.set("kind", e.kind);
-        ex.set("center_r", io::JsonArray{e.center_r.x(), e.center_r.y(), e.center_r.z()});
-        ex.set("radius_m", e.radiusM);
-        ex.set("targets", e.targets);
-        ex.set("movements", e.movements);
+        // Other kinds may lack the roulette's geometry; the reader leaves it at the
+        // defaults (zero), which must not be written, as zero is outside the
+        // accepted ranges and the file would not read back.
+        const bool roulette = e.kind == "roulette";
+        if (roulette || !e.center_r.isZero(0.0)) {
+            ex.set("center_r", io::JsonArray{e.center_r.x(), e.center_r.y(), e.center_r.z()});
+        }
+        if (roulette || e.radiusM != 0.0) ex.set("radius_m", e.radiusM);
+        if (roulette || e.targets != 0) ex.set("targets", e.targets);
+        if (roulette || e.movements != 0) ex.set("movements", e.movements);
         ex.set("start", e.startS);
         doc.set("exercise", std::move(ex));
     }
@@ -223,18 +229,18 @@ JsonValue sessionMetaToJson(const SessionMeta& meta) {
 
 namespace {
 
-io::CsvTable readStream(const std::filesystem::path& file, std::initializer_list<const char*> names) {
+io::CsvTable parseStream(std::string_view text, const std::string& fileName, std::initializer_list<const char*> names) {
     io::CsvReadOptions o;
     for (const char* n : names) o.columns.push_back({n, false});
     o.strictlyIncreasing = "t";
     o.minRows = 1;
-    return io::readCsv(file, o);
+    return io::parseCsv(text, fileName, o);
 }
 
 }  // namespace
 
-std::vector<RobotSample> readRobotCsv(const std::filesystem::path& file) {
-    const io::CsvTable t = readStream(file, {"t", "px", "py", "pz", "qw", "qx", "qy", "qz"});
+std::vector<RobotSample> parseRobotCsv(std::string_view text, const std::string& fileName) {
+    const io::CsvTable t = parseStream(text, fileName, {"t", "px", "py", "pz", "qw", "qx", "qy", "qz"});
     std::vector<RobotSample> out(t.rows());
     for (std::size_t r = 0; r < t.rows(); ++r) {
         const auto v = t.row(r);
@@ -244,7 +250,7 @@ std::vector<RobotSample> readRobotCsv(const std::filesystem::path& file) {
         Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
         const double norm = q.norm();
         if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance)) {
-            throw FileFormatError(file.string(), t.lineOfRow[r],
+            throw FileFormatError(fileName, t.lineOfRow[r],
                                   "expected a unit quaternion qw,qx,qy,qz (norm 1 +- " +
                                       formatNumber(kQuaternionNormTolerance) + "), got norm " + formatNumber(norm));
         }
@@ -254,8 +260,8 @@ std::vector<RobotSample> readRobotCsv(const std::filesystem::path& file) {
     return out;
 }
 
-std::vector<AccSample> readArmAccCsv(const std::filesystem::path& file) {
-    const io::CsvTable t = readStream(file, {"t", "ax", "ay", "az"});
+std::vector<AccSample> parseArmAccCsv(std::string_view text, const std::string& fileName) {
+    const io::CsvTable t = parseStream(text, fileName, {"t", "ax", "ay", "az"});
     std::vector<AccSample> out(t.rows());
     for (std::size_t r = 0; r < t.rows(); ++r) {
         const auto v = t.row(r);
@@ -265,8 +271,8 @@ std::vector<AccSample> readArmAccCsv(const std::filesystem::path& file) {
     return out;
 }
 
-std::vector<MargSample> readShoulderMargCsv(const std::filesystem::path& file) {
-    const io::CsvTable t = readStream(file, {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"});
+std::vector<MargSample> parseShoulderMargCsv(std::string_view text, const std::string& fileName) {
+    const io::CsvTable t = parseStream(text, fileName, {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"});
     std::vector<MargSample> out(t.rows());
     for (std::size_t r = 0; r < t.rows(); ++r) {
         const auto v = t.row(r);
@@ -277,6 +283,19 @@ std::vector<MargSample> readShoulderMargCsv(const std::filesystem::path& file) {
         s.magUT = Eigen::Vector3d(v[7], v[8], v[9]);
     }
     return out;
+}
+
+// The file readers name the path as given, like io::readCsv.
+std::vector<RobotSample> readRobotCsv(const std::filesystem::path& file) {
+    return parseRobotCsv(io::readTextFile(file), file.string());
+}
+
+std::vector<AccSample> readArmAccCsv(const std::filesystem::path& file) {
+    return parseArmAccCsv(io::readTextFile(file), file.string());
+}
+
+std::vector<MargSample> readShoulderMargCsv(const std::filesystem::path& file) {
+    return parseShoulderMargCsv(io::readTextFile(file), file.string());
 }
 
 SessionData readSession(const std::filesystem::path& dir, const MetaTolerances& tolerances) {

@@ -13,6 +13,9 @@
 #include "core/session/session_data.h"
 
 #include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace armrehab::core {
 
@@ -45,7 +48,9 @@ SessionMeta parseSessionMeta(const io::JsonValue& doc, const MetaTolerances& tol
 /// Reads and validates `file` (meta.json).
 SessionMeta readSessionMeta(const std::filesystem::path& file, const MetaTolerances& tolerances = {});
 /// The meta.json document of the contract (keys in the contract's order,
-/// numbers exact).
+/// numbers exact). An exercise other than "roulette" gets only the geometry
+/// fields that differ from their zero defaults, so what parseSessionMeta
+/// returns is written to a document that it reads back.
 io::JsonValue sessionMetaToJson(const SessionMeta& meta);
 
 /// robot.csv: t,px,py,pz,qw,qx,qy,qz (strictly increasing t, ≥ 1 row,
@@ -55,6 +60,16 @@ std::vector<RobotSample> readRobotCsv(const std::filesystem::path& file);
 std::vector<AccSample> readArmAccCsv(const std::filesystem::path& file);
 /// shoulder_marg.csv: t,ax,ay,az,gx,gy,gz,mx,my,mz.
 std::vector<MargSample> readShoulderMargCsv(const std::filesystem::path& file);
+
+// The same three readers on text already in memory (the file readers call
+// them; the fuzzers and replay tools have no file). `fileName` is used in
+// messages only. All values are finite; checks and errors as above.
+/// robot.csv text. @throws io::FileFormatError naming `fileName`.
+std::vector<RobotSample> parseRobotCsv(std::string_view text, const std::string& fileName);
+/// arm_acc.csv text. @throws io::FileFormatError naming `fileName`.
+std::vector<AccSample> parseArmAccCsv(std::string_view text, const std::string& fileName);
+/// shoulder_marg.csv text. @throws io::FileFormatError naming `fileName`.
+std::vector<MargSample> parseShoulderMargCsv(std::string_view text, const std::string& fileName);
 
 /// Reads SESSION_DIR/{meta.json,robot.csv,arm_acc.csv,shoulder_marg.csv}.
 /// @throws io::FileFormatError (a missing folder or file included).

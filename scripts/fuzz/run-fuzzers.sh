@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of devices/ with clang (separate build dir,
-# build/fuzz) and runs each for a bounded time on a copy of the committed corpus.
+# Builds the libFuzzer targets of devices/ and of core's session file readers
+# with clang (separate build dir, build/fuzz) and runs each for a bounded time
+# on a copy of the committed corpus.
 #   scripts/fuzz/run-fuzzers.sh [SECONDS_PER_TARGET]   (default 60)
 # A crash, leak or invariant violation fails the script; the reproducer is kept in
 # build/fuzz/artifacts/ and should be added to tests/devices/fuzz_corpus/<target>/
@@ -15,12 +16,18 @@ if ! command -v "$CXX" >/dev/null; then
   echo "run-fuzzers: $CXX not found (scripts/install-deps.sh --with-test-tools installs clang)" >&2
   exit 1
 fi
-flags=(-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. -Itests/devices)
+flags=(-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. -Itests/devices
+       -I/usr/include/eigen3)
+# fuzz_targets.cpp holds all entry points, so every target links the parsers of
+# all of them: devices' protocols and core's readers (core/session/session_io.cpp
+# needs core/io and arm_side for "left"/"right").
 common=(devices/shimmer/shimmer_protocol.cpp devices/shimmer/shimmer_capture.cpp
         devices/shimmer/shimmer_capture_decoder.cpp devices/robot/robot_protocol.cpp
+        core/io/csv_reader.cpp core/io/csv_writer.cpp core/io/json.cpp
+        core/session/session_io.cpp core/kinematics/arm_side.cpp
         tests/devices/fuzz/fuzz_targets.cpp)
 rc=0
-for target in shimmer robot; do
+for target in shimmer robot session; do
   bin="$out/fuzz_$target"
   echo "run-fuzzers: building $bin"
   "$CXX" "${flags[@]}" "tests/devices/fuzz/fuzz_${target}_main.cpp" "${common[@]}" -o "$bin"

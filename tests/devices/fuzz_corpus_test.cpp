@@ -47,5 +47,15 @@ TEST(FuzzCorpus, RobotParserInputsStayWithinInvariants) {
     }
 }
 
+TEST(FuzzCorpus, SessionReaderInputsStayWithinInvariants) {
+    const auto files = corpus("session");
+    ASSERT_GE(files.size(), 8u);
+    for (const auto& f : files) {
+        SCOPED_TRACE(f.string());
+        const auto bytes = readAll(f);
+        EXPECT_EQ(fuzz::sessionReadersOne(bytes.data(), bytes.size()), 0);
+    }
+}
+
 }  // namespace
 }  // namespace armrehab::devices
