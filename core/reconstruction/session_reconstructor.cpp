@@ -402,6 +402,8 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
         if ((out.flags & (kReconAccMissing | kReconMargMissing)) == 0) out.flags |= kReconAccMissing;
         out.qRad.setConstant(kNaN);
         out.p_s_r.setConstant(kNaN);
+        out.p_elbow_r.setConstant(kNaN);
+        out.p_wrist_r.setConstant(kNaN);
         return out;
     }
     if (!params.integrate) {
@@ -433,6 +435,9 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
     }
     out.p_s_r = w.shoulder[k].value;
     out.q_r_s0 = Eigen::Quaterniond(w.inst[k].R_r_s0);
+    const ArmKinematics kin = forwardKinematics(nominal.model, out.qRad);
+    out.p_elbow_r = out.p_s_r + w.inst[k].R_r_s0 * kin.T_s0_e().translation();
+    out.p_wrist_r = out.p_s_r + w.inst[k].R_r_s0 * kin.T_s0_w().translation();
     return out;
 }
 
@@ -440,6 +445,8 @@ void mirrorOutput(ReconstructedSample& out) {
     out.p_s_r = mirrorVector(out.p_s_r);
     out.q_r_s0 = mirrorQuaternion(out.q_r_s0);
     out.p_hand_r = mirrorVector(out.p_hand_r);
+    out.p_elbow_r = mirrorVector(out.p_elbow_r);
+    out.p_wrist_r = mirrorVector(out.p_wrist_r);
 }
 
 }  // namespace

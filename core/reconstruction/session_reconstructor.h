@@ -85,6 +85,10 @@ struct ReconstructedSample {
     Eigen::Vector3d p_s_r = Eigen::Vector3d::Zero();  ///< shoulder position in r, m
     Eigen::Quaterniond q_r_s0 = Eigen::Quaterniond::Identity();  ///< shoulder orientation
     Eigen::Vector3d p_hand_r = Eigen::Vector3d::Zero();          ///< handle position in r, m
+    /// Elbow and wrist in r, m: forward kinematics of qRad from the shoulder pose
+    /// (what a 3D view draws; NaN where the sample is not valid).
+    Eigen::Vector3d p_elbow_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_wrist_r = Eigen::Vector3d::Zero();
     ReconstructionFlags flags = kReconOk;
     bool valid() const { return (flags & (kReconAccMissing | kReconMargMissing)) == 0; }
 };

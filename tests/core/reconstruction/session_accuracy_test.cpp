@@ -50,6 +50,8 @@ struct Accuracy {
     std::array<double, kArmDof> jointRmseRad{};
     double meanJointRmseRad = 0.0;
     double shoulderRmseM = 0.0;
+    double elbowRmseM = 0.0;  ///< reported elbow / wrist positions vs the simulation's
+    double wristRmseM = 0.0;
     Eigen::Vector3d shoulderRmseAxisM = Eigen::Vector3d::Zero();
     std::array<double, kArmDof> romErrorRad{};
     std::size_t compared = 0;
@@ -84,6 +86,8 @@ Accuracy evaluate(const sim::SimulationOutput& sim, const ReconstructionResult& 
             se[static_cast<std::size_t>(i)] += d * d;
         }
         seAxis += (s.p_s_r - t.T_r_s0.translation()).cwiseAbs2();
+        acc.elbowRmseM += (s.p_elbow_r - t.p_elbow_r).squaredNorm();
+        acc.wristRmseM += (s.p_wrist_r - t.p_wrist_r).squaredNorm();
         ++acc.compared;
     }
     const double n = static_cast<double>(std::max<std::size_t>(acc.compared, 1));
@@ -93,6 +97,8 @@ Accuracy evaluate(const sim::SimulationOutput& sim, const ReconstructionResult& 
     }
     acc.shoulderRmseAxisM = (seAxis / n).cwiseSqrt();
     acc.shoulderRmseM = std::sqrt(seAxis.sum() / n);
+    acc.elbowRmseM = std::sqrt(acc.elbowRmseM / n);
+    acc.wristRmseM = std::sqrt(acc.wristRmseM / n);
 
     const RouletteLayout layout = rouletteLayout(sim.session.meta);
     const ExerciseResult est = analyseExercise(toTrack(rec), rec.calibration.p_s_ref_r, layout);
@@ -109,7 +115,7 @@ void print(const std::string& name, const Accuracy& a) {
     std::cout << "[accuracy] " << name << ": mean joint RMSE " << a.meanJointRmseRad << " rad (";
     for (double v : a.jointRmseRad) std::cout << v << ' ';
     std::cout << "), shoulder RMSE " << a.shoulderRmseM * 100 << " cm (x/y/z " << a.shoulderRmseAxisM.transpose() * 100
-              << "), ROM error deg (";
+              << "), elbow " << a.elbowRmseM * 100 << " cm, wrist " << a.wristRmseM * 100 << " cm, ROM error deg (";
     for (double v : a.romErrorRad) std::cout << v / kDeg << ' ';
     std::cout << "), compared " << a.compared << ", flagged " << a.flagged << ", movements " << a.movementsFound << "/"
               << a.movementsTrue << '\n';
@@ -127,6 +133,9 @@ TEST_P(ScenarioAccuracy, meets_joint_shoulder_and_rom_targets) {
     ASSERT_GT(a.compared, 1000U);
     EXPECT_LE(a.meanJointRmseRad, 0.010);
     EXPECT_LE(a.shoulderRmseM, 0.0035);
+    // The elbow and wrist the 3D view draws: FK of the estimate from the estimated shoulder.
+    EXPECT_LE(a.elbowRmseM, 0.002);  // measured ≤ 0.04 cm: the chain is anchored at the robot's wrist
+    EXPECT_LE(a.wristRmseM, 0.002);
     for (std::size_t i = 0; i < kArmDof; ++i) EXPECT_LE(a.romErrorRad[i], 2.0 * kDeg) << "joint q" << i + 1;
     EXPECT_EQ(a.movementsFound, a.movementsTrue);
     // Flags only where a sensor really was missing: at most the simulated gaps.
