@@ -21,6 +21,57 @@
     </message>
 </context>
 <context>
+    <name>armrehab::ui::DeviceSessionPlayer</name>
+    <message>
+        <source>robot: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording stopped: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot record the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 % lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 connecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot %1 % lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot connecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calibration: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live session · %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::MainWindow</name>
     <message>
         <source>ArmRehab</source>
@@ -91,11 +142,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Simulated patient · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
+        <source> — trunk compensation!</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source> — trunk compensation!</source>
+        <source>Live session: a sensor is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated patient</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -149,6 +212,26 @@
     </message>
     <message>
         <source>PostgreSQL connection of a clinic server, e.g. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (default: $ARMREHAB_DB_PG, else the embedded SQLite file).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delay before --screenshot, ms (default 500).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper-arm Shimmer3 of a live session: Bluetooth MAC or serial device.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder Shimmer3 (MARG) of a live session: Bluetooth MAC or serial device.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot link of a live session, HOST[:PORT] (default port 47800).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meta.json of a live session: subject, mounting, calibration timeline.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

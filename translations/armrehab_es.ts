@@ -21,6 +21,57 @@
     </message>
 </context>
 <context>
+    <name>armrehab::ui::DeviceSessionPlayer</name>
+    <message>
+        <source>robot: %1</source>
+        <translation>robot: %1</translation>
+    </message>
+    <message>
+        <source>Recording stopped: %1</source>
+        <translation>Grabación detenida: %1</translation>
+    </message>
+    <message>
+        <source>Cannot record the session: %1</source>
+        <translation>No se puede grabar la sesión: %1</translation>
+    </message>
+    <message>
+        <source>%1 %2 % lost</source>
+        <translation>%1 %2 % perdido</translation>
+    </message>
+    <message>
+        <source>%1 connecting…</source>
+        <translation>%1 conectando…</translation>
+    </message>
+    <message>
+        <source>upper arm</source>
+        <translation>brazo</translation>
+    </message>
+    <message>
+        <source>shoulder</source>
+        <translation>hombro</translation>
+    </message>
+    <message>
+        <source>robot %1 % lost</source>
+        <translation>robot %1 % perdido</translation>
+    </message>
+    <message>
+        <source>robot connecting…</source>
+        <translation>robot conectando…</translation>
+    </message>
+    <message>
+        <source>recording %1 s</source>
+        <translation>grabando %1 s</translation>
+    </message>
+    <message>
+        <source>calibration: %1</source>
+        <translation>calibración: %1</translation>
+    </message>
+    <message>
+        <source>Live session · %1</source>
+        <translation>Sesión en vivo · %1</translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::MainWindow</name>
     <message>
         <source>ArmRehab</source>
@@ -91,12 +142,24 @@
         <translation>Paciente simulado: falta un sensor</translation>
     </message>
     <message>
-        <source>Simulated patient · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
-        <translation>Paciente simulado · abducción %1° · flexión %2° · rotación %3° · codo %4° · pronación %5° · hombro desplazado %6 cm%7</translation>
-    </message>
-    <message>
         <source> — trunk compensation!</source>
         <translation> — ¡compensación con el tronco!</translation>
+    </message>
+    <message>
+        <source>Live session: a sensor is missing</source>
+        <translation>Sesión en vivo: falta un sensor</translation>
+    </message>
+    <message>
+        <source>%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
+        <translation>%8 · abducción %1° · flexión %2° · rotación %3° · codo %4° · pronación %5° · hombro desplazado %6 cm%7</translation>
+    </message>
+    <message>
+        <source>Live session</source>
+        <translation>Sesión en vivo</translation>
+    </message>
+    <message>
+        <source>Simulated patient</source>
+        <translation>Paciente simulado</translation>
     </message>
 </context>
 <context>
@@ -150,6 +213,26 @@
     <message>
         <source>PostgreSQL connection of a clinic server, e.g. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (default: $ARMREHAB_DB_PG, else the embedded SQLite file).</source>
         <translation>Conexión PostgreSQL a un servidor de la clínica, p. ej. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (predeterminado: $ARMREHAB_DB_PG; si no, el archivo SQLite integrado).</translation>
+    </message>
+    <message>
+        <source>Delay before --screenshot, ms (default 500).</source>
+        <translation>Espera antes de --screenshot, ms (predeterminado 500).</translation>
+    </message>
+    <message>
+        <source>Upper-arm Shimmer3 of a live session: Bluetooth MAC or serial device.</source>
+        <translation>Shimmer3 del brazo en una sesión en vivo: MAC Bluetooth o dispositivo serie.</translation>
+    </message>
+    <message>
+        <source>Shoulder Shimmer3 (MARG) of a live session: Bluetooth MAC or serial device.</source>
+        <translation>Shimmer3 del hombro (MARG) en una sesión en vivo: MAC Bluetooth o dispositivo serie.</translation>
+    </message>
+    <message>
+        <source>Robot link of a live session, HOST[:PORT] (default port 47800).</source>
+        <translation>Enlace con el robot en una sesión en vivo, HOST[:PUERTO] (puerto predeterminado 47800).</translation>
+    </message>
+    <message>
+        <source>meta.json of a live session: subject, mounting, calibration timeline.</source>
+        <translation>meta.json de una sesión en vivo: sujeto, montaje y cronología de calibración.</translation>
     </message>
 </context>
 </TS>

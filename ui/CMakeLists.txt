@@ -30,6 +30,10 @@ armrehab_set_warnings(armrehab_cli_lib)
 add_library(armrehab_ui STATIC
   gui_main.cpp
   gui_main.h
+  live/live_feed.cpp
+  live/live_feed.h
+  live/device_session_player.cpp
+  live/device_session_player.h
   live/simulated_patient_player.cpp
   live/simulated_patient_player.h
   main_window.cpp

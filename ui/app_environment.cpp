@@ -67,6 +67,11 @@ QString logDirectory() {
         .filePath(QStringLiteral("logs"));
 }
 
+QString sessionsDirectory() {
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath(QStringLiteral("sessions"));
+}
+
 QString installLogFile(const QString& baseName) {
     const QDir dir(logDirectory());
     if (!QDir().mkpath(dir.path())) return {};

@@ -17,6 +17,10 @@ void setApplicationIdentity(const char* applicationName);
 /// Folder for logs: `AppDataLocation/logs`.
 QString logDirectory();
 
+/// Folder of the session recordings the application writes: `AppDataLocation/sessions`
+/// (one contract folder per session, named by its start time).
+QString sessionsDirectory();
+
 /// Installs a Qt message handler that appends every message, with an ISO
 /// timestamp, category and severity, to `logDirectory()/<base>.log` as well as
 /// stderr. The previous log is rotated to `<base>.1.log` when it exceeds 5 MiB.

@@ -4,13 +4,18 @@
 #include "core/version.h"
 #include "db/database.h"
 #include "db/schema.h"
+#include "core/session/session_io.h"
+#include "devices/recording/session_recorder.h"
 #include "ui/app_environment.h"
+#include "ui/live/device_session_player.h"
 #include "ui/main_window.h"
 #include "ui/view3d/gl_support.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDateTime>
 #include <QDir>
+#include <QFileInfo>
 #include <QLoggingCategory>
 #include <QSettings>
 #include <QTimer>
@@ -52,12 +57,25 @@ struct Options {
                                   QCoreApplication::translate("main", "Save a PNG of the window once it is shown, then quit."),
                                   QStringLiteral("file")};
 
+    QCommandLineOption upperArm{QStringLiteral("upper-arm"),
+                                QCoreApplication::translate("main", "Upper-arm Shimmer3 of a live session: Bluetooth MAC or serial device."),
+                                QStringLiteral("device")};
+    QCommandLineOption shoulder{QStringLiteral("shoulder"),
+                                QCoreApplication::translate("main", "Shoulder Shimmer3 (MARG) of a live session: Bluetooth MAC or serial device."),
+                                QStringLiteral("device")};
+    QCommandLineOption robot{QStringLiteral("robot"),
+                             QCoreApplication::translate("main", "Robot link of a live session, HOST[:PORT] (default port 47800)."),
+                             QStringLiteral("host")};
+    QCommandLineOption meta{QStringLiteral("meta"),
+                            QCoreApplication::translate("main", "meta.json of a live session: subject, mounting, calibration timeline."),
+                            QStringLiteral("file")};
+
     void addTo(QCommandLineParser& parser) const {
         parser.setApplicationDescription(QCoreApplication::translate(
             "main", "ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction."));
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({platform, database, pg, language, quitAfter, screenshot, screenshotAfter});
+        parser.addOptions({platform, database, pg, language, quitAfter, screenshot, screenshotAfter, upperArm, shoulder, robot, meta});
     }
 };
 
@@ -90,6 +108,33 @@ int answerWithoutGui(int argc, char** argv) {
     options.addTo(parser);
     parser.process(app);  // prints help/version and exits, or reports bad options (exit 1)
     return 0;
+}
+
+/// Sessions left "running" by a crash or power loss are repaired (torn last
+/// rows cut) and marked interrupted before anything else can touch them.
+void recoverInterruptedSessions() {
+    const QDir dir(sessionsDirectory());
+    int recovered = 0;
+    for (const QString& name : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
+        try {
+            if (devices::recoverSession(dir.filePath(name).toStdString()) == devices::RecoveryResult::Recovered) {
+                ++recovered;
+                qCWarning(lcApp) << "recovered interrupted session" << dir.filePath(name);
+            }
+        } catch (const std::exception& e) {
+            qCCritical(lcApp) << "could not recover session" << dir.filePath(name) << ":" << e.what();
+        }
+    }
+    if (recovered > 0) qCInfo(lcApp) << recovered << "interrupted session(s) recovered in" << dir.path();
+}
+
+/// A new, unused recording folder named by the start time.
+QString newSessionFolder() {
+    const QDir dir(sessionsDirectory());
+    const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+    QString path = dir.filePath(stamp);
+    for (int i = 2; QFileInfo::exists(path); ++i) path = dir.filePath(stamp + QStringLiteral("-%1").arg(i));
+    return path;
 }
 
 }  // namespace
@@ -160,8 +205,32 @@ int runGuiApplication(int argc, char** argv) {
     }
     qCInfo(lcApp) << "database" << database->location();
 
+    recoverInterruptedSessions();
+    std::optional<DeviceSetup> live;
+    if (parser.isSet(options.upperArm) || parser.isSet(options.shoulder) || parser.isSet(options.robot)) {
+        if (!parser.isSet(options.meta)) {
+            std::fputs("armrehab: a live session (--upper-arm, --shoulder, --robot) needs --meta FILE "
+                       "(subject, mounting, calibration timeline)\n",
+                       stderr);
+            return 2;
+        }
+        DeviceSetup setup;
+        setup.upperArm = parser.value(options.upperArm);
+        setup.shoulder = parser.value(options.shoulder);
+        setup.robot = parser.value(options.robot);
+        try {
+            setup.meta = core::readSessionMeta(parser.value(options.meta).toStdString());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "armrehab: %s\n", e.what());
+            return 1;
+        }
+        setup.recordingDir = newSessionFolder();
+        live = setup;
+    }
+
     MainWindow window(*database);
     window.show();
+    if (live) window.startLiveSession(*live);
 
     if (parser.isSet(options.screenshot)) {
         const QString file = parser.value(options.screenshot);

@@ -3,6 +3,7 @@
 
 #include "core/version.h"
 #include "db/database.h"
+#include "ui/live/device_session_player.h"
 #include "ui/live/simulated_patient_player.h"
 #include "ui/view3d/arm_scene.h"
 #include "ui/view3d/gl_support.h"
@@ -70,19 +71,36 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     if (QSettings().value(QStringLiteral("simulation/enabled"), true).toBool()) m_player->start();
 }
 
+void MainWindow::startLiveSession(const DeviceSetup& setup) {
+    m_player->stop();
+    delete m_live;
+    m_liveMode = true;
+    m_live = new DeviceSessionPlayer(setup, this);
+    connect(m_live, &DeviceSessionPlayer::frameReady, this, &MainWindow::showFrame);
+    connect(m_live, &DeviceSessionPlayer::statusChanged, this, [this](const QString& text) {
+        if (m_live->framesEmitted() == 0) m_statusLive->setText(text);
+    });
+    connect(m_live, &DeviceSessionPlayer::problem, this, [this](const QString& message) {
+        qWarning("live session: %s", qPrintable(message));
+        statusBar()->showMessage(message, 10000);
+    });
+    m_live->start();
+}
+
 void MainWindow::showFrame(const ArmFrame& frame) {
     if (!frame.valid) {
-        m_statusLive->setText(tr("Simulated patient: a sensor is missing"));
+        m_statusLive->setText(m_liveMode ? tr("Live session: a sensor is missing") : tr("Simulated patient: a sensor is missing"));
         return;
     }
     constexpr double kAlertM = 0.10;  // Passon et al. 2020 (docs/cli.md)
     const bool alert = frame.shoulderDisplacementM > kAlertM;
     const auto deg = [&](int i) { return QString::number(frame.qRad[i] * 180.0 / M_PI, 'f', 0); };
-    m_statusLive->setText(tr("Simulated patient · abduction %1° · flexion %2° · rotation %3° · elbow %4° · "
+    m_statusLive->setText(tr("%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · "
                              "pronation %5° · shoulder moved %6 cm%7")
                               .arg(deg(0), deg(1), deg(2), deg(3), deg(4))
                               .arg(frame.shoulderDisplacementM * 100.0, 0, 'f', 1)
-                              .arg(alert ? tr(" — trunk compensation!") : QString()));
+                              .arg(alert ? tr(" — trunk compensation!") : QString())
+                              .arg(m_liveMode ? tr("Live session") : tr("Simulated patient")));
     if (ArmScene* scene = m_view3d->scene()) {
         scene->setArmPoints(frame.shoulder_r, frame.elbow_r, frame.wrist_r);
         scene->setCompensationAlert(alert);

@@ -15,7 +15,9 @@ namespace armrehab::ui {
 
 class View3DPanel;
 class SimulatedPatientPlayer;
+class DeviceSessionPlayer;
 struct ArmFrame;
+struct DeviceSetup;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -28,6 +30,13 @@ public:
     View3DPanel* view3d() const { return m_view3d; }
     /// The virtual patient shown while no sensors are paired.
     SimulatedPatientPlayer* simulatedPatient() const { return m_player; }
+
+    /// Replaces the virtual patient with a live session on real devices (or
+    /// their emulators), recorded as it runs. Problems are shown in the status
+    /// bar and logged; the window keeps working without the devices.
+    void startLiveSession(const DeviceSetup& setup);
+    /// The live session, when one was started.
+    DeviceSessionPlayer* liveSession() const { return m_live; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -43,6 +52,8 @@ private:
     QLabel* m_statusDatabase = nullptr;
     QLabel* m_statusLive = nullptr;
     SimulatedPatientPlayer* m_player = nullptr;
+    DeviceSessionPlayer* m_live = nullptr;
+    bool m_liveMode = false;  // frames come from real devices
 };
 
 }  // namespace armrehab::ui

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "devices/robot/robot_link.h"
 
+#include <QHostInfo>
+
 #include <QNetworkDatagram>
 
 #include <stdexcept>
@@ -8,6 +10,30 @@
 namespace armrehab::devices {
 
 using namespace robot;
+
+RobotLinkParams robotLinkParamsFor(const QString& spec) {
+    RobotLinkParams p;
+    QString host = spec;
+    const qsizetype colon = spec.lastIndexOf(QLatin1Char(':'));
+    if (colon > 0) {
+        bool ok = false;
+        const uint port = spec.mid(colon + 1).toUInt(&ok);
+        if (!ok || port == 0 || port > 65535) {
+            throw std::invalid_argument("expected HOST[:PORT] with a port 1..65535, got '" + spec.toStdString() + "'");
+        }
+        p.robotPort = static_cast<quint16>(port);
+        host = spec.left(colon);
+    }
+    if (host.isEmpty()) throw std::invalid_argument("expected HOST[:PORT], got '" + spec.toStdString() + "'");
+    QHostAddress address(host);
+    if (address.isNull()) {
+        const auto found = QHostInfo::fromName(host).addresses();
+        if (found.isEmpty()) throw std::runtime_error("cannot resolve the robot's host '" + host.toStdString() + "'");
+        address = found.first();
+    }
+    p.robotAddress = address;
+    return p;
+}
 
 RobotLink::RobotLink(RobotLinkParams params, QObject* parent) : QObject(parent), m_params(std::move(params)) {
     qRegisterMetaType<RobotPoseSample>();

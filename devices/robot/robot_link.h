@@ -58,6 +58,11 @@ struct RobotLinkStats {
     }
 };
 
+/// Link parameters for "HOST[:PORT]" (default port robot::kDefaultPort); a host
+/// name is resolved now. @throws std::invalid_argument "expected HOST[:PORT] …,
+/// got '…'" for a malformed spec, std::runtime_error when the host does not resolve.
+RobotLinkParams robotLinkParamsFor(const QString& spec);
+
 class RobotLink : public QObject {
     Q_OBJECT
     Q_PROPERTY(bool connected READ isConnected NOTIFY connectedChanged)

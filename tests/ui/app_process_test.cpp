@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // armrehab and armrehab-cli run as a user runs them: real processes, real exit codes.
+#include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
@@ -146,4 +148,45 @@ TEST(GuiApp, an_unusable_database_path_fails_with_the_path_named) {
                          isolatedEnv(home));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(home.filePath(QStringLiteral("file")))) << r.err.toStdString();
+}
+
+// A session the application was recording when it was killed (or the power
+// failed) is repaired at the next start: torn last row cut, marked interrupted.
+TEST(GuiApp, a_session_interrupted_by_a_crash_is_recovered_at_the_next_start) {
+    QTemporaryDir home;
+    const QString session = home.filePath(QStringLiteral("data/ArmRehab/armrehab/sessions/20261215-101500"));
+    ASSERT_TRUE(QDir().mkpath(session));
+    auto write = [&](const char* name, const QByteArray& text) {
+        QFile f(session + QLatin1Char('/') + QLatin1String(name));
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(text);
+    };
+    write("meta.json", R"({"format": "armrehab-session", "version": 1,
+  "subject": { "upper_arm_length_m": 0.32, "forearm_length_m": 0.25, "side": "right" },
+  "T_ee_w": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], "R_e_acc": [[1,0,0],[0,1,0],[0,0,1]],
+  "marg_dock": { "t_start": 0.0, "t_end": 5.0, "R_r_m": [[1,0,0],[0,1,0],[0,0,1]] },
+  "reference_pose": { "t_start": 12.0, "t_end": 17.0, "R_r_s0": [[1,0,0],[0,1,0],[0,0,1]] },
+  "recording": { "state": "running" }
+})");
+    write("robot.csv", "t,px,py,pz,qw,qx,qy,qz\n0,0,0.45,0.1,1,0,0,0\n0.01,0,0.45,0.1,1,0,0,0\n0.02,0,0.4");
+    write("arm_acc.csv", "t,ax,ay,az\n0,0,0,9.81\n");
+    write("shoulder_marg.csv", "t,ax,ay,az,gx,gy,gz,mx,my,mz\n0,0,0,9.81,0,0,0,0,20,-40\n");
+    const Result r = run(kGui, {QStringLiteral("--platform"), QStringLiteral("offscreen"), QStringLiteral("--quit-after"), QStringLiteral("300")},
+                         isolatedEnv(home));
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    QFile meta(session + QStringLiteral("/meta.json"));
+    ASSERT_TRUE(meta.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(meta.readAll().contains("\"state\": \"interrupted\""));
+    QFile robot(session + QStringLiteral("/robot.csv"));
+    ASSERT_TRUE(robot.open(QIODevice::ReadOnly));
+    EXPECT_EQ(robot.readAll(), QByteArray("t,px,py,pz,qw,qx,qy,qz\n0,0,0.45,0.1,1,0,0,0\n0.01,0,0.45,0.1,1,0,0,0\n"));
+}
+
+TEST(GuiApp, a_live_session_without_meta_is_a_usage_error) {
+    QTemporaryDir home;
+    const Result r = run(kGui, {QStringLiteral("--platform"), QStringLiteral("offscreen"), QStringLiteral("--shoulder"),
+                                QStringLiteral("/dev/rfcomm0")},
+                         isolatedEnv(home));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("needs --meta"))) << r.err.toStdString();
 }

@@ -3,7 +3,14 @@
 // must be replaced by its fallback, and everything must open and close cleanly.
 #include "qtest_main.h"
 
+#include "core/session/session_io.h"
+#include "core/simulation/virtual_patient.h"
 #include "db/database.h"
+#include "devices/robot/replay_path.h"
+#include "devices/robot/robot_simulator.h"
+#include "devices/shimmer/session_motion.h"
+#include "devices/shimmer/shimmer_emulator_pty.h"
+#include "ui/live/device_session_player.h"
 #include "ui/app_environment.h"
 #include "ui/live/simulated_patient_player.h"
 #include "ui/main_window.h"
@@ -12,6 +19,7 @@
 #include "ui/view3d/vtk_view_widget.h"
 
 #include <QAction>
+#include <QFile>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QSettings>
@@ -84,6 +92,67 @@ private slots:
         auto* status = window.findChild<QLabel*>(QStringLiteral("statusLive"));
         QVERIFY(status->text().contains(QStringLiteral("Simulated patient")));
         QVERIFY(status->text().contains(QStringLiteral("elbow")));
+    }
+
+    // The application's live path on emulated devices: two byte-level Shimmer3
+    // emulators (ptys) and the robot simulator replay a short virtual-patient
+    // session; the window shows the reconstructed arm and the session is recorded.
+    void a_live_session_on_emulated_devices_moves_the_arm_and_is_recorded() {
+        core::sim::Scenario sc;
+        sc.seed = 8;
+        sc.upperArmLengthM = 0.30;
+        sc.forearmLengthM = 0.27;
+        sc.timeline.dockS = 2.0;
+        sc.timeline.carryS = 1.5;
+        sc.timeline.settleS = 1.0;
+        sc.timeline.referenceS = 2.0;
+        sc.exercise.movements = 2;
+        const core::sim::SimulationOutput sim = core::sim::simulate(sc);
+        QTemporaryDir dir;
+        devices::shimmer::ShimmerEmulator armEmu({}, devices::shimmer::sessionMotion(sim.session, devices::shimmer::MotionRole::UpperArm, false));
+        devices::shimmer::ShimmerEmulator shoulderEmu({}, devices::shimmer::sessionMotion(sim.session, devices::shimmer::MotionRole::Shoulder, false));
+        devices::shimmer::ShimmerEmulatorPty armPty(armEmu), shoulderPty(shoulderEmu);
+        armPty.open(dir.filePath(QStringLiteral("arm")));
+        shoulderPty.open(dir.filePath(QStringLiteral("shoulder")));
+        devices::RobotSimulator robot({}, devices::replayRobotSamples(sim.session.robot, false));
+        robot.listen();
+
+        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        const QString folder = dir.filePath(QStringLiteral("session"));
+        {
+            ui::MainWindow window(database);
+            ui::DeviceSetup setup;
+            setup.upperArm = armPty.devicePath();
+            setup.shoulder = shoulderPty.devicePath();
+            setup.robot = QStringLiteral("127.0.0.1:%1").arg(robot.port());
+            setup.meta = sim.session.meta;
+            setup.recordingDir = folder;
+            window.startLiveSession(setup);
+            QVERIFY(!window.simulatedPatient()->isPlaying());
+            ui::DeviceSessionPlayer* live = window.liveSession();
+            QVERIFY(live != nullptr);
+            QVERIFY(live->recording());
+            auto* status = window.findChild<QLabel*>(QStringLiteral("statusLive"));
+            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("Live session")), 5000);
+            // Frames start once the reference pose (6.5 s of the session) is over.
+            QTRY_VERIFY_WITH_TIMEOUT(live->framesEmitted() > 25, 30000);
+            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("elbow")), 5000);
+            QVERIFY2(status->text().contains(QStringLiteral("Live session")), qPrintable(status->text()));
+            QTRY_VERIFY_WITH_TIMEOUT(live->lastFrame().valid, 5000);
+            const ui::ArmFrame f = live->lastFrame();
+            QVERIFY(std::abs((f.elbow_r - f.shoulder_r).norm() - 0.30) < 1e-9);  // this patient's segments
+            QVERIFY(std::abs((f.wrist_r - f.elbow_r).norm() - 0.27) < 1e-9);
+            QVERIFY(f.shoulderDisplacementM < 0.05);  // this patient keeps the trunk still
+        }
+        // Closing the window finished the recording: a complete contract session.
+        const core::SessionData rec = core::readSession(folder.toStdString());
+        QVERIFY(rec.robot.size() > 500);
+        QVERIFY(rec.armAcc.size() > 500);
+        QVERIFY(rec.shoulderMarg.size() > 500);
+        QFile meta(folder + QStringLiteral("/meta.json"));
+        QVERIFY(meta.open(QIODevice::ReadOnly));
+        QVERIFY(meta.readAll().contains("\"state\": \"complete\""));
+        QCOMPARE(rec.meta.upperArmLengthM, 0.30);
     }
 
     void spanish_translation_is_compiled_in_and_used() {

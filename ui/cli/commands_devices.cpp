@@ -14,7 +14,6 @@
 #include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
-#include <QHostInfo>
 #include <QTimer>
 
 #include <atomic>
@@ -111,28 +110,14 @@ int runShimmerDecode(const QStringList& args, CliIo& io) {
 
 std::atomic<bool> g_stopRequested{false};
 
-/// "HOST[:PORT]" → robot link parameters (default port of docs/robot-protocol.md).
 devices::RobotLinkParams robotParams(const QString& spec) {
-    devices::RobotLinkParams p;
-    QString host = spec;
-    const qsizetype colon = spec.lastIndexOf(QLatin1Char(':'));
-    if (colon > 0) {
-        bool ok = false;
-        const uint port = spec.mid(colon + 1).toUInt(&ok);
-        if (!ok || port == 0 || port > 65535) {
-            throw UsageError(QStringLiteral("record: --robot: expected HOST[:PORT] with a port 1..65535, got '%1'").arg(spec).toStdString());
-        }
-        p.robotPort = static_cast<quint16>(port);
-        host = spec.left(colon);
+    try {
+        return devices::robotLinkParamsFor(spec);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("record: --robot: ") + e.what());
+    } catch (const std::exception& e) {
+        throw RunError(std::string("record: --robot: ") + e.what());
     }
-    QHostAddress address(host);
-    if (address.isNull()) {
-        const QHostInfo info = QHostInfo::fromName(host);
-        if (info.addresses().isEmpty()) throw RunError(QStringLiteral("record: --robot: cannot resolve host '%1'").arg(host).toStdString());
-        address = info.addresses().first();
-    }
-    p.robotAddress = address;
-    return p;
 }
 
 QString linkLine(const char* name, const devices::LinkQuality& q, std::uint64_t samples) {

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/live/live_feed.h"
+
+#include "core/reconstruction/session_reconstructor.h"
+#include "devices/sources/sample_source.h"
+
+namespace armrehab::ui {
+
+LiveFeed::LiveFeed(devices::SampleSource& source, QObject* parent) : QObject(parent) {
+    connect(&source, &devices::SampleSource::robotSample, this, [this](const core::RobotSample& s) {
+        if (m_online) m_online->addRobot(s);
+    });
+    connect(&source, &devices::SampleSource::armAccSample, this, [this](const core::AccSample& s) {
+        if (m_online) m_online->addArmAcc(s);
+    });
+    connect(&source, &devices::SampleSource::shoulderMargSample, this, [this](const core::MargSample& s) {
+        if (m_online) m_online->addShoulderMarg(s);
+    });
+    m_timer.setInterval(20);  // 50 Hz display
+    connect(&m_timer, &QTimer::timeout, this, &LiveFeed::tick);
+}
+
+LiveFeed::~LiveFeed() = default;
+
+void LiveFeed::begin(const core::SessionMeta& meta) {
+    m_online = std::make_unique<core::OnlineReconstructor>(meta);
+    m_timer.start();
+}
+
+void LiveFeed::end() {
+    m_timer.stop();
+    m_online.reset();
+}
+
+QString LiveFeed::calibrationStatus() const {
+    return m_online ? QString::fromStdString(m_online->calibrationStatus()) : QString();
+}
+
+void LiveFeed::tick() {
+    if (!m_online) return;
+    const auto samples = m_online->update();
+    if (samples.empty()) return;
+    const core::ReconstructedSample& r = samples.back();
+    ArmFrame f;
+    f.tS = r.tS;
+    f.valid = r.valid();
+    if (f.valid) {
+        f.shoulder_r = r.p_s_r;
+        f.elbow_r = r.p_elbow_r;
+        f.wrist_r = r.p_wrist_r;
+        f.qRad = r.qRad;
+        f.shoulderDisplacementM = (r.p_s_r - m_online->calibration().p_s_ref_r).norm();
+    }
+    m_last = f;
+    ++m_frames;
+    emit frameReady(f);
+}
+
+}  // namespace armrehab::ui

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// From a SampleSource to frames for the 3D view: the samples go into an
+// OnlineReconstructor, and every display tick (50 Hz) its newest output
+// becomes an ArmFrame. One implementation for every source — the virtual
+// patient, real devices, a replay — so the view shows the same chain whatever
+// feeds it. GUI thread.
+
+#include "core/kinematics/arm_model.h"
+#include "core/session/session_data.h"
+
+#include <Eigen/Core>
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+
+namespace armrehab::core {
+class OnlineReconstructor;
+}
+namespace armrehab::devices {
+class SampleSource;
+}
+
+namespace armrehab::ui {
+
+/// One reconstructed instant, in the robot frame (m, rad).
+struct ArmFrame {
+    double tS = 0.0;
+    Eigen::Vector3d shoulder_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d elbow_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d wrist_r = Eigen::Vector3d::Zero();
+    core::JointVector qRad = core::JointVector::Zero();
+    double shoulderDisplacementM = 0.0;  ///< from the calibrated reference position
+    bool valid = false;
+};
+
+class LiveFeed : public QObject {
+    Q_OBJECT
+public:
+    /// Takes the samples of `source` (which must outlive the feed) from now on;
+    /// frames start after begin().
+    explicit LiveFeed(devices::SampleSource& source, QObject* parent = nullptr);
+    ~LiveFeed() override;
+
+    /// Starts reconstructing with the session's facts (calibration happens when
+    /// the reference pose has ended) and the display timer.
+    void begin(const core::SessionMeta& meta);
+    /// Stops the timer and drops the reconstructor.
+    void end();
+    [[nodiscard]] bool running() const { return m_timer.isActive(); }
+    /// Why no frame can be shown yet ("waiting for the end of the reference pose"), empty once calibrated.
+    [[nodiscard]] QString calibrationStatus() const;
+    [[nodiscard]] quint64 framesEmitted() const { return m_frames; }
+    [[nodiscard]] const ArmFrame& lastFrame() const { return m_last; }
+
+signals:
+    void frameReady(const armrehab::ui::ArmFrame& frame);
+
+private:
+    void tick();
+
+    QTimer m_timer;
+    std::unique_ptr<core::OnlineReconstructor> m_online;
+    quint64 m_frames = 0;
+    ArmFrame m_last;
+};
+
+}  // namespace armrehab::ui
