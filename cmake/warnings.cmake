@@ -23,6 +23,13 @@ function(armrehab_set_warnings target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
   endif()
+  # With the sanitizers' instrumentation GCC's flow analysis reports
+  # -Wmaybe-uninitialized inside libstdc++'s std::regex and std::function
+  # (GCC documents that -fsanitize=address may cause false positives of this
+  # warning); the dev and release builds keep it.
+  if(ARMREHAB_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(ARMREHAB_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

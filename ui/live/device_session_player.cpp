@@ -30,12 +30,12 @@ void DeviceSessionPlayer::start() {
     m_thread.start();
     m_context = new QObject;
     m_context->moveToThread(&m_thread);
-    QString failure;
+    QStringList failures;
     // Every device object is created in the device thread, so its timers and
     // sockets belong to that thread's event loop.
     QMetaObject::invokeMethod(
         m_context,
-        [this, &failure] {
+        [this, &failures] {
             m_manager = new devices::DeviceManager(m_context);
             devices::ShimmerConfig config;
             config.crcBytes = 2;
@@ -45,13 +45,23 @@ void DeviceSessionPlayer::start() {
                 try {
                     m_manager->assignRobot(devices::robotLinkParamsFor(m_setup.robot));
                 } catch (const std::exception& e) {
-                    failure = tr("robot: %1").arg(QString::fromStdString(e.what()));
+                    failures << tr("robot: %1").arg(QString::fromStdString(e.what()));
                 }
             }
             m_source = new devices::LiveDeviceSource(*m_manager, m_context);
             m_source->setMeta(m_setup.meta);
             connect(m_source, &devices::SampleSource::error, this, &DeviceSessionPlayer::problem);
+        },
+        Qt::BlockingQueuedConnection);
+    // The view's feed is connected before the first sample can exist.
+    m_feed = new LiveFeed(*m_source, this);
+    connect(m_feed, &LiveFeed::frameReady, this, &DeviceSessionPlayer::frameReady);
+    m_feed->begin(m_setup.meta);
+    QMetaObject::invokeMethod(
+        m_context,
+        [this, &failures] {
             m_source->start();
+            // Still inside this call, so no sample is emitted before the recording exists.
             if (!m_setup.recordingDir.isEmpty()) {
                 try {
                     m_recording = new devices::SessionRecording(*m_source, m_setup.recordingDir.toStdString(), m_setup.meta, m_context);
@@ -60,19 +70,16 @@ void DeviceSessionPlayer::start() {
                         emit problem(tr("Recording stopped: %1").arg(m));
                     });
                 } catch (const std::exception& e) {
-                    failure = tr("Cannot record the session: %1").arg(QString::fromStdString(e.what()));
+                    failures << tr("Cannot record the session: %1").arg(QString::fromStdString(e.what()));
                 }
             }
         },
         Qt::BlockingQueuedConnection);
     m_recordingActive = m_recording != nullptr;
-    m_feed = new LiveFeed(*m_source, this);
-    connect(m_feed, &LiveFeed::frameReady, this, &DeviceSessionPlayer::frameReady);
-    m_feed->begin(m_setup.meta);
     m_statusTimer.start();
     qCInfo(lcDevices) << "live session: upper arm" << m_setup.upperArm << "shoulder" << m_setup.shoulder << "robot" << m_setup.robot
                       << "recording" << m_setup.recordingDir;
-    if (!failure.isEmpty()) {
+    for (const QString& failure : failures) {
         qCWarning(lcDevices) << failure;
         emit problem(failure);
     }
