@@ -26,7 +26,8 @@ protected:
         return ConnectionSpec::postgres(p);
     }
     void TearDown() override {
-        if (engine() == Engine::Postgres) {
+        // Nothing to drop when the PostgreSQL case was skipped (no server configured).
+        if (engine() == Engine::Postgres && !spec().pg.schema.isEmpty()) {
             PgParams plain = spec().pg;
             plain.schema.clear();
             const Database admin = Database::openPostgres(plain);
