@@ -74,7 +74,6 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
 void MainWindow::startLiveSession(const DeviceSetup& setup) {
     m_player->stop();
     delete m_live;
-    m_liveMode = true;
     m_live = new DeviceSessionPlayer(setup, this);
     connect(m_live, &DeviceSessionPlayer::frameReady, this, &MainWindow::showFrame);
     connect(m_live, &DeviceSessionPlayer::statusChanged, this, [this](const QString& text) {
@@ -89,7 +88,7 @@ void MainWindow::startLiveSession(const DeviceSetup& setup) {
 
 void MainWindow::showFrame(const ArmFrame& frame) {
     if (!frame.valid) {
-        m_statusLive->setText(m_liveMode ? tr("Live session: a sensor is missing") : tr("Simulated patient: a sensor is missing"));
+        m_statusLive->setText(m_live ? tr("Live session: a sensor is missing") : tr("Simulated patient: a sensor is missing"));
         return;
     }
     constexpr double kAlertM = 0.10;  // Passon et al. 2020 (docs/cli.md)
@@ -100,7 +99,7 @@ void MainWindow::showFrame(const ArmFrame& frame) {
                               .arg(deg(0), deg(1), deg(2), deg(3), deg(4))
                               .arg(frame.shoulderDisplacementM * 100.0, 0, 'f', 1)
                               .arg(alert ? tr(" — trunk compensation!") : QString())
-                              .arg(m_liveMode ? tr("Live session") : tr("Simulated patient")));
+                              .arg(m_live ? tr("Live session") : tr("Simulated patient")));
     if (ArmScene* scene = m_view3d->scene()) {
         scene->setArmPoints(frame.shoulder_r, frame.elbow_r, frame.wrist_r);
         scene->setCompensationAlert(alert);

@@ -52,8 +52,7 @@ private:
     QLabel* m_statusDatabase = nullptr;
     QLabel* m_statusLive = nullptr;
     SimulatedPatientPlayer* m_player = nullptr;
-    DeviceSessionPlayer* m_live = nullptr;
-    bool m_liveMode = false;  // frames come from real devices
+    DeviceSessionPlayer* m_live = nullptr;  // set: frames come from real devices
 };
 
 }  // namespace armrehab::ui

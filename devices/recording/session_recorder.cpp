@@ -121,11 +121,10 @@ void SessionRecorder::writeLine(std::FILE* f, const char* line) {
     if (m_finished || !f) return;
     if (std::fputs(line, f) < 0 || std::ferror(f)) {
         // Disk full, file too large, I/O error: everything appended before is in
-        // the file; the torn row (if any) is cut by recoverSession(). Stop here.
+        // the file; the torn row (if any) is cut now, and the session ends here.
         const int err = errno;
         const std::filesystem::path file = m_dir / fileName(f);
         const std::string message = systemError(file, "cannot append", err);
-        m_failed = true;
         m_finished = true;
         closeAll();
         try {

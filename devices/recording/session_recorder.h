@@ -45,9 +45,6 @@ public:
     void syncIfDue(std::chrono::milliseconds maxAge = std::chrono::milliseconds(1000));
     /// Syncs, closes and marks the session "complete".
     void finish();
-    /// True after a write failed (see the append functions).
-    [[nodiscard]] bool failed() const { return m_failed; }
-    [[nodiscard]] const std::filesystem::path& directory() const { return m_dir; }
 
 private:
     void writeLine(std::FILE* f, const char* line);
@@ -60,7 +57,6 @@ private:
     std::FILE* m_marg = nullptr;
     std::chrono::steady_clock::time_point m_lastSync;
     bool m_finished = false;
-    bool m_failed = false;
 };
 
 /// State found by recoverSession().

@@ -12,7 +12,7 @@ std::string sessionMetaJsonText(const core::SessionMeta& meta) { return core::io
 
 SessionRecording::SessionRecording(SampleSource& source, const std::filesystem::path& dir, const core::SessionMeta& meta,
                                    QObject* parent)
-    : QObject(parent), m_dir(dir), m_recorder(std::make_unique<SessionRecorder>(dir, sessionMetaJsonText(meta))) {
+    : QObject(parent), m_recorder(std::make_unique<SessionRecorder>(dir, sessionMetaJsonText(meta))) {
     m_connections << connect(&source, &SampleSource::robotSample, this, [this](const core::RobotSample& s) {
         guarded(s.t, [&] {
             const double p[3] = {s.p_r_ee.x(), s.p_r_ee.y(), s.p_r_ee.z()};

@@ -59,7 +59,6 @@ public:
     [[nodiscard]] QString errorString() const { return m_error; }
     [[nodiscard]] bool isFinished() const { return m_finished; }
     [[nodiscard]] const RecordingStats& stats() const { return m_stats; }
-    [[nodiscard]] const std::filesystem::path& directory() const { return m_dir; }
 
 signals:
     /// The recording stopped because a write failed; `message` names the file and the cause.
@@ -70,7 +69,6 @@ private:
     void guarded(double t, F&& write);
     void disconnectSource();
 
-    std::filesystem::path m_dir;
     std::unique_ptr<SessionRecorder> m_recorder;
     QTimer m_syncTimer;
     QList<QMetaObject::Connection> m_connections;

@@ -208,10 +208,8 @@ int runRecord(const QStringList& args, CliIo& io) {
         throw RunError(e.what());
     }
     QEventLoop loop;
-    bool diskFailed = false;
     QObject::connect(recording.get(), &devices::SessionRecording::recordingFailed, [&](const QString& m) {
         io.err << "record: recording stopped: " << m << '\n';
-        diskFailed = true;
         loop.quit();
     });
     // Every failure of a link is reported; a unit that cannot be opened or configured
@@ -253,7 +251,7 @@ int runRecord(const QStringList& args, CliIo& io) {
     poll.stop();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    const bool completed = !diskFailed && !recording->hasFailed();
+    const bool completed = !recording->hasFailed();
     if (completed) recording->finish();
     source.stop();
 
