@@ -26,7 +26,37 @@ target_link_libraries(armrehab_cli_lib
   PUBLIC armrehab_appenv armrehab_core armrehab_devices armrehab_db Qt6::Core)
 armrehab_set_warnings(armrehab_cli_lib)
 
-# The desktop application's widgets.
+# Icons and translations, linked by the window and by every feature's tests
+# (Spanish screenshots). lupdate scans every source under ui/ (all features).
+add_library(armrehab_ui_resources STATIC resources_anchor.cpp)
+target_link_libraries(armrehab_ui_resources PUBLIC Qt6::Core)
+armrehab_set_warnings(armrehab_ui_resources)
+qt_add_resources(armrehab_ui_resources armrehab_resources
+  PREFIX "/"
+  BASE "${PROJECT_SOURCE_DIR}/resources"
+  FILES "${PROJECT_SOURCE_DIR}/resources/icons/armrehab.svg")
+file(GLOB_RECURSE ARMREHAB_UI_TR_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+qt_add_translations(armrehab_ui_resources
+  TS_FILES
+    "${PROJECT_SOURCE_DIR}/translations/armrehab_en.ts"
+    "${PROJECT_SOURCE_DIR}/translations/armrehab_es.ts"
+  SOURCES ${ARMREHAB_UI_TR_SOURCES}
+  RESOURCE_PREFIX "/i18n"
+  LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# The desktop application's widgets: one static library per feature folder
+# (ui/<feature>/CMakeLists.txt defines armrehab_ui_<feature>), so a feature and
+# its tests build without the rest of the window. armrehab_ui is the window that
+# puts them together.
+set(ARMREHAB_UI_FEATURES view3d accounts patients settings game plots alerts session
+  CACHE INTERNAL "ui feature folders, each a library armrehab_ui_<feature>")
+foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")
+    add_subdirectory(${feature})
+  endif()
+endforeach()
+
 add_library(armrehab_ui STATIC
   gui_main.cpp
   gui_main.h
@@ -38,38 +68,17 @@ add_library(armrehab_ui STATIC
   live/simulated_patient_player.h
   main_window.cpp
   main_window.h
-  view3d/arm_scene.cpp
-  view3d/arm_scene.h
-  view3d/gl_support.cpp
-  view3d/gl_support.h
-  view3d/view3d_panel.cpp
-  view3d/view3d_panel.h
-  view3d/vtk_view_widget.cpp
-  view3d/vtk_view_widget.h
 )
 add_library(ArmRehab::ui ALIAS armrehab_ui)
 set_target_properties(armrehab_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(armrehab_ui
   PUBLIC armrehab_appenv armrehab_core armrehab_devices armrehab_db
-         Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::PrintSupport
-         # VTK types appear in the view headers (vtkNew members).
-         VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
-  PRIVATE VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore VTK::RenderingAnnotation
-          VTK::RenderingFreeType VTK::InteractionStyle)
+         Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::PrintSupport)
+foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
+  if(TARGET armrehab_ui_${feature})
+    target_link_libraries(armrehab_ui PUBLIC armrehab_ui_${feature})
+  endif()
+endforeach()
 armrehab_set_warnings(armrehab_ui)
-# Registers the OpenGL2 render window and the interaction styles with VTK's
-# object factories; without it vtkRenderWindow::New() has no implementation.
-vtk_module_autoinit(TARGETS armrehab_ui
-  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+target_link_libraries(armrehab_ui PUBLIC armrehab_ui_resources)
 
-qt_add_resources(armrehab_ui armrehab_resources
-  PREFIX "/"
-  BASE "${PROJECT_SOURCE_DIR}/resources"
-  FILES "${PROJECT_SOURCE_DIR}/resources/icons/armrehab.svg")
-
-qt_add_translations(armrehab_ui
-  TS_FILES
-    "${PROJECT_SOURCE_DIR}/translations/armrehab_en.ts"
-    "${PROJECT_SOURCE_DIR}/translations/armrehab_es.ts"
-  RESOURCE_PREFIX "/i18n"
-  LUPDATE_OPTIONS -no-obsolete -locations none)

@@ -5,6 +5,22 @@
 add_library(armrehab_qtest_main STATIC qtest_main.cpp qtest_main.h)
 target_link_libraries(armrehab_qtest_main PUBLIC armrehab_ui Qt6::Test)
 
+# Support for every feature's widget tests (offscreen main, screenshots,
+# language), then one folder of tests per ui/<feature>.
+add_library(armrehab_widget_test_support STATIC
+  common/widget_test_support.cpp common/widget_test_support.h)
+target_include_directories(armrehab_widget_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_link_libraries(armrehab_widget_test_support
+  PUBLIC armrehab_appenv armrehab_ui_resources Qt6::Widgets Qt6::Test)
+target_compile_definitions(armrehab_widget_test_support
+  PRIVATE ARMREHAB_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+armrehab_set_warnings(armrehab_widget_test_support)
+foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")
+    add_subdirectory(${feature})
+  endif()
+endforeach()
+
 add_executable(ui_main_window_offscreen_tests main_window_offscreen_test.cpp)
 set_target_properties(ui_main_window_offscreen_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_main_window_offscreen_tests PRIVATE armrehab_qtest_main)

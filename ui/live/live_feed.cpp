@@ -48,8 +48,11 @@ void LiveFeed::tick() {
         f.shoulder_r = r.p_s_r;
         f.elbow_r = r.p_elbow_r;
         f.wrist_r = r.p_wrist_r;
+        f.handle_r = r.p_hand_r;
+        f.q_r_s0 = r.q_r_s0;
+        f.referenceShoulder_r = m_online->calibration().p_s_ref_r;
         f.qRad = r.qRad;
-        f.shoulderDisplacementM = (r.p_s_r - m_online->calibration().p_s_ref_r).norm();
+        f.shoulderDisplacementM = (r.p_s_r - f.referenceShoulder_r).norm();
     }
     m_last = f;
     ++m_frames;

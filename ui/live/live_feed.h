@@ -6,7 +6,7 @@
 // patient, real devices, a replay — so the view shows the same chain whatever
 // feeds it. GUI thread.
 
-#include "core/kinematics/arm_model.h"
+#include "ui/live/arm_frame.h"
 #include "core/session/session_data.h"
 
 #include <Eigen/Core>
@@ -26,16 +26,6 @@ class SampleSource;
 
 namespace armrehab::ui {
 
-/// One reconstructed instant, in the robot frame (m, rad).
-struct ArmFrame {
-    double tS = 0.0;
-    Eigen::Vector3d shoulder_r = Eigen::Vector3d::Zero();
-    Eigen::Vector3d elbow_r = Eigen::Vector3d::Zero();
-    Eigen::Vector3d wrist_r = Eigen::Vector3d::Zero();
-    core::JointVector qRad = core::JointVector::Zero();
-    double shoulderDisplacementM = 0.0;  ///< from the calibrated reference position
-    bool valid = false;
-};
 
 class LiveFeed : public QObject {
     Q_OBJECT
