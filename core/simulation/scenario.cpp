@@ -170,7 +170,7 @@ Scenario parseScenario(const JsonValue& doc) {
     }
     if (const JsonValue* ex = doc.find("exercise")) {
         ExerciseParams& e = s.exercise;
-        onlyKeys(*ex, {"center_r", "radius_m", "targets", "movements", "first_target_deg", "order", "out_s", "back_s",
+        onlyKeys(*ex, {"center_r", "radius_m", "targets", "movements", "first_target_deg", "order", "target_order", "out_s", "back_s",
                        "hold_target_s", "hold_center_s", "duration_variation", "approach_s", "tail_s"});
         vector3(*ex, "center_r", e.center_r, 3.0);
         positive(*ex, "radius_m", e.radiusM, 0.5);
@@ -184,6 +184,14 @@ Scenario parseScenario(const JsonValue& doc) {
                 e.randomOrder = false;
             } else {
                 o->fail("expected \"sequential\" or \"random\" at " + o->where() + ", got \"" + o->asString() + "\"");
+            }
+        }
+        if (const JsonValue* to = ex->find("target_order")) {
+            if (!to->isArray()) to->failExpected("an array of target indices");
+            if (to->size() == 0) to->fail("expected at least one target index at " + to->where() + ", got an empty array");
+            e.targetOrder.clear();
+            for (const JsonValue& k : to->asArray()) {
+                e.targetOrder.push_back(static_cast<int>(k.asInteger(0, e.targets - 1)));
             }
         }
         positive(*ex, "out_s", e.outS, 60.0);

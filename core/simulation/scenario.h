@@ -109,6 +109,12 @@ struct ExerciseParams {
     int movements = 24;  ///< ≥ 1
     double firstTargetRad = 0.0;  ///< angle of target 0 from +x of r, counter-clockwise
     bool randomOrder = false;     ///< false: targets in turn; true: random (seeded)
+    /// Explicit target order (e.g. the one the application's roulette game
+    /// chose): when non-empty, movement k (0-based) goes to target
+    /// targetOrder[k % size()], and randomOrder is ignored. Each index in
+    /// [0, targets); simulate() throws std::invalid_argument otherwise.
+    /// JSON: "target_order": [3, 0, 5, ...].
+    std::vector<int> targetOrder;
     double outS = 1.3;            ///< centre → target duration (minimum jerk)
     double backS = 1.3;           ///< target → centre duration
     double holdTargetS = 0.5;

@@ -292,9 +292,20 @@ void World::buildSchedule(Rng& rng) {
         t = hold.t1;
     }
     std::vector<int> order;
+    for (std::size_t i = 0; i < e.targetOrder.size(); ++i) {
+        const int k = e.targetOrder[i];
+        if (k < 0 || k >= e.targets) {
+            throw std::invalid_argument("scenario: exercise.target_order[" + std::to_string(i) + "]: expected a target index in [0, " +
+                                        std::to_string(e.targets - 1) + "], got " + std::to_string(k));
+        }
+    }
     for (int m = 0; m < e.movements; ++m) {
-        order.push_back(e.randomOrder ? static_cast<int>(rng.next() % static_cast<std::uint64_t>(e.targets))
-                                      : m % e.targets);
+        if (!e.targetOrder.empty()) {
+            order.push_back(e.targetOrder[static_cast<std::size_t>(m) % e.targetOrder.size()]);
+        } else {
+            order.push_back(e.randomOrder ? static_cast<int>(rng.next() % static_cast<std::uint64_t>(e.targets))
+                                          : m % e.targets);
+        }
     }
     for (int m = 0; m < e.movements; ++m) {
         const int k = order[static_cast<std::size_t>(m)];

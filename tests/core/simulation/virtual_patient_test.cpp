@@ -294,6 +294,73 @@ TEST(VirtualPatient, hand_path_visits_each_target_of_the_roulette_in_turn) {
     }
 }
 
+TEST(VirtualPatient, hand_follows_an_explicit_target_order_from_the_robot_path) {
+    // The game chooses the order; the simulated hand must visit exactly those
+    // targets in that order (read from the robot stream, not the schedule),
+    // wrapping around when there are more movements than entries.
+    const std::string text = R"({
+      "seed": 3,
+      "timeline": { "dock_s": 1, "carry_s": 2, "settle_s": 1, "reference_s": 1 },
+      "exercise": { "targets": 6, "movements": 7, "target_order": [3, 0, 5, 5, 1], "first_target_deg": 15,
+                    "order": "random", "hold_target_s": 0.4, "hold_center_s": 0.4, "tail_s": 0.5 }
+    })";
+    const Scenario s = parseScenario(io::parseJson(text, "order.json"));
+    ASSERT_EQ(s.exercise.targetOrder, (std::vector<int>{3, 0, 5, 5, 1}));
+    const SimulationOutput out = simulate(s);
+    const Eigen::Vector3d c = out.session.meta.exercise->center_r;
+    const double radius = s.exercise.radiusM;
+    // Excursions: contiguous runs of robot samples more than 0.8 R from the
+    // centre; the target is the angle of the farthest sample of each run.
+    std::vector<int> visited;
+    double best = 0.0;
+    Eigen::Vector3d farthest = Eigen::Vector3d::Zero();
+    bool inside = true;
+    for (const RobotSample& r : out.session.robot) {
+        const Eigen::Vector3d d = r.p_r_ee - c;
+        const double dist = std::hypot(d.x(), d.y());
+        if (dist > 0.8 * radius) {
+            if (inside) best = 0.0;
+            inside = false;
+            if (dist > best) {
+                best = dist;
+                farthest = d;
+            }
+        } else if (!inside) {
+            inside = true;
+            EXPECT_NEAR(best, radius, 1e-9);
+            const double angle = std::atan2(farthest.y(), farthest.x()) - 15.0 * kDeg;
+            const double k = angle / (2.0 * M_PI / 6.0);
+            const int idx = ((static_cast<int>(std::lround(k)) % 6) + 6) % 6;
+            EXPECT_NEAR(k, std::round(k), 1e-6) << "farthest point not on a target";
+            visited.push_back(idx);
+        }
+    }
+    EXPECT_EQ(visited, (std::vector<int>{3, 0, 5, 5, 1, 3, 0}));
+}
+
+TEST(Scenario, target_order_out_of_range_is_rejected_with_its_index) {
+    try {
+        (void)parseScenario(io::parseJson(R"({"exercise": {"targets": 4, "target_order": [0, 4]}})", "o.json"));
+        FAIL();
+    } catch (const io::FileFormatError& e) {
+        EXPECT_NE(e.problem().find("expected an integer in [0, 3] at 'exercise.target_order[1]', got 4"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW((void)parseScenario(io::parseJson(R"({"exercise": {"target_order": []}})", "o.json")),
+                 io::FileFormatError);
+    Scenario s = readScenarioFile(kScenarios / "still_trunk.json");
+    s.exercise.targetOrder = {1, -1};
+    try {
+        (void)simulate(s);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("target_order[1]: expected a target index in [0, 7], got -1"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(VirtualPatient, trunk_compensation_reaches_the_configured_peaks) {
     const SimulationOutput& out = shortRun();
     double maxShift = 0.0;
