@@ -3,3 +3,4 @@ target_sources(armrehab_core PRIVATE
   movement_analysis.cpp
   movement_analysis.h
 )
+target_sources(armrehab_core PRIVATE event_segmentation.cpp event_segmentation.h)

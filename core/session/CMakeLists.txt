@@ -4,3 +4,4 @@ target_sources(armrehab_core PRIVATE
   session_io.cpp
   session_io.h
 )
+target_sources(armrehab_core PRIVATE session_events.cpp session_events.h)

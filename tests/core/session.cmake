@@ -2,3 +2,4 @@
 target_sources(core_tests PRIVATE
   session/session_io_test.cpp
 )
+target_sources(core_tests PRIVATE session/session_events_test.cpp)
