@@ -35,7 +35,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Qt6 6.4 REQUIRED COMPONENTS
   Core Gui Widgets Charts Sql OpenGL OpenGLWidgets PrintSupport
-  Network Bluetooth SerialPort LinguistTools Test)
+  Network Bluetooth SerialPort Multimedia LinguistTools Test)
 # Always an explicit component list: without one VTK's config enables every
 # module, GUISupportQt (built for Qt 5) included.
 find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -8,6 +8,7 @@ BUILD_PACKAGES=(
   build-essential cmake ccache pkg-config git
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools
   qt6-l10n-tools qt6-connectivity-dev qt6-serialport-dev libqt6opengl6-dev
+  qt6-multimedia-dev
   libqt6sql6-sqlite libqt6sql6-psql libqt6svg6 qt6-translations-l10n fonts-dejavu-core
   libvtk9-dev libeigen3-dev libsqlite3-dev libsodium-dev
   libgtest-dev libgmock-dev libbenchmark-dev
