@@ -1,0 +1,7 @@
+# The roulette game: its logic alone, and its drawing on the offscreen platform.
+add_executable(ui_game_logic_tests roulette_game_test.cpp)
+set_target_properties(ui_game_logic_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_game_logic_tests PRIVATE armrehab_ui_game armrehab_widget_test_support)
+armrehab_set_warnings(ui_game_logic_tests)
+add_test(NAME ui.game_logic COMMAND ui_game_logic_tests)
+set_tests_properties(ui.game_logic PROPERTIES ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")
