@@ -3,6 +3,10 @@
 add_library(armrehab_ui_game STATIC
   roulette_game.cpp
   roulette_game.h
+  roulette_widget.cpp
+  roulette_widget.h
+  roulette_window.cpp
+  roulette_window.h
 )
 set_target_properties(armrehab_ui_game PROPERTIES AUTOMOC ON)
 target_include_directories(armrehab_ui_game PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -5,3 +5,10 @@ target_link_libraries(ui_game_logic_tests PRIVATE armrehab_ui_game armrehab_widg
 armrehab_set_warnings(ui_game_logic_tests)
 add_test(NAME ui.game_logic COMMAND ui_game_logic_tests)
 set_tests_properties(ui.game_logic PROPERTIES ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")
+
+add_executable(ui_game_widget_tests roulette_widget_test.cpp)
+set_target_properties(ui_game_widget_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_game_widget_tests PRIVATE armrehab_ui_game armrehab_widget_test_support)
+armrehab_set_warnings(ui_game_widget_tests)
+add_test(NAME ui.game_widget COMMAND ui_game_widget_tests)
+set_tests_properties(ui.game_widget PROPERTIES ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")
