@@ -369,11 +369,34 @@ qint64 Repository::addTrial(const Trial& t) {
     if (patientId.isNull()) throw NotFoundError(QStringLiteral("no session with id %1").arg(t.sessionId).toStdString());
     const qint64 id = m_db.insert(
         QStringLiteral("INSERT INTO trials (session_id, trial_index, trunk_restraint, exercise_kind, "
-                       "planned_movements) VALUES (?, ?, ?, ?, ?) RETURNING id"),
-        {t.sessionId, t.trialIndex, t.trunkRestraint ? 1 : 0, t.exerciseKind, nullable(t.plannedMovements)});
+                       "planned_movements, status) VALUES (?, ?, ?, ?, ?, ?) RETURNING id"),
+        {t.sessionId, t.trialIndex, t.trunkRestraint ? 1 : 0, t.exerciseKind, nullable(t.plannedMovements),
+         t.status});
     audit(QStringLiteral("create"), QStringLiteral("trial"), id, patientId.toLongLong());
     tx.commit();
     return id;
+}
+
+std::vector<Trial> Repository::sessionTrials(qint64 sessionId) {
+    const QVariant patientId = m_db.scalar(QStringLiteral("SELECT patient_id FROM sessions WHERE id = ?"), {sessionId});
+    if (patientId.isNull()) throw NotFoundError(QStringLiteral("no session with id %1").arg(sessionId).toStdString());
+    std::vector<Trial> out;
+    QSqlQuery q = m_db.exec(QStringLiteral("SELECT id, trial_index, trunk_restraint, exercise_kind, planned_movements, "
+                                           "status FROM trials WHERE session_id = ? ORDER BY trial_index"),
+                            {sessionId});
+    while (q.next()) {
+        Trial t;
+        t.id = q.value(0).toLongLong();
+        t.sessionId = sessionId;
+        t.trialIndex = q.value(1).toInt();
+        t.trunkRestraint = q.value(2).toInt() != 0;
+        t.exerciseKind = q.value(3).toString();
+        t.plannedMovements = optInt(q.value(4));
+        t.status = q.value(5).toString();
+        out.push_back(t);
+    }
+    audit(QStringLiteral("read"), QStringLiteral("session"), sessionId, patientId.toLongLong());
+    return out;
 }
 
 std::optional<qint64> Repository::findSessionByFolder(const QString& folder) {
@@ -591,7 +614,7 @@ QJsonObject Repository::exportPatientJson(qint64 patientId) {
         std::vector<std::pair<qint64, QJsonObject>> trials;
         {
             QSqlQuery q = m_db.exec(QStringLiteral("SELECT id, trial_index, trunk_restraint, exercise_kind, "
-                                                   "planned_movements FROM trials WHERE session_id = ? "
+                                                   "planned_movements, status FROM trials WHERE session_id = ? "
                                                    "ORDER BY trial_index"),
                                     {s.id});
             while (q.next()) {
@@ -600,7 +623,8 @@ QJsonObject Repository::exportPatientJson(qint64 patientId) {
                                                 {QStringLiteral("trial_index"), q.value(1).toInt()},
                                                 {QStringLiteral("trunk_restraint"), q.value(2).toInt() != 0},
                                                 {QStringLiteral("exercise_kind"), q.value(3).toString()},
-                                                {QStringLiteral("planned_movements"), json(optInt(q.value(4)))}});
+                                                {QStringLiteral("planned_movements"), json(optInt(q.value(4)))},
+                                                {QStringLiteral("status"), q.value(5).toString()}});
             }
         }
         QJsonArray trialsJson;

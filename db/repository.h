@@ -85,6 +85,9 @@ struct Trial {
     bool trunkRestraint = false;
     QString exerciseKind;
     std::optional<int> plannedMovements;
+    /// "complete", or "aborted" for a trial stopped before its end (its
+    /// results, if stored, cover only what was done).
+    QString status = QStringLiteral("complete");
 };
 
 /// One row of a patient's session history.
@@ -152,6 +155,8 @@ public:
     // --- sessions and trials ----------------------------------------------------------
     qint64 addSession(const Session& session);
     qint64 addTrial(const Trial& trial);
+    /// The trials of a session in trial order (audited read). @throws NotFoundError.
+    std::vector<Trial> sessionTrials(qint64 sessionId);
     /// The session of `folder` (absolute path), if registered.
     std::optional<qint64> findSessionByFolder(const QString& folder);
     /// Newest first.

@@ -220,6 +220,14 @@ const std::vector<Migration>& migrations() {
              QStringLiteral("CREATE INDEX idx_trials_session ON trials (session_id)"),
          },
          backfillSearchKeys},
+        {6,
+         QStringLiteral("trial status: complete or aborted"),
+         {
+             // Existing trials were stored only when complete.
+             QStringLiteral("ALTER TABLE trials ADD COLUMN status TEXT NOT NULL DEFAULT 'complete'"
+                            " CHECK (status IN ('complete', 'aborted'))"),
+         },
+         {}},
     };
     return kMigrations;
 }

@@ -49,7 +49,7 @@ qt_add_translations(armrehab_ui_resources
 # (ui/<feature>/CMakeLists.txt defines armrehab_ui_<feature>), so a feature and
 # its tests build without the rest of the window. armrehab_ui is the window that
 # puts them together.
-set(ARMREHAB_UI_FEATURES view3d accounts patients settings game plots alerts session
+set(ARMREHAB_UI_FEATURES view3d live accounts patients settings game plots alerts session
   CACHE INTERNAL "ui feature folders, each a library armrehab_ui_<feature>")
 foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")
@@ -60,12 +60,6 @@ endforeach()
 add_library(armrehab_ui STATIC
   gui_main.cpp
   gui_main.h
-  live/live_feed.cpp
-  live/live_feed.h
-  live/device_session_player.cpp
-  live/device_session_player.h
-  live/simulated_patient_player.cpp
-  live/simulated_patient_player.h
   main_window.cpp
   main_window.h
 )

@@ -1,0 +1,9 @@
+# The session runner on its own (no widgets): virtual patient → recording →
+# offline analysis → clinic database.
+add_executable(ui_session_tests session_runner_test.cpp)
+set_target_properties(ui_session_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_session_tests PRIVATE armrehab_ui_session armrehab_widget_test_support)
+armrehab_set_warnings(ui_session_tests)
+add_test(NAME ui.session_runner COMMAND ui_session_tests)
+set_tests_properties(ui.session_runner PROPERTIES
+  ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")

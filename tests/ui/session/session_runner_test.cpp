@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The session runner without widgets: a virtual patient's session of trials
+// is recorded, reconstructed offline and stored; the stored results are
+// checked against the simulator's own ground truth (not against the runner's
+// numbers), pause/resume loses nothing, abort is never stored as complete.
+
+#include "core/session/session_io.h"
+#include "db/database.h"
+#include "db/repository.h"
+#include "db/schema.h"
+#include "ui/session/session_runner.h"
+#include "ui/session/virtual_session.h"
+#include "widget_test_support.h"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <optional>
+
+using namespace armrehab;
+using armrehab::ui::SessionPhase;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// Waits (event loop running) until `done()`; QTRY-style bound in iterations
+/// of the event loop with a generous cap, never a tight wall-clock limit.
+template <typename F>
+bool waitFor(F done, int maxMs = 240000) {
+    return QTest::qWaitFor(done, maxMs);
+}
+
+struct Clinic {
+    QTemporaryDir dir;
+    std::optional<db::Database> database;
+    std::optional<db::Repository> repo;
+    qint64 patientId = 0;
+
+    Clinic() {
+        database.emplace(db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath("clinic.sqlite"))));
+        db::Actor actor;
+        actor.name = QStringLiteral("test-therapist");
+        repo.emplace(*database, actor);
+        db::Patient p;
+        p.recordNumber = QStringLiteral("MRN-1");
+        p.familyName = QStringLiteral("Muñoz");
+        p.givenName = QStringLiteral("José");
+        p.upperArmLengthM = 0.31;
+        p.forearmLengthM = 0.26;
+        patientId = repo->addPatient(p);
+    }
+};
+
+ui::SessionPlan shortPlan(const Clinic& clinic, int movements) {
+    ui::SessionPlan plan;
+    plan.patientId = clinic.patientId;
+    plan.upperArmLengthM = 0.31;
+    plan.forearmLengthM = 0.26;
+    plan.movementsPerTrial = movements;
+    plan.speed = 40.0;
+    plan.sessionsDirectory = clinic.dir.filePath("sessions");
+    plan.seed = 7;
+    return plan;
+}
+
+}  // namespace
+
+class SessionRunnerTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void virtualSessionJoinsTrialsOnOneClock() {
+        core::sim::Scenario base;
+        base.seed = 3;
+        base.exercise.movements = 3;
+        const ui::VirtualSession v =
+            ui::simulateVirtualSession(base, {{{0, 1, 2}, 0.0, 0.0}, {{5, 6, 7}, 0.10, 0.0}}, 2.0);
+        QCOMPARE(v.trials.size(), std::size_t(2));
+        // One calibration, then trial 2 starts 2 s of rest after trial 1 ended.
+        QCOMPARE(v.trials[1].interval.tStartS, v.trials[0].interval.tEndS + 2.0);
+        for (std::size_t i = 1; i < v.session.robot.size(); ++i) QVERIFY(v.session.robot[i].t > v.session.robot[i - 1].t);
+        for (std::size_t i = 1; i < v.session.shoulderMarg.size(); ++i)
+            QVERIFY(v.session.shoulderMarg[i].t > v.session.shoulderMarg[i - 1].t);
+        // No sample inside the rest.
+        for (const auto& s : v.session.robot)
+            QVERIFY(!(s.t > v.trials[0].interval.tEndS && s.t < v.trials[1].interval.tStartS));
+        // Each trial went to the targets asked for, in that order.
+        QCOMPARE(v.trials[1].movements.size(), std::size_t(3));
+        QCOMPARE(v.trials[1].movements[0].target, 5);
+        QCOMPARE(v.trials[1].movements[2].target, 7);
+        QVERIFY(v.trials[1].movements[0].tStartS >= v.trials[1].interval.tStartS);
+        // The handle really is at target 5 (angle 5·45° on the circle) when the truth says so.
+        const auto& m = v.trials[1].movements[0];
+        const auto at = std::find_if(v.session.robot.begin(), v.session.robot.end(),
+                                     [&](const core::RobotSample& s) { return s.t >= m.tAtTargetS + 0.1; });
+        QVERIFY(at != v.session.robot.end());
+        const Eigen::Vector2d d = at->p_r_ee.head<2>() - base.exercise.center_r.head<2>();
+        QVERIFY(std::abs(std::atan2(d.y(), d.x()) - (5.0 * 45.0 - 360.0) * kDeg) < 3.0 * kDeg);
+        // Trial 2 compensates: its truth shoulder moves several cm, trial 1's does not.
+        const auto shoulderTravel = [](const ui::VirtualTrial& t) {
+            double lo = 1e9, hi = -1e9;
+            for (const auto& s : t.truth) {
+                lo = std::min(lo, s.T_r_s0.translation().y());
+                hi = std::max(hi, s.T_r_s0.translation().y());
+            }
+            return hi - lo;
+        };
+        QVERIFY(shoulderTravel(v.trials[0]) < 0.01);
+        QVERIFY(shoulderTravel(v.trials[1]) > 0.05);
+    }
+
+    void twoTrialsAreStoredWithResultsCloseToTheTruth() {
+        Clinic clinic;
+        ui::SessionRunner runner(&*clinic.repo);
+        QSignalSpy stored(&runner, &ui::SessionRunner::trialStored);
+        runner.start(shortPlan(clinic, 6));
+        QVERIFY2(waitFor([&] { return runner.phase() == SessionPhase::ReadyForTrial ||
+                                      runner.phase() == SessionPhase::Failed; }),
+                 ui::phaseName(runner.phase()));
+        QCOMPARE(runner.phase(), SessionPhase::ReadyForTrial);
+        QVERIFY(runner.virtualSession() != nullptr);
+        for (int trial = 1; trial <= 2; ++trial) {
+            QCOMPARE(runner.currentTrial(), trial);
+            runner.startTrial();
+            QCOMPARE(runner.phase(), SessionPhase::TrialRunning);
+            QVERIFY2(waitFor([&] { return runner.phase() == SessionPhase::TrialSummary ||
+                                          runner.phase() == SessionPhase::Failed; }),
+                     ui::phaseName(runner.phase()));
+            QVERIFY2(runner.lastProblem().isEmpty(), qPrintable(runner.lastProblem()));
+            runner.nextTrial();
+        }
+        QCOMPARE(runner.phase(), SessionPhase::Finished);
+        QCOMPARE(stored.count(), 2);
+
+        const std::vector<db::Trial> trials = clinic.repo->sessionTrials(runner.sessionId());
+        QCOMPARE(trials.size(), std::size_t(2));
+        for (std::size_t k = 0; k < 2; ++k) {
+            QCOMPARE(trials[k].status, QStringLiteral("complete"));
+            QCOMPARE(trials[k].trunkRestraint, k == 0);
+            const db::TrialResults r = clinic.repo->trialResults(trials[k].id);
+            QCOMPARE(r.movementsDetected, 6);
+            const core::JointVector truth = ui::truthRangeOfMotion(runner.virtualSession()->trials[k]);
+            QCOMPARE(r.rom.size(), std::size_t(5));
+            for (const db::JointRange& j : r.rom) {
+                const double err = std::abs(j.rangeRad - truth[static_cast<int>(j.joint)]);
+                QVERIFY2(err < 2.0 * kDeg, qPrintable(QStringLiteral("trial %1 joint %2: ROM %3° vs truth %4°")
+                                                          .arg(k + 1)
+                                                          .arg(static_cast<int>(j.joint) + 1)
+                                                          .arg(j.rangeRad / kDeg)
+                                                          .arg(truth[static_cast<int>(j.joint)] / kDeg)));
+            }
+            // Trial 1 is restrained (no compensation), trial 2 compensates.
+            if (k == 0) QVERIFY(r.compensationEvents.empty());
+            else QVERIFY(!r.compensationEvents.empty());
+        }
+        // The recording is complete and readable by the contract's reader.
+        const core::SessionData s = core::readSession(std::filesystem::path(runner.sessionFolder().toStdString()));
+        QVERIFY(s.robot.size() > 1000);
+    }
+
+    void pauseLosesNothingAndAbortIsStoredAsAborted() {
+        Clinic clinic;
+        ui::SessionRunner runner(&*clinic.repo);
+        runner.start(shortPlan(clinic, 6));
+        QVERIFY(waitFor([&] { return runner.phase() == SessionPhase::ReadyForTrial; }));
+        runner.startTrial();
+        const double trialStart = runner.trials()[0].interval.tStartS;
+        QVERIFY(waitFor([&] { return runner.progress().sessionTimeS > trialStart + 5.0; }));
+        runner.pause();
+        QCOMPARE(runner.phase(), SessionPhase::TrialPaused);
+        const double pausedAt = runner.progress().sessionTimeS;
+        QTest::qWait(300);  // the replay stays paused: no session time passes
+        QVERIFY(runner.progress().sessionTimeS <= pausedAt + 0.05 * runner.plan().speed);
+        runner.resume();
+        QVERIFY(waitFor([&] { return runner.progress().sessionTimeS > pausedAt + 3.0; }));
+        runner.abort();
+        QVERIFY(waitFor([&] { return runner.phase() == SessionPhase::Aborted; }));
+        const std::vector<db::Trial> trials = clinic.repo->sessionTrials(runner.sessionId());
+        QCOMPARE(trials.size(), std::size_t(1));
+        QCOMPARE(trials[0].status, QStringLiteral("aborted"));
+        // Every robot sample up to the abort is in the recording, in order, none lost in the pause.
+        const core::SessionData s = core::readSession(std::filesystem::path(runner.sessionFolder().toStdString()));
+        const ui::VirtualSession* v = runner.virtualSession();
+        QVERIFY(v != nullptr);
+        const double end = runner.trials()[0].interval.tEndS;
+        std::size_t expected = 0;
+        for (const auto& r : v->session.robot) expected += r.t <= end ? 1 : 0;
+        QVERIFY(s.robot.size() >= expected);
+        for (std::size_t i = 0; i < expected; ++i) QCOMPARE(s.robot[i].t, v->session.robot[i].t);
+    }
+
+    void aPlanWithoutPatientFailsWithAReason() {
+        Clinic clinic;
+        ui::SessionRunner runner(&*clinic.repo);
+        ui::SessionPlan plan = shortPlan(clinic, 3);
+        plan.patientId = 0;
+        runner.start(plan);
+        QCOMPARE(runner.phase(), SessionPhase::Failed);
+        QVERIFY(runner.lastProblem().contains(QStringLiteral("patient")));
+    }
+};
+
+ARMREHAB_WIDGET_QTEST_MAIN(SessionRunnerTest)
+#include "session_runner_test.moc"

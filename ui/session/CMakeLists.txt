@@ -1,0 +1,20 @@
+# The session runner (state machine, no widgets) and the session page.
+add_library(armrehab_ui_session STATIC
+  session_page.cpp
+  session_page.h
+  session_runner.cpp
+  session_runner.h
+  trial_analysis.cpp
+  trial_analysis.h
+  trial_summary_widget.cpp
+  trial_summary_widget.h
+  virtual_session.cpp
+  virtual_session.h
+)
+set_target_properties(armrehab_ui_session PROPERTIES AUTOMOC ON)
+target_link_libraries(armrehab_ui_session
+  PUBLIC armrehab_ui_live armrehab_core armrehab_devices armrehab_db Qt6::Widgets)
+if(TARGET armrehab_ui_game)
+  target_link_libraries(armrehab_ui_session PUBLIC armrehab_ui_game)
+endif()
+armrehab_set_warnings(armrehab_ui_session)

@@ -1,0 +1,476 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/session/session_page.h"
+
+#include "ui/session/trial_summary_widget.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace armrehab::ui {
+namespace {
+
+QFont scaled(QFont font, double factor, bool bold) {
+    font.setPointSizeF(font.pointSizeF() * factor);
+    font.setBold(bold);
+    return font;
+}
+
+}  // namespace
+
+SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(parent), m_runner(runner) {
+    setObjectName(QStringLiteral("sessionPage"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_stack = new QStackedWidget(this);
+    layout->addWidget(m_stack);
+    buildSetup();
+    buildPhaseBar();
+
+    // Actions with shortcuts; the window also puts them in its Session menu.
+    m_startTrial = new QAction(this);
+    m_startTrial->setObjectName(QStringLiteral("actionStartTrial"));
+    m_startTrial->setShortcut(QKeySequence(Qt::Key_F5));
+    connect(m_startTrial, &QAction::triggered, &m_runner, &SessionRunner::startTrial);
+    m_pause = new QAction(this);
+    m_pause->setObjectName(QStringLiteral("actionPause"));
+    m_pause->setShortcut(QKeySequence(Qt::Key_Space));
+    connect(m_pause, &QAction::triggered, this, [this]() {
+        if (m_runner.canPause()) m_runner.pause();
+        else if (m_runner.canResume()) m_runner.resume();
+    });
+    m_next = new QAction(this);
+    m_next->setObjectName(QStringLiteral("actionNextTrial"));
+    m_next->setShortcut(QKeySequence(Qt::Key_F6));
+    connect(m_next, &QAction::triggered, this, [this]() {
+        const SessionPhase phase = m_runner.phase();
+        if (phase == SessionPhase::Finished || phase == SessionPhase::Aborted) {
+            m_stack->setCurrentWidget(m_setup);  // a new session starts from the form
+            emit sessionClosed();
+            return;
+        }
+        m_runner.nextTrial();
+    });
+    m_abort = new QAction(this);
+    m_abort->setObjectName(QStringLiteral("actionAbort"));
+    m_abort->setShortcut(QKeySequence(Qt::Key_Escape));
+    connect(m_abort, &QAction::triggered, this, [this]() {
+        if (!m_runner.isActive()) return;
+        const auto answer = QMessageBox::question(
+            this, tr("Abort the session?"),
+            tr("The trial in progress is stored as aborted; everything recorded so far is kept."),
+            QMessageBox::Abort | QMessageBox::Cancel, QMessageBox::Cancel);
+        if (answer == QMessageBox::Abort) m_runner.abort();
+    });
+    m_endSession = new QAction(this);
+    m_endSession->setObjectName(QStringLiteral("actionEndSession"));
+    m_endSession->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    connect(m_endSession, &QAction::triggered, &m_runner, &SessionRunner::finishSession);
+    for (QAction* a : {m_startTrial, m_pause, m_next, m_abort, m_endSession}) {
+        a->setShortcutContext(Qt::WindowShortcut);
+        addAction(a);
+    }
+    connect(m_startTrialButton, &QPushButton::clicked, m_startTrial, &QAction::trigger);
+    connect(m_pauseButton, &QPushButton::clicked, m_pause, &QAction::trigger);
+    connect(m_nextButton, &QPushButton::clicked, m_next, &QAction::trigger);
+    connect(m_abortButton, &QPushButton::clicked, m_abort, &QAction::trigger);
+    connect(m_endButton, &QPushButton::clicked, m_endSession, &QAction::trigger);
+
+    connect(&m_runner, &SessionRunner::phaseChanged, this, &SessionPage::onPhase);
+    connect(&m_runner, &SessionRunner::progressChanged, this, &SessionPage::onProgress);
+    connect(&m_runner, &SessionRunner::trialStored, this, [this](const TrialRecord& r) {
+        m_summary->showTrial(r.index, r.trunkRestraint, r.aborted, m_runner.plan().movementsPerTrial,
+                             r.analysis ? r.analysis->results : db::TrialResults{}, r.analysisError);
+    });
+    retranslate();
+    onPhase(m_runner.phase());
+}
+
+void SessionPage::buildSetup() {
+    m_setup = new QWidget(m_stack);
+    m_setup->setObjectName(QStringLiteral("sessionSetup"));
+    auto* outer = new QVBoxLayout(m_setup);
+    m_setupTitle = new QLabel(m_setup);
+    m_setupTitle->setFont(scaled(m_setupTitle->font(), 1.6, true));
+    outer->addWidget(m_setupTitle);
+    auto* form = new QFormLayout;
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    m_patientLabel = new QLabel(m_setup);
+    m_patientLabel->setObjectName(QStringLiteral("setupPatient"));
+    m_patientLabel->setFont(scaled(m_patientLabel->font(), 1.2, true));
+    form->addRow(m_patientLabel);
+    m_sideLabel = new QLabel(m_setup);
+    m_side = new QComboBox(m_setup);
+    m_side->setObjectName(QStringLiteral("setupSide"));
+    m_side->addItem(QString(), QStringLiteral("right"));
+    m_side->addItem(QString(), QStringLiteral("left"));
+    m_sideLabel->setBuddy(m_side);
+    form->addRow(m_sideLabel, m_side);
+    m_sourceLabel = new QLabel(m_setup);
+    m_source = new QComboBox(m_setup);
+    m_source->setObjectName(QStringLiteral("setupSource"));
+    m_source->addItem(QString(), static_cast<int>(SessionSourceKind::VirtualPatient));
+    m_source->addItem(QString(), static_cast<int>(SessionSourceKind::Replay));
+    m_source->addItem(QString(), static_cast<int>(SessionSourceKind::Devices));
+    m_sourceLabel->setBuddy(m_source);
+    form->addRow(m_sourceLabel, m_source);
+    auto* replayRow = new QHBoxLayout;
+    m_replayFolder = new QLineEdit(m_setup);
+    m_replayFolder->setObjectName(QStringLiteral("setupReplayFolder"));
+    m_browse = new QPushButton(m_setup);
+    replayRow->addWidget(m_replayFolder, 1);
+    replayRow->addWidget(m_browse);
+    form->addRow(QString(), replayRow);
+    connect(m_browse, &QPushButton::clicked, this, [this]() {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Recording to replay"), m_sessionsDirectory);
+        if (!dir.isEmpty()) m_replayFolder->setText(dir);
+    });
+    m_speedLabel = new QLabel(m_setup);
+    m_speed = new QDoubleSpinBox(m_setup);
+    m_speed->setObjectName(QStringLiteral("setupSpeed"));
+    m_speed->setRange(0.25, 100.0);
+    m_speed->setDecimals(2);
+    m_speed->setValue(1.0);
+    m_speed->setSuffix(QStringLiteral(" ×"));
+    m_speedLabel->setBuddy(m_speed);
+    form->addRow(m_speedLabel, m_speed);
+    m_trialsLabel = new QLabel(m_setup);
+    m_trialCount = new QSpinBox(m_setup);
+    m_trialCount->setObjectName(QStringLiteral("setupTrials"));
+    m_trialCount->setRange(1, 8);
+    m_trialCount->setValue(2);
+    m_trialsLabel->setBuddy(m_trialCount);
+    form->addRow(m_trialsLabel, m_trialCount);
+    m_trialRows = new QVBoxLayout;
+    form->addRow(QString(), m_trialRows);
+    outer->addLayout(form);
+    m_setupProblem = new QLabel(m_setup);
+    m_setupProblem->setObjectName(QStringLiteral("setupProblem"));
+    m_setupProblem->setWordWrap(true);
+    m_setupProblem->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    outer->addWidget(m_setupProblem);
+    m_start = new QPushButton(m_setup);
+    m_start->setObjectName(QStringLiteral("setupStart"));
+    m_start->setDefault(true);
+    m_start->setFont(scaled(m_start->font(), 1.3, true));
+    m_start->setMinimumHeight(m_start->fontMetrics().height() * 2);
+    outer->addWidget(m_start, 0, Qt::AlignLeft);
+    outer->addStretch(1);
+    connect(m_start, &QPushButton::clicked, this, &SessionPage::startFromForm);
+    connect(m_trialCount, &QSpinBox::valueChanged, this, &SessionPage::rebuildTrialRows);
+    connect(m_source, &QComboBox::currentIndexChanged, this, [this]() {
+        const auto kind = static_cast<SessionSourceKind>(m_source->currentData().toInt());
+        m_replayFolder->setVisible(kind == SessionSourceKind::Replay);
+        m_browse->setVisible(kind == SessionSourceKind::Replay);
+        m_speed->setEnabled(kind != SessionSourceKind::Devices);
+    });
+    m_replayFolder->setVisible(false);
+    m_browse->setVisible(false);
+    rebuildTrialRows();
+    m_stack->addWidget(m_setup);
+}
+
+void SessionPage::rebuildTrialRows() {
+    const int n = m_trialCount->value();
+    while (static_cast<int>(m_restraint.size()) > n) {
+        delete m_restraint.back();
+        m_restraint.pop_back();
+    }
+    while (static_cast<int>(m_restraint.size()) < n) {
+        auto* box = new QCheckBox(m_setup);
+        box->setObjectName(QStringLiteral("setupRestraint%1").arg(m_restraint.size() + 1));
+        // Default plan: the first trial with restraint, the others without
+        // (the paper's comparison).
+        box->setChecked(m_restraint.empty());
+        m_trialRows->addWidget(box);
+        m_restraint.push_back(box);
+    }
+    retranslate();
+}
+
+void SessionPage::buildPhaseBar() {
+    m_session = new QWidget(m_stack);
+    m_session->setObjectName(QStringLiteral("sessionRunning"));
+    auto* layout = new QVBoxLayout(m_session);
+    auto* bar = new QHBoxLayout;
+    auto* text = new QVBoxLayout;
+    m_phaseTitle = new QLabel(m_session);
+    m_phaseTitle->setObjectName(QStringLiteral("phaseTitle"));
+    m_phaseTitle->setFont(scaled(m_phaseTitle->font(), 1.8, true));
+    text->addWidget(m_phaseTitle);
+    m_instruction = new QLabel(m_session);
+    m_instruction->setObjectName(QStringLiteral("phaseInstruction"));
+    m_instruction->setWordWrap(true);
+    m_instruction->setFont(scaled(m_instruction->font(), 1.2, false));
+    text->addWidget(m_instruction);
+    bar->addLayout(text, 3);
+    auto* meters = new QFormLayout;
+    m_timeBar = new QProgressBar(m_session);
+    m_timeBar->setObjectName(QStringLiteral("phaseTime"));
+    m_timeBar->setRange(0, 1000);
+    m_timeBar->setTextVisible(true);
+    meters->addRow(m_timeBar);
+    m_stillLabel = new QLabel(m_session);
+    m_stillness = new QProgressBar(m_session);
+    m_stillness->setObjectName(QStringLiteral("phaseStillness"));
+    m_stillness->setRange(0, 100);
+    m_stillLabel->setBuddy(m_stillness);
+    meters->addRow(m_stillLabel, m_stillness);
+    m_movements = new QLabel(m_session);
+    m_movements->setObjectName(QStringLiteral("phaseMovements"));
+    m_movements->setFont(scaled(m_movements->font(), 1.4, true));
+    meters->addRow(m_movements);
+    bar->addLayout(meters, 2);
+    auto* buttons = new QVBoxLayout;
+    m_startTrialButton = new QPushButton(m_session);
+    m_startTrialButton->setObjectName(QStringLiteral("buttonStartTrial"));
+    m_pauseButton = new QPushButton(m_session);
+    m_pauseButton->setObjectName(QStringLiteral("buttonPause"));
+    m_nextButton = new QPushButton(m_session);
+    m_nextButton->setObjectName(QStringLiteral("buttonNextTrial"));
+    m_endButton = new QPushButton(m_session);
+    m_endButton->setObjectName(QStringLiteral("buttonEndSession"));
+    m_abortButton = new QPushButton(m_session);
+    m_abortButton->setObjectName(QStringLiteral("buttonAbort"));
+    for (QPushButton* b : {m_startTrialButton, m_pauseButton, m_nextButton, m_endButton, m_abortButton}) {
+        b->setFont(scaled(b->font(), 1.15, true));
+        b->setFocusPolicy(Qt::NoFocus);  // Space belongs to pause/resume, not to a focused button
+        buttons->addWidget(b);
+    }
+    bar->addLayout(buttons, 1);
+    layout->addLayout(bar);
+    m_body = new QStackedWidget(m_session);
+    m_liveArea = new QWidget(m_body);
+    m_liveArea->setObjectName(QStringLiteral("liveArea"));
+    auto* liveLayout = new QVBoxLayout(m_liveArea);
+    liveLayout->setContentsMargins(0, 0, 0, 0);
+    m_summary = new TrialSummaryWidget(m_body);
+    m_body->addWidget(m_liveArea);
+    m_body->addWidget(m_summary);
+    layout->addWidget(m_body, 1);
+    m_stack->addWidget(m_session);
+}
+
+void SessionPage::setLiveArea(QWidget* widget) {
+    widget->setParent(m_liveArea);
+    m_liveArea->layout()->addWidget(widget);
+}
+
+void SessionPage::setPatient(qint64 patientId, const QString& displayName, double upperArmLengthM,
+                             double forearmLengthM, const QString& affectedSide) {
+    m_patientId = patientId;
+    m_upperArmM = upperArmLengthM;
+    m_forearmM = forearmLengthM;
+    m_patientLabel->setProperty("patientName", displayName);
+    if (affectedSide == QLatin1String("left") || affectedSide == QLatin1String("right")) {
+        m_side->setCurrentIndex(m_side->findData(affectedSide));
+    }
+    retranslate();
+}
+
+void SessionPage::setCompensationLevels(double cautionM, double alertM) {
+    m_cautionM = cautionM;
+    m_alertM = alertM;
+}
+
+SessionPlan SessionPage::planFromForm() const {
+    SessionPlan plan;
+    plan.patientId = m_patientId;
+    plan.side = m_side->currentData().toString() == QLatin1String("left") ? core::ArmSide::Left : core::ArmSide::Right;
+    plan.upperArmLengthM = m_upperArmM;
+    plan.forearmLengthM = m_forearmM;
+    plan.source = static_cast<SessionSourceKind>(m_source->currentData().toInt());
+    plan.replayFolder = m_replayFolder->text();
+    plan.trunkRestraint.clear();
+    for (const QCheckBox* box : m_restraint) plan.trunkRestraint.push_back(box->isChecked());
+    plan.speed = m_speed->value();
+    plan.sessionsDirectory = m_sessionsDirectory;
+    plan.compensation.cautionDisplacementM = m_cautionM;
+    plan.compensation.alertDisplacementM = m_alertM;
+    plan.seed = static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
+    return plan;
+}
+
+void SessionPage::startFromForm() {
+    const SessionPlan plan = planFromForm();
+    if (plan.patientId <= 0) {
+        m_setupProblem->setText(tr("Choose a patient in the patient list first."));
+        return;
+    }
+    if (plan.source == SessionSourceKind::Replay && plan.replayFolder.isEmpty()) {
+        m_setupProblem->setText(tr("Choose the recording to replay."));
+        return;
+    }
+    m_setupProblem->clear();
+    if (plan.source == SessionSourceKind::Devices) {
+        emit devicesRequested(plan);
+        return;
+    }
+    m_runner.start(plan);
+}
+
+void SessionPage::onPhase(SessionPhase phase) {
+    const bool setup = phase == SessionPhase::Idle || phase == SessionPhase::Failed;
+    m_stack->setCurrentWidget(setup ? m_setup : m_session);
+    if (phase == SessionPhase::Failed) {
+        m_setupProblem->setText(tr("The session could not go on: %1").arg(m_runner.lastProblem()));
+    }
+    const bool summary = phase == SessionPhase::TrialSummary || phase == SessionPhase::Finished ||
+                         phase == SessionPhase::Aborted || phase == SessionPhase::Analysing;
+    m_body->setCurrentWidget(summary ? static_cast<QWidget*>(m_summary) : m_liveArea);
+    retranslate();
+    updateActions();
+}
+
+void SessionPage::onProgress(const PhaseProgress& p) {
+    if (p.durationS > 0.0) {
+        m_timeBar->setVisible(true);
+        m_timeBar->setValue(static_cast<int>(std::clamp(p.elapsedS / p.durationS, 0.0, 1.0) * 1000.0));
+        m_timeBar->setFormat(tr("%1 s left").arg(QLocale().toString(std::max(0.0, p.durationS - p.elapsedS), 'f', 0)));
+    } else {
+        m_timeBar->setVisible(false);
+    }
+    const SessionPhase phase = m_runner.phase();
+    const bool calibrating =
+        phase == SessionPhase::Dock || phase == SessionPhase::ReferencePose || phase == SessionPhase::Carry;
+    m_stillness->setVisible(calibrating);
+    m_stillLabel->setVisible(calibrating);
+    const int still = static_cast<int>(std::lround(p.stillness * 100.0));
+    m_stillness->setValue(still);
+    m_stillness->setFormat(still >= 80 ? tr("still") : tr("moving"));
+    m_stillness->setStyleSheet(still >= 80 ? QStringLiteral("QProgressBar::chunk { background: #1a7f37; }")
+                                           : QStringLiteral("QProgressBar::chunk { background: #d4a017; }"));
+    const bool trial = phase == SessionPhase::TrialRunning || phase == SessionPhase::TrialPaused;
+    m_movements->setVisible(trial);
+    m_movements->setText(tr("Movement %1 of %2").arg(p.movementsDone).arg(p.movementsPlanned));
+}
+
+void SessionPage::updateActions() {
+    const SessionPhase phase = m_runner.phase();
+    m_startTrial->setEnabled(m_runner.canStartTrial());
+    m_pause->setEnabled(m_runner.canPause() || m_runner.canResume());
+    m_next->setEnabled(m_runner.canGoOn() || phase == SessionPhase::Finished || phase == SessionPhase::Aborted);
+    m_abort->setEnabled(m_runner.isActive());
+    m_endSession->setEnabled(phase == SessionPhase::TrialSummary || phase == SessionPhase::ReadyForTrial);
+    m_startTrialButton->setVisible(m_startTrial->isEnabled());
+    m_pauseButton->setVisible(m_pause->isEnabled());
+    m_nextButton->setVisible(m_next->isEnabled());
+    m_endButton->setVisible(m_endSession->isEnabled());
+    m_abortButton->setVisible(m_abort->isEnabled());
+}
+
+void SessionPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(event);
+}
+
+void SessionPage::retranslate() {
+    m_setupTitle->setText(tr("New session"));
+    const QString name = m_patientLabel->property("patientName").toString();
+    m_patientLabel->setText(m_patientId > 0 ? tr("Patient: %1").arg(name) : tr("No patient chosen yet"));
+    m_sideLabel->setText(tr("&Arm"));
+    m_side->setItemText(0, tr("Right arm"));
+    m_side->setItemText(1, tr("Left arm"));
+    m_sourceLabel->setText(tr("S&ource"));
+    m_source->setItemText(0, tr("Virtual patient (simulation)"));
+    m_source->setItemText(1, tr("Replay a recording"));
+    m_source->setItemText(2, tr("Paired sensors and robot"));
+    m_replayFolder->setPlaceholderText(tr("Session folder"));
+    m_browse->setText(tr("&Browse…"));
+    m_speedLabel->setText(tr("Playback &speed"));
+    m_trialsLabel->setText(tr("&Trials"));
+    for (std::size_t i = 0; i < m_restraint.size(); ++i) {
+        m_restraint[i]->setText(tr("Trial %1 with trunk restraint").arg(i + 1));
+    }
+    m_start->setText(tr("&Start session"));
+    m_stillLabel->setText(tr("Stillness"));
+
+    const int trial = m_runner.currentTrial();
+    const int trials = static_cast<int>(m_runner.trials().size());
+    QString title;
+    QString what;
+    switch (m_runner.phase()) {
+        case SessionPhase::Idle:
+        case SessionPhase::Failed: break;
+        case SessionPhase::Preparing:
+            title = tr("Preparing…");
+            what = m_runner.plan().source == SessionSourceKind::VirtualPatient
+                       ? tr("Simulating the virtual patient for the game's targets.")
+                       : tr("Opening the recording.");
+            break;
+        case SessionPhase::Dock:
+            title = tr("Calibration 1/2: sensor on the dock");
+            what = tr("Leave the shoulder sensor on the robot's dock and do not touch it.");
+            break;
+        case SessionPhase::Carry:
+            title = tr("Calibration: sensor to the shoulder");
+            what = tr("Strap the shoulder sensor on the patient's shoulder.");
+            break;
+        case SessionPhase::ReferencePose:
+            title = tr("Calibration 2/2: reference pose");
+            what = tr("The patient holds the reference posture still: upper arm hanging, elbow at 90°, hand on "
+                      "the handle.");
+            break;
+        case SessionPhase::ReadyForTrial:
+            title = tr("Ready for trial %1 of %2").arg(trial).arg(trials);
+            what = trial > 0 && trial <= trials && m_runner.trials()[static_cast<std::size_t>(trial - 1)].trunkRestraint
+                       ? tr("With trunk restraint. Press Start trial (F5) when the patient is ready.")
+                       : tr("Without trunk restraint. Press Start trial (F5) when the patient is ready.");
+            break;
+        case SessionPhase::TrialRunning:
+            title = tr("Trial %1 of %2").arg(trial).arg(trials);
+            what = tr("Space pauses, Esc aborts.");
+            break;
+        case SessionPhase::TrialPaused:
+            title = tr("Trial %1 paused").arg(trial);
+            what = tr("Press Space to resume.");
+            break;
+        case SessionPhase::Analysing:
+            title = tr("Analysing trial %1…").arg(trial);
+            what = tr("Reconstructing the recording at full accuracy.");
+            break;
+        case SessionPhase::TrialSummary:
+            title = tr("Trial %1 done").arg(trial);
+            what = trial < trials ? tr("Next trial: F6. End the session: Ctrl+E.")
+                                  : tr("Last trial done. F6 ends the session.");
+            break;
+        case SessionPhase::Finished:
+            title = tr("Session finished");
+            what = tr("The results are stored in the patient's history.");
+            break;
+        case SessionPhase::Aborted:
+            title = tr("Session aborted");
+            what = tr("Everything recorded until the abort is kept; the trial is marked aborted.");
+            break;
+    }
+    m_phaseTitle->setText(title);
+    m_instruction->setText(what);
+    m_startTrialButton->setText(tr("Start trial (F5)"));
+    m_pauseButton->setText(m_runner.phase() == SessionPhase::TrialPaused ? tr("Resume (Space)") : tr("Pause (Space)"));
+    m_nextButton->setText(m_runner.phase() == SessionPhase::TrialSummary && trial < trials ? tr("Next trial (F6)")
+                                                                                          : tr("Done (F6)"));
+    m_endButton->setText(tr("End session (Ctrl+E)"));
+    m_abortButton->setText(tr("Abort (Esc)"));
+    m_startTrial->setText(tr("&Start Trial"));
+    m_pause->setText(tr("&Pause / Resume"));
+    m_next->setText(tr("&Next Trial"));
+    m_abort->setText(tr("&Abort Session"));
+    m_endSession->setText(tr("&End Session"));
+}
+
+}  // namespace armrehab::ui

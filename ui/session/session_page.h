@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The session page: what the therapist sees of a SessionRunner. Three parts,
+// shown by the runner's phase:
+//   - setup: patient (chosen in the patient list), arm side, source (virtual
+//     patient, a recording to replay, paired devices), trials with or without
+//     trunk restraint, playback speed — and Start;
+//   - the phase bar: the phase in large type, what to do now, time left, a
+//     stillness meter during calibration, movements done, and the session's
+//     actions (start trial F5, pause/resume Space, next trial F6, abort
+//     Esc, end session) as QActions with shortcuts;
+//   - the live area (the window puts the 3D view, the game and the plots in
+//     it) or, after each trial, the trial summary.
+// The page holds no session logic: it calls the runner's slots and shows its
+// signals.
+
+#include "ui/session/session_runner.h"
+
+#include <QWidget>
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QStackedWidget;
+class QVBoxLayout;
+
+namespace armrehab::ui {
+
+class TrialSummaryWidget;
+
+class SessionPage : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit SessionPage(SessionRunner& runner, QWidget* parent = nullptr);
+
+    /// The patient the next session is for (from the patient list); 0: none.
+    void setPatient(qint64 patientId, const QString& displayName, double upperArmLengthM, double forearmLengthM,
+                    const QString& affectedSide);
+    /// Where new recordings go (the data folder's sessions/).
+    void setSessionsDirectory(const QString& dir) { m_sessionsDirectory = dir; }
+    /// The caution/alert levels for the next session (settings, per patient).
+    void setCompensationLevels(double cautionM, double alertM);
+    /// Puts `widget` (3D view, game, plots) in the live area; the page owns it.
+    void setLiveArea(QWidget* widget);
+
+    /// The plan the setup form describes now.
+    [[nodiscard]] SessionPlan planFromForm() const;
+
+    QAction* startTrialAction() const { return m_startTrial; }
+    QAction* pauseAction() const { return m_pause; }
+    QAction* nextTrialAction() const { return m_next; }
+    QAction* abortAction() const { return m_abort; }
+    QAction* endSessionAction() const { return m_endSession; }
+    TrialSummaryWidget* summary() const { return m_summary; }
+
+signals:
+    /// The therapist asked for a session on paired devices (the window opens
+    /// the pairing and calibration wizard).
+    void devicesRequested(const armrehab::ui::SessionPlan& plan);
+    /// The therapist closed a finished or aborted session (back to the form).
+    void sessionClosed();
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void buildSetup();
+    void buildPhaseBar();
+    void retranslate();
+    void startFromForm();
+    void onPhase(SessionPhase phase);
+    void onProgress(const PhaseProgress& progress);
+    void updateActions();
+    void rebuildTrialRows();
+
+    SessionRunner& m_runner;
+    qint64 m_patientId = 0;
+    double m_upperArmM = 0.30;
+    double m_forearmM = 0.25;
+    QString m_sessionsDirectory;
+    double m_cautionM = 0.05;
+    double m_alertM = 0.10;
+
+    QStackedWidget* m_stack = nullptr;  // setup | session
+    // setup
+    QWidget* m_setup = nullptr;
+    QLabel* m_setupTitle = nullptr;
+    QLabel* m_patientLabel = nullptr;
+    QLabel* m_sideLabel = nullptr;
+    QComboBox* m_side = nullptr;
+    QLabel* m_sourceLabel = nullptr;
+    QComboBox* m_source = nullptr;
+    QLineEdit* m_replayFolder = nullptr;
+    QPushButton* m_browse = nullptr;
+    QLabel* m_trialsLabel = nullptr;
+    QSpinBox* m_trialCount = nullptr;
+    QVBoxLayout* m_trialRows = nullptr;
+    std::vector<QCheckBox*> m_restraint;
+    QLabel* m_speedLabel = nullptr;
+    QDoubleSpinBox* m_speed = nullptr;
+    QPushButton* m_start = nullptr;
+    QLabel* m_setupProblem = nullptr;
+    // session
+    QWidget* m_session = nullptr;
+    QLabel* m_phaseTitle = nullptr;
+    QLabel* m_instruction = nullptr;
+    QProgressBar* m_timeBar = nullptr;
+    QLabel* m_stillLabel = nullptr;
+    QProgressBar* m_stillness = nullptr;
+    QLabel* m_movements = nullptr;
+    QPushButton* m_startTrialButton = nullptr;
+    QPushButton* m_pauseButton = nullptr;
+    QPushButton* m_nextButton = nullptr;
+    QPushButton* m_abortButton = nullptr;
+    QPushButton* m_endButton = nullptr;
+    QStackedWidget* m_body = nullptr;  // live area | summary
+    QWidget* m_liveArea = nullptr;
+    TrialSummaryWidget* m_summary = nullptr;
+
+    QAction* m_startTrial = nullptr;
+    QAction* m_pause = nullptr;
+    QAction* m_next = nullptr;
+    QAction* m_abort = nullptr;
+    QAction* m_endSession = nullptr;
+};
+
+}  // namespace armrehab::ui

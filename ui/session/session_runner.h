@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The session runner: the therapist's session as a state machine, without
+// widgets (the session page only shows it and calls its slots).
+//
+//   Idle → Preparing → Dock → Carry → ReferencePose → ReadyForTrial
+//        → TrialRunning ⇄ TrialPaused → Analysing → TrialSummary
+//        → ReadyForTrial (next trial) … → Finished
+//   abort() from any active phase → Aborted;   a fatal problem → Failed
+//
+// Sources: the virtual patient (simulated for the game's target order, one
+// calibration and N trials, played at a chosen speed), a recording replayed,
+// or paired devices. Whatever the source, every sample is recorded into a new
+// session folder (crash-safe, contract format) and reconstructed live for the
+// 3D view and the plots; at the end of each trial the recording is
+// reconstructed offline (full accuracy) in a worker thread, the trial's
+// results are stored in the clinic database through the audited Repository,
+// and the summary shows them. An aborted trial is stored with status
+// "aborted" (never as complete); what was recorded stays in the folder.
+//
+// Times are seconds on the session clock (the source's), lengths metres,
+// angles radians. GUI thread only.
+
+#include "core/analysis/movement_analysis.h"
+#include "core/kinematics/arm_side.h"
+#include "core/session/session_data.h"
+#include "core/session/session_events.h"
+#include "ui/live/arm_frame.h"
+#include "ui/session/trial_analysis.h"
+#include "ui/session/virtual_session.h"
+
+#include <QDateTime>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <cstdint>
+#include <deque>
+#include <future>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace armrehab::db {
+class Repository;
+}
+namespace armrehab::devices {
+class SampleSource;
+class SessionRecording;
+class SessionReplaySource;
+}  // namespace armrehab::devices
+
+namespace armrehab::ui {
+
+class LiveFeed;
+class RouletteGame;
+
+enum class SessionPhase {
+    Idle,
+    Preparing,      ///< simulating the virtual patient / opening the recording or devices
+    Dock,           ///< shoulder sensor still on the robot's dock (Earth-to-robot relation)
+    Carry,          ///< sensor carried from the dock to the shoulder
+    ReferencePose,  ///< the patient holds the reference posture still
+    ReadyForTrial,  ///< calibrated; waiting for the therapist to start the next trial
+    TrialRunning,
+    TrialPaused,
+    Analysing,      ///< offline reconstruction of the trial (worker thread)
+    TrialSummary,   ///< the trial's results are stored and shown
+    Finished,       ///< every planned trial done (or the therapist ended the session)
+    Aborted,
+    Failed,
+};
+
+/// A short English name ("trial running"); the widgets translate their own labels.
+const char* phaseName(SessionPhase phase);
+
+enum class SessionSourceKind { VirtualPatient, Replay, Devices };
+
+/// What the therapist chose on the session page.
+struct SessionPlan {
+    qint64 patientId = 0;
+    core::ArmSide side = core::ArmSide::Right;
+    double upperArmLengthM = 0.30;  ///< l_u, m (the patient's record)
+    double forearmLengthM = 0.25;   ///< l_f, m
+    SessionSourceKind source = SessionSourceKind::VirtualPatient;
+    QString replayFolder;             ///< Replay: the session folder to play
+    std::vector<bool> trunkRestraint = {true, false};  ///< one entry per trial (≥ 1)
+    int movementsPerTrial = 24;
+    double speed = 1.0;               ///< playback factor of the virtual patient / replay (> 0)
+    /// Virtual patient: trunk compensation (peak shoulder translation towards
+    /// the target, m) in trials without restraint; with restraint it is 0.
+    double virtualCompensationM = 0.12;
+    std::uint64_t seed = 1;           ///< virtual patient and random target order
+    bool randomTargetOrder = true;
+    core::CompensationParams compensation;  ///< caution/alert levels (per patient)
+    QString sessionsDirectory;        ///< parent of the new session folder
+};
+
+/// Feedback for the current phase.
+struct PhaseProgress {
+    double elapsedS = 0.0;   ///< session time in this phase
+    double durationS = 0.0;  ///< planned duration (0: open-ended)
+    double stillness = 0.0;  ///< 0 (moving) … 1 (perfectly still), from the gyroscope and accelerometers
+    int movementsDone = 0;   ///< TrialRunning/Paused: movements completed
+    int movementsPlanned = 0;
+    double sessionTimeS = 0.0;
+};
+
+/// One trial as the runner knows it.
+struct TrialRecord {
+    int index = 0;  ///< 1-based
+    bool trunkRestraint = false;
+    std::vector<int> targetOrder;
+    core::TimeInterval interval;  ///< trial_start … trial_end/abort on the session clock
+    bool aborted = false;
+    qint64 trialId = 0;  ///< database id once stored
+    std::optional<TrialAnalysis> analysis;
+    QString analysisError;  ///< why there is no analysis, if so
+};
+
+class SessionRunner : public QObject {
+    Q_OBJECT
+
+public:
+    /// `repository` (with the logged-in actor) must outlive the runner or be
+    /// replaced with setRepository() first (log-out, another user).
+    explicit SessionRunner(db::Repository* repository, QObject* parent = nullptr);
+    /// The audited repository of the logged-in user; nullptr: nobody is logged
+    /// in (start() then fails). Not while a session is active.
+    void setRepository(db::Repository* repository);
+    ~SessionRunner() override;
+
+    [[nodiscard]] SessionPhase phase() const { return m_phase; }
+    [[nodiscard]] const SessionPlan& plan() const { return m_plan; }
+    [[nodiscard]] const PhaseProgress& progress() const { return m_progress; }
+    [[nodiscard]] const std::vector<TrialRecord>& trials() const { return m_trials; }
+    /// 1-based index of the trial running, next or last shown; 0 before the first.
+    [[nodiscard]] int currentTrial() const { return m_current; }
+    [[nodiscard]] qint64 sessionId() const { return m_sessionId; }
+    [[nodiscard]] QString sessionFolder() const { return m_folder; }
+    [[nodiscard]] QString lastProblem() const { return m_problem; }
+    /// The session's facts (meta.json) once known.
+    [[nodiscard]] std::optional<core::SessionMeta> meta() const { return m_meta; }
+    /// The game of the current session (nullptr before start()).
+    [[nodiscard]] RouletteGame* game() const { return m_game.get(); }
+    [[nodiscard]] const ArmFrame& lastFrame() const { return m_lastFrame; }
+    /// Virtual patient: the simulated session with each trial's ground truth
+    /// (nullptr for other sources, or before the simulation has finished).
+    [[nodiscard]] const VirtualSession* virtualSession() const { return m_virtual.get(); }
+    [[nodiscard]] bool canPause() const { return m_phase == SessionPhase::TrialRunning; }
+    [[nodiscard]] bool canResume() const { return m_phase == SessionPhase::TrialPaused; }
+    [[nodiscard]] bool canStartTrial() const { return m_phase == SessionPhase::ReadyForTrial; }
+    [[nodiscard]] bool canGoOn() const { return m_phase == SessionPhase::TrialSummary; }
+    [[nodiscard]] bool isActive() const;
+
+public slots:
+    /// Idle → Preparing. Problems (no patient, folder not writable, simulation
+    /// failure) end in Failed with lastProblem() set.
+    void start(const armrehab::ui::SessionPlan& plan);
+    void startTrial();
+    void pause();
+    void resume();
+    /// TrialSummary → ReadyForTrial, or Finished after the last planned trial.
+    void nextTrial();
+    /// Ends the session after a summary (the remaining trials are not run).
+    void finishSession();
+    /// Stops whatever runs: a running/paused trial is stored as aborted; the
+    /// recording is finished (complete up to now) and stays readable.
+    void abort();
+    /// Shows or hides the game's trunk-compensation cue for the patient.
+    void setCompensationCue(bool on);
+
+signals:
+    /// A new trial's game exists (the window shows it); nullptr never.
+    void gameChanged(armrehab::ui::RouletteGame* game);
+    /// An event of the game (target shown, reached, picked, delivered, …), recorded.
+    void gameEvent(const armrehab::core::SessionEvent& event);
+    void phaseChanged(armrehab::ui::SessionPhase phase);
+    void progressChanged(const armrehab::ui::PhaseProgress& progress);
+    void frameReady(const armrehab::ui::ArmFrame& frame);
+    /// A trial's results are stored (or its analysis failed: record.analysisError).
+    void trialStored(const armrehab::ui::TrialRecord& record);
+    /// A non-fatal problem to show (a write failure, a device that dropped out).
+    void problem(const QString& message);
+
+private:
+    void setPhase(SessionPhase phase);
+    void fail(const QString& message);
+    void onSimulationPoll();
+    void beginPlayback();
+    void onTick();
+    void onSample(double tS);
+    void updateCalibrationPhase(double tS);
+    void onRobotSample(const core::RobotSample& sample);
+    void onMargSample(const core::MargSample& sample);
+    void onAccSample(const core::AccSample& sample);
+    void endTrial(bool aborted);
+    void startAnalysis(std::size_t trial);
+    void onAnalysisPoll();
+    void storeTrial(TrialRecord& record);
+    void recordEvent(double tS, const char* kind, int target);
+    void recordEvents(const std::vector<core::SessionEvent>& events);
+    void finishRecording();
+    double sourceTimeS() const;
+    void updateStillness(double tS, double gyroNormRadPerS, double accDeviationMPerS2);
+
+    db::Repository* m_repository = nullptr;
+    SessionPlan m_plan;
+    SessionPhase m_phase = SessionPhase::Idle;
+    PhaseProgress m_progress;
+    QString m_problem;
+    QString m_folder;
+    qint64 m_sessionId = 0;
+    std::optional<core::SessionMeta> m_meta;
+    std::vector<TrialRecord> m_trials;
+    std::vector<core::TimeInterval> m_virtualTrials;  ///< virtual patient: where each trial's motion is
+    int m_current = 0;
+    double m_phaseStartS = 0.0;
+    double m_lastSampleS = 0.0;
+    double m_lastEventS = 0.0;
+    ArmFrame m_lastFrame;
+
+    std::unique_ptr<RouletteGame> m_game;
+    devices::SessionReplaySource* m_replay = nullptr;  ///< virtual patient and replay
+    std::unique_ptr<devices::SessionRecording> m_recording;
+    LiveFeed* m_feed = nullptr;
+    QTimer m_tick;
+    std::future<VirtualSession> m_simulation;
+    std::unique_ptr<VirtualSession> m_virtual;  ///< the simulated session and its truth
+    bool m_abortAfterAnalysis = false;
+    std::future<TrialAnalysis> m_analysis;
+    std::size_t m_analysing = 0;  ///< index into m_trials of the trial being analysed
+
+    struct Motion {
+        double tS;
+        double gyro;
+        double acc;
+    };
+    std::deque<Motion> m_motion;  ///< last 0.5 s of sensor motion, for stillness
+};
+
+}  // namespace armrehab::ui
+
+Q_DECLARE_METATYPE(armrehab::ui::SessionPhase)

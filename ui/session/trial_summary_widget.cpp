@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/session/trial_summary_widget.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace armrehab::ui {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+QString jointLabel(db::Joint joint) {
+    switch (joint) {
+        case db::Joint::ShoulderAbduction: return TrialSummaryWidget::tr("Shoulder abduction");
+        case db::Joint::ShoulderFlexion: return TrialSummaryWidget::tr("Shoulder flexion");
+        case db::Joint::ShoulderRotation: return TrialSummaryWidget::tr("Shoulder rotation");
+        case db::Joint::ElbowFlexion: return TrialSummaryWidget::tr("Elbow flexion");
+        case db::Joint::ForearmPronation: return TrialSummaryWidget::tr("Forearm pronation");
+    }
+    return {};
+}
+
+QString degrees(double rad) { return QLocale().toString(rad * kDegPerRad, 'f', 1); }
+
+const db::JointRange* findJoint(const std::vector<db::JointRange>& rom, db::Joint joint) {
+    for (const db::JointRange& r : rom) {
+        if (r.joint == joint) return &r;
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+TrialSummaryWidget::TrialSummaryWidget(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("trialSummary"));
+    auto* layout = new QVBoxLayout(this);
+    m_title = new QLabel(this);
+    m_title->setObjectName(QStringLiteral("summaryTitle"));
+    QFont big = m_title->font();
+    big.setPointSizeF(big.pointSizeF() * 1.6);
+    big.setBold(true);
+    m_title->setFont(big);
+    layout->addWidget(m_title);
+    m_headline = new QLabel(this);
+    m_headline->setObjectName(QStringLiteral("summaryHeadline"));
+    m_headline->setWordWrap(true);
+    QFont mid = m_headline->font();
+    mid.setPointSizeF(mid.pointSizeF() * 1.2);
+    m_headline->setFont(mid);
+    layout->addWidget(m_headline);
+
+    auto* row = new QHBoxLayout;
+    m_rom = new QTableWidget(5, 3, this);
+    m_rom->setObjectName(QStringLiteral("summaryRom"));
+    m_rom->verticalHeader()->setVisible(false);
+    m_rom->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_rom->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_rom->horizontalHeader()->setStretchLastSection(true);
+    row->addWidget(m_rom, 3);
+    m_mapHolder = new QWidget(this);
+    auto* mapLayout = new QVBoxLayout(m_mapHolder);
+    mapLayout->setContentsMargins(0, 0, 0, 0);
+    m_compensation = new QLabel(m_mapHolder);
+    m_compensation->setObjectName(QStringLiteral("summaryCompensation"));
+    m_compensation->setWordWrap(true);
+    mapLayout->addWidget(m_compensation);
+    row->addWidget(m_mapHolder, 2);
+    layout->addLayout(row, 2);
+
+    m_movements = new QTableWidget(0, 6, this);
+    m_movements->setObjectName(QStringLiteral("summaryMovements"));
+    m_movements->verticalHeader()->setVisible(false);
+    m_movements->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_movements->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_movements->horizontalHeader()->setStretchLastSection(true);
+    layout->addWidget(m_movements, 3);
+    retranslate();
+}
+
+void TrialSummaryWidget::setCompensationMap(QWidget* map) {
+    map->setParent(m_mapHolder);
+    m_mapHolder->layout()->addWidget(map);
+}
+
+void TrialSummaryWidget::showTrial(int trialIndex, bool trunkRestraint, bool aborted, int plannedMovements,
+                                   const db::TrialResults& results, const QString& problem) {
+    m_trial = trialIndex;
+    m_restraint = trunkRestraint;
+    m_aborted = aborted;
+    m_planned = plannedMovements;
+    m_results = results;
+    m_problem = problem;
+    m_events = problem.isEmpty() ? static_cast<int>(results.compensationEvents.size()) : 0;
+    retranslate();
+}
+
+QString TrialSummaryWidget::romText(db::Joint joint) const {
+    const db::JointRange* r = findJoint(m_results.rom, joint);
+    return r ? degrees(r->rangeRad) : QString();
+}
+
+QString TrialSummaryWidget::headline() const { return m_headline->text(); }
+
+void TrialSummaryWidget::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(event);
+}
+
+void TrialSummaryWidget::retranslate() {
+    m_title->setText(m_trial == 0 ? tr("Trial summary")
+                                  : (m_restraint ? tr("Trial %1 — with trunk restraint")
+                                                 : tr("Trial %1 — without trunk restraint"))
+                                        .arg(m_trial));
+    m_rom->setHorizontalHeaderLabels({tr("Joint"), tr("Range of motion (°)"), tr("Min … max (°)")});
+    m_movements->setHorizontalHeaderLabels({tr("Movement"), tr("Target"), tr("Duration (s)"),
+                                            tr("Shoulder moved (cm)"), tr("Elbow ROM (°)"), tr("Abduction ROM (°)")});
+    if (!m_problem.isEmpty()) {
+        m_headline->setText(tr("No results for this trial: %1").arg(m_problem));
+        m_rom->clearContents();
+        m_movements->setRowCount(0);
+        m_compensation->clear();
+        return;
+    }
+    const QLocale locale;
+    QString head = tr("%1 of %2 movements").arg(m_results.movementsDetected).arg(m_planned);
+    if (m_results.maxShoulderDisplacementM) {
+        head += QStringLiteral(" · ") + tr("shoulder moved up to %1 cm")
+                                            .arg(locale.toString(*m_results.maxShoulderDisplacementM * 100.0, 'f', 1));
+    }
+    if (m_aborted) head += QStringLiteral(" · ") + tr("stopped early (aborted)");
+    m_headline->setText(head);
+    int row = 0;
+    for (db::Joint joint : db::kAllJoints) {
+        const db::JointRange* r = findJoint(m_results.rom, joint);
+        m_rom->setItem(row, 0, new QTableWidgetItem(jointLabel(joint)));
+        m_rom->setItem(row, 1, new QTableWidgetItem(r ? degrees(r->rangeRad) : tr("not observed")));
+        m_rom->setItem(row, 2, new QTableWidgetItem(
+                                   r ? QStringLiteral("%1 … %2").arg(degrees(r->minRad), degrees(r->maxRad)) : QString()));
+        if (QTableWidgetItem* item = m_rom->item(row, 1)) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        ++row;
+    }
+    m_movements->setRowCount(static_cast<int>(m_results.movements.size()));
+    for (int i = 0; i < static_cast<int>(m_results.movements.size()); ++i) {
+        const db::MovementResult& m = m_results.movements[static_cast<std::size_t>(i)];
+        const auto cell = [&](int col, const QString& text) {
+            auto* item = new QTableWidgetItem(text);
+            if (col > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            m_movements->setItem(i, col, item);
+        };
+        cell(0, QString::number(m.index + 1));
+        cell(1, m.targetIndex ? QString::number(*m.targetIndex + 1) : QString());
+        cell(2, m.tStartS && m.tEndS ? locale.toString(*m.tEndS - *m.tStartS, 'f', 1) : QString());
+        cell(3, m.maxShoulderDisplacementM ? locale.toString(*m.maxShoulderDisplacementM * 100.0, 'f', 1) : QString());
+        const db::JointRange* elbow = findJoint(m.rom, db::Joint::ElbowFlexion);
+        const db::JointRange* abd = findJoint(m.rom, db::Joint::ShoulderAbduction);
+        cell(4, elbow ? degrees(elbow->rangeRad) : QString());
+        cell(5, abd ? degrees(abd->rangeRad) : QString());
+    }
+    m_compensation->setText(m_events == 0 ? tr("No trunk compensation in this trial.")
+                                          : tr("Trunk compensation: %n event(s).", nullptr, m_events));
+}
+
+}  // namespace armrehab::ui
