@@ -39,6 +39,32 @@ void include(std::array<JointRange, kArmDof>& ranges, const JointVector& q) {
     }
 }
 
+/// Joint angles after a centred running median over kRomMedianSamples valid
+/// samples (fewer at the ends, never fewer than what is there): the values
+/// ROM is taken from, so that one bad sample cannot move it.
+std::vector<JointVector> robustJoints(std::span<const ArmTrackPoint> track) {
+    std::vector<std::size_t> valid;
+    for (std::size_t i = 0; i < track.size(); ++i) {
+        if (track[i].valid) valid.push_back(i);
+    }
+    std::vector<JointVector> out(track.size(), JointVector::Constant(std::numeric_limits<double>::quiet_NaN()));
+    constexpr std::size_t half = kRomMedianSamples / 2;
+    static_assert(kRomMedianSamples % 2 == 1, "a median of an odd count");
+    std::array<double, kRomMedianSamples> w{};
+    for (std::size_t j = 0; j < valid.size(); ++j) {
+        // At the ends the window is shifted inwards (still kRomMedianSamples long).
+        const std::size_t size = std::min(kRomMedianSamples, valid.size());
+        const std::size_t start = std::min(j > half ? j - half : 0, valid.size() - size);
+        for (int d = 0; d < kArmDof; ++d) {
+            std::size_t n = 0;
+            for (std::size_t k = start; k < start + size; ++k) w[n++] = track[valid[k]].qRad[d];
+            std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(n / 2), w.begin() + static_cast<std::ptrdiff_t>(n));
+            out[valid[j]][d] = w[n / 2];
+        }
+    }
+    return out;
+}
+
 void finalize(std::array<JointRange, kArmDof>& ranges) {
     for (auto& r : ranges) {
         if (!std::isfinite(r.minRad)) r.minRad = r.maxRad = std::numeric_limits<double>::quiet_NaN();
@@ -114,10 +140,12 @@ ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const E
     ExerciseResult result;
     result.joints = emptyRanges();
     result.totalSamples = track.size();
-    for (const auto& p : track) {
+    const std::vector<JointVector> robust = robustJoints(track);
+    for (std::size_t i = 0; i < track.size(); ++i) {
+        const ArmTrackPoint& p = track[i];
         if (!p.valid) continue;
         ++result.validSamples;
-        include(result.joints, p.qRad);
+        include(result.joints, robust[i]);
         result.maxShoulderDisplacementM = std::max(result.maxShoulderDisplacementM, (p.p_s_r - p_s_ref_r).norm());
     }
     finalize(result.joints);
@@ -136,7 +164,7 @@ ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const E
             const ArmTrackPoint& p = track[i];
             const double dt = (i + 1 <= mv.lastIndex && i + 1 < track.size()) ? track[i + 1].tS - p.tS : 0.0;
             if (!p.valid) continue;
-            include(mr.joints, p.qRad);
+            include(mr.joints, robust[i]);
             const double disp = (p.p_s_r - p_s_ref_r).norm();
             mr.maxShoulderDisplacementM = std::max(mr.maxShoulderDisplacementM, disp);
             total += dt;

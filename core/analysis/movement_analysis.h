@@ -59,6 +59,15 @@ struct Movement {
 std::vector<Movement> segmentMovements(std::span<const ArmTrackPoint> track, const RouletteLayout& layout,
                                        const SegmentationParams& params = {});
 
+/// ROM (range of motion) of a joint, over the exercise or one movement: the
+/// maximum minus the minimum of the joint angle over the valid samples, after
+/// a centred running median of kRomMedianSamples valid samples (50 ms at
+/// 100 Hz; shifted inwards at the ends). An extreme therefore
+/// counts only when held for at least (kRomMedianSamples + 1) / 2 consecutive
+/// samples: a single bad sample cannot move the ROM. Samples flagged by the
+/// reconstruction (sensor missing, MARG re-converging) are left out.
+inline constexpr std::size_t kRomMedianSamples = 5;
+
 struct JointRange {
     double minRad = 0.0;
     double maxRad = 0.0;

@@ -1,5 +1,7 @@
 # core/orientation: sources of this module (added to armrehab_core).
 target_sources(armrehab_core PRIVATE
+  marg_calibration.cpp
+  marg_calibration.h
   marg_common.cpp
   marg_common.h
   madgwick_filter.cpp

@@ -80,6 +80,31 @@ void ShoulderMargFilter::reset() {
     m_diag = Diagnostics{};
 }
 
+void ShoulderMargFilter::startSettled(const Eigen::Quaterniond& q_ENU_s, const Eigen::Vector3d& accMean,
+                                      const Eigen::Vector3d& magMean, double dtS, const Eigen::Vector3d& bias) {
+    reset();
+    updateCoefficients(dtS);
+    State& s = m_state;
+    constexpr std::size_t kSettled = std::size_t{1} << 40;  // past every initial window
+    s.q_I_s = q_ENU_s.normalized();
+    s.biasRadPerS = bias;
+    // Low-pass of the specific force at steady state on the current reading.
+    s.accLp_I = s.q_I_s * accMean;
+    s.accSamples = kSettled;
+    const Coefficients& c = m_coeff;
+    s.accLpMem[1] = (c.accB2 - c.accA2) * s.accLp_I;
+    s.accLpMem[0] = (c.accB1 - c.accA1) * s.accLp_I + s.accLpMem[1];
+    s.gyrMean = bias;
+    s.accMean = accMean;
+    s.restSamples = kSettled;
+    s.restTimeS = m_params.restMinS;
+    const Eigen::Vector3d m_A = s.q_I_s * magMean;
+    s.magRefNormUT = magMean.norm();
+    s.magRefDipRad = std::atan2(m_A.z(), std::sqrt(m_A.x() * m_A.x() + m_A.y() * m_A.y()));
+    s.magRefValid = magMean.allFinite() && s.magRefNormUT > 0.0;
+    s.magSamples = kSettled;
+}
+
 void ShoulderMargFilter::updateCoefficients(double dtS) {
     Coefficients& c = m_coeff;
     c.dtS = dtS;

@@ -161,6 +161,15 @@ public:
     void setState(const State& state) { m_state = state; }
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diag; }
     void reset();
+    /// Starts the filter as if it had converged on a sensor at rest with the
+    /// orientation q_ENU_s (e.g. from gravity and the field by TRIAD), seeing
+    /// the mean specific force accMean (m/s²) and field magMean (µT, sensor
+    /// frame) at sampling period dtS > 0: no initial averaging, no heading
+    /// still settling, the field's norm and dip learned as the reference.
+    /// The gyroscope bias estimate is set to biasRadPerS.
+    void startSettled(const Eigen::Quaterniond& q_ENU_s, const Eigen::Vector3d& accMeanMPerS2,
+                      const Eigen::Vector3d& magMeanUT, double dtS,
+                      const Eigen::Vector3d& biasRadPerS = Eigen::Vector3d::Zero());
 
 private:
     struct Coefficients {

@@ -4,6 +4,8 @@ target_sources(armrehab_core PRIVATE
   arm_solver.h
   calibration.cpp
   calibration.h
+  input_check.cpp
+  input_check.h
   ik_integrator.cpp
   ik_integrator.h
   local_fit.cpp

@@ -34,7 +34,8 @@ Calibration calibrate(const ArmGeometry& nominal, const CalibrationInputs& in) {
     const Eigen::Matrix3d R_r_m_ref = cal.R_r_E * in.q_E_m_ref.toRotationMatrix();
     cal.R_m_s0 = R_r_m_ref.transpose() * in.R_r_s0_ref;
 
-    const ArmKinematics k0 = forwardKinematics(nominal.model, JointVector::Zero());
+    if (!in.qRef.allFinite()) throw std::invalid_argument("calibration: expected a finite reference posture q_rad, got NaN");
+    const ArmKinematics k0 = forwardKinematics(nominal.model, in.qRef);
     const Eigen::Isometry3d T_r_w = in.T_r_ee_ref * nominal.T_ee_w;
     cal.p_s_ref_r = T_r_w.translation() - in.R_r_s0_ref * k0.T_s0_w().translation();
 

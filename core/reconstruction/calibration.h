@@ -17,13 +17,20 @@
 //    so the mean specific force must point along R_r_eᵀ·up in e. The smallest
 //    rotation that makes the mounted R_e_acc agree is applied. (The rotation
 //    about the vertical is not observable from one pose and stays as given.)
+//  * A reference posture other than q = 0 (meta.json reference_pose.q_rad):
+//    every "q = 0" above becomes q_ref (shoulder position and elbow frame from
+//    FK at q_ref); R_r_s0 is the shoulder frame's orientation either way.
 
 #include "core/reconstruction/arm_solver.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/session/session_data.h"
+
+#include <limits>
 #include <span>
+#include <string>
 
 namespace armrehab::core {
 
@@ -34,7 +41,36 @@ struct CalibrationInputs {
     Eigen::Matrix3d R_r_s0_ref = Eigen::Matrix3d::Identity();         ///< meta.json reference_pose.R_r_s0
     Eigen::Vector3d accMeanRef = Eigen::Vector3d::Zero();             ///< mean upper-arm specific force over the reference pose (acc frame)
     Eigen::Isometry3d T_r_ee_ref = Eigen::Isometry3d::Identity();     ///< mean handle pose over the reference pose
+    /// Posture held during the reference pose (meta.json reference_pose.q_rad), rad.
+    JointVector qRef = JointVector::Zero();
     bool refineAccMounting = true;
+};
+
+/// The sensor calibration applied to the shoulder MARG's raw samples, and
+/// where it came from (reported in `rom` quality and the `reconstruct` summary).
+struct MargSensorCalibration {
+    Eigen::Vector3d magHardIronUT = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d magSoftIron = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d gyroBiasRadPerS = Eigen::Vector3d::Zero();
+    /// "marg_calibration", "mag_rotation" (ellipsoid fit) or "none" (the filter's own).
+    std::string magSource = "none";
+    /// "marg_calibration", "dock" (mean rate at rest on the dock) or "none".
+    std::string gyroSource = "none";
+    /// Of the mag_rotation fit, when one was tried (else NaN / empty).
+    double magFitResidual = std::numeric_limits<double>::quiet_NaN();
+    double magFitCoverage = std::numeric_limits<double>::quiet_NaN();
+    double magFieldStrengthUT = std::numeric_limits<double>::quiet_NaN();
+    /// Why the mag_rotation fit was refused (then magSource is "none"); empty otherwise.
+    std::string magFitRefusal;
+    /// Field strength after calibration at the reference pose, µT.
+    double referenceFieldUT = std::numeric_limits<double>::quiet_NaN();
+
+    [[nodiscard]] MargSample apply(const MargSample& raw) const {
+        MargSample s = raw;
+        s.magUT = magSoftIron * (raw.magUT - magHardIronUT);
+        s.gyrRadPerS = raw.gyrRadPerS - gyroBiasRadPerS;
+        return s;
+    }
 };
 
 struct Calibration {
@@ -46,6 +82,8 @@ struct Calibration {
     /// Angle between the measured gravity and the one q = 0 predicts, before
     /// refinement (rad): a large value means the reference posture was not held.
     double referenceGravityMismatchRad = 0.0;
+    /// The MARG's sensor calibration used (default filter only).
+    MargSensorCalibration sensor;
 
     /// R_r_s0 at any time from the filter's orientation (Eqs. 12 and 17).
     Eigen::Matrix3d shoulderOrientation(const Eigen::Quaterniond& q_E_m) const {

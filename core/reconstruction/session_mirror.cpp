@@ -14,6 +14,13 @@ SessionData mirroredSession(const SessionData& in) {
     m.R_r_m_dock = mirrorRotation(in.meta.R_r_m_dock);
     m.R_r_s0_ref = mirrorRotation(in.meta.R_r_s0_ref);
     if (m.exercise) m.exercise->center_r = mirrorVector(in.meta.exercise->center_r);
+    if (m.margCalibration) {
+        // m' = M m in the sensor frame: h' = M h, S' = M S M, ω' axial.
+        MargCalibrationInfo& c = *m.margCalibration;
+        if (c.magHardIronUT) c.magHardIronUT = mirrorVector(*c.magHardIronUT);
+        if (c.magSoftIron) c.magSoftIron = mirrorRotation(*c.magSoftIron);
+        if (c.gyroBiasRadPerS) c.gyroBiasRadPerS = mirrorAxialVector(*c.gyroBiasRadPerS);
+    }
     for (RobotSample& s : out.robot) {
         s.p_r_ee = mirrorVector(s.p_r_ee);
         s.q_r_ee = mirrorQuaternion(s.q_r_ee);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/reconstruction/session_reconstructor.h"
 
+#include "core/orientation/marg_calibration.h"
 #include "core/reconstruction/arm_solver.h"
 #include "core/reconstruction/local_fit.h"
 #include "core/reconstruction/session_mirror.h"
@@ -78,8 +79,18 @@ public:
     explicit MargFeeder(const ReconstructionParams& params)
         : m_kind(params.filter), m_default(params.defaultFilter), m_madgwick(madgwickParams(params.madgwickBeta)) {}
 
+    /// Starts the default filter settled (see ShoulderMargFilter::startSettled);
+    /// the next sample is the feeder's first.
+    void startSettled(const Eigen::Quaterniond& q_E_m, const Eigen::Vector3d& acc, const Eigen::Vector3d& mag,
+                      double dtS) {
+        m_default.startSettled(q_E_m, acc, mag, dtS);
+        m_havePrev = false;
+        m_typicalDt = 0.0;
+        m_settledDt = dtS;
+    }
+
     Eigen::Quaterniond feed(const MargSample& s) {
-        double dt = m_havePrev ? s.t - m_prev.t : kFirstMargDtS;
+        double dt = m_havePrev ? s.t - m_prev.t : (m_settledDt > 0.0 ? m_settledDt : kFirstMargDtS);
         if (m_havePrev && m_typicalDt > 0.0 && dt > 2.5 * m_typicalDt) {
             const int steps = static_cast<int>(std::ceil(dt / m_typicalDt));
             const double h = dt / steps;
@@ -116,6 +127,7 @@ private:
     MargSample m_prev;
     bool m_havePrev = false;
     double m_typicalDt = 0.0;
+    double m_settledDt = 0.0;
 };
 
 MargTrack runMargFilter(const std::vector<MargSample>& samples, const ReconstructionParams& params) {
@@ -148,17 +160,24 @@ std::vector<T> samplesIn(const std::vector<double>& times, const TimeInterval& i
 
 Calibration calibrateSession(const SessionData& s, const ArmGeometry& nominal, const MargTrack& marg,
                              const std::vector<double>& robotT, const std::vector<double>& accT,
-                             bool refineAccMounting) {
+                             bool refineAccMounting, const Eigen::Matrix3d* settled_R_r_E = nullptr) {
     const SessionMeta& m = s.meta;
     CalibrationInputs in;
-    // The filter needs time to converge: use the last second of the dock (or all of it).
-    TimeInterval dockTail = m.margDock;
-    dockTail.tStartS = std::max(m.margDock.tStartS, m.margDock.tEndS - 1.0);
-    const auto dockQ =
-        samplesIn<Eigen::Quaterniond>(marg.t, dockTail, [&](std::size_t i) { return marg.q_E_m[i]; });
-    if (dockQ.empty()) missing("shoulder MARG (dock)", m.margDock);
-    in.q_E_m_dock = meanQuaternion(dockQ);
     in.R_r_m_dock = m.R_r_m_dock;
+    if (settled_R_r_E != nullptr) {
+        // R_r_E is known already (dock bridged to the reference pose by the
+        // gyroscope): the dock "filter output" that gives it through Eq. 11.
+        in.q_E_m_dock = Eigen::Quaterniond(settled_R_r_E->transpose() * m.R_r_m_dock);
+    } else {
+        // The filter needs time to converge: use the last second of the dock (or all of it).
+        TimeInterval dockTail = m.margDock;
+        dockTail.tStartS = std::max(m.margDock.tStartS, m.margDock.tEndS - 1.0);
+        const auto dockQ =
+            samplesIn<Eigen::Quaterniond>(marg.t, dockTail, [&](std::size_t i) { return marg.q_E_m[i]; });
+        if (dockQ.empty()) missing("shoulder MARG (dock)", m.margDock);
+        in.q_E_m_dock = meanQuaternion(dockQ);
+    }
+    if (m.referenceQRad) in.qRef = *m.referenceQRad;
 
     const auto refQ =
         samplesIn<Eigen::Quaterniond>(marg.t, m.referencePose, [&](std::size_t i) { return marg.q_E_m[i]; });
@@ -186,6 +205,137 @@ Calibration calibrateSession(const SessionData& s, const ArmGeometry& nominal, c
     in.T_r_ee_ref.translation() = pSum / static_cast<double>(refRobot.size());
     in.refineAccMounting = refineAccMounting;
     return calibrate(nominal, in);
+}
+
+/// The MARG's sensor calibration, each part in the order of issue 9:
+/// meta.json marg_calibration, else a fit of the mag_rotation interval (the
+/// gyroscope: the mean rate at rest on the dock), else none (the filter's own
+/// bias estimate).
+MargSensorCalibration chooseSensorCalibration(const SessionMeta& m, const std::vector<MargSample>& raw) {
+    MargSensorCalibration c;
+    const MargCalibrationInfo* given = m.margCalibration ? &*m.margCalibration : nullptr;
+    if (given != nullptr && (given->magHardIronUT || given->magSoftIron)) {
+        if (given->magHardIronUT) c.magHardIronUT = *given->magHardIronUT;
+        if (given->magSoftIron) c.magSoftIron = *given->magSoftIron;
+        c.magSource = "marg_calibration";
+    } else if (m.magRotation) {
+        MagEllipsoidFit fit;
+        for (const MargSample& x : raw) {
+            if (x.t > m.magRotation->tEndS) break;
+            if (x.t >= m.magRotation->tStartS) fit.add(x.magUT);
+        }
+        const MagCalibrationResult r = fit.result();
+        c.magFitResidual = r.relativeResidual;
+        c.magFitCoverage = r.coverage;
+        c.magFieldStrengthUT = r.fieldStrengthUT;
+        if (r.accepted()) {
+            c.magHardIronUT = r.hardIronUT;
+            c.magSoftIron = r.softIron;
+            c.magSource = "mag_rotation";
+        } else {
+            c.magFitRefusal = std::string(toString(r.refusal)) + ": " + r.message;
+        }
+    }
+    if (given != nullptr && given->gyroBiasRadPerS) {
+        c.gyroBiasRadPerS = *given->gyroBiasRadPerS;
+        c.gyroSource = "marg_calibration";
+    } else {
+        std::vector<Eigen::Vector3d> rest;
+        for (const MargSample& x : raw) {
+            if (x.t > m.margDock.tEndS) break;
+            if (x.t >= m.margDock.tStartS) rest.push_back(x.gyrRadPerS);
+        }
+        if (!rest.empty()) {
+            c.gyroBiasRadPerS = gyroBiasAtRest(rest);
+            c.gyroSource = "dock";
+        }
+    }
+    return c;
+}
+
+/// Where the default filter starts: at the reference pose, settled.
+///
+/// The heading the filter has on the dock is that of the dock's field, which a
+/// ferrous robot base bends; carried to the shoulder the filter would need
+/// tens of seconds to turn to the clean field, and the mounting fixed during
+/// that time would carry the difference into the whole exercise. Instead:
+///  * the sensor is still during the reference pose, so its orientation in
+///    the Earth frame (east, north, up) follows from the mean specific force
+///    and the mean (calibrated) field there by TRIAD — already settled;
+///  * the dock's known orientation is carried to the reference pose by the
+///    integrated (bias-corrected) gyroscope, which the field does not affect:
+///    R_r_m(ref) = R_r_m(dock) · ΔR_gyro;
+///  * R_r_E = R_r_m(ref) · R_E_m(ref)ᵀ, kept as its rotation about the
+///    vertical (both frames have z up; the tilt comes from gravity).
+/// The filter then starts at R_E_m(ref) with the reference field learned.
+struct SettledStart {
+    Eigen::Matrix3d R_r_E = Eigen::Matrix3d::Identity();
+    Eigen::Quaterniond q_E_m_ref = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d accMean = Eigen::Vector3d::Zero();
+    Eigen::Vector3d magMean = Eigen::Vector3d::Zero();
+    double dtS = kFirstMargDtS;
+    std::size_t firstRef = 0;  ///< first sample at or after the reference pose's start
+};
+
+SettledStart settledStart(const SessionMeta& m, const std::vector<MargSample>& cal) {
+    SettledStart st;
+    std::size_t iDock = cal.size();
+    for (std::size_t i = 0; i < cal.size() && cal[i].t <= m.margDock.tEndS; ++i) {
+        if (cal[i].t >= m.margDock.tStartS) iDock = i;
+    }
+    if (iDock == cal.size()) missing("shoulder MARG (dock)", m.margDock);
+    st.firstRef = static_cast<std::size_t>(
+        std::lower_bound(cal.begin(), cal.end(), m.referencePose.tStartS,
+                         [](const MargSample& x, double t) { return x.t < t; }) -
+        cal.begin());
+    std::size_t endRef = st.firstRef;
+    while (endRef < cal.size() && cal[endRef].t <= m.referencePose.tEndS) ++endRef;
+    if (endRef == st.firstRef) missing("shoulder MARG (reference pose)", m.referencePose);
+
+    Eigen::Quaterniond dq = Eigen::Quaterniond::Identity();  // dock sensor frame → current
+    std::vector<Eigen::Quaterniond> bridged;
+    std::vector<double> dts;
+    for (std::size_t i = iDock + 1; i < endRef; ++i) {
+        const double dt = cal[i].t - cal[i - 1].t;
+        const Eigen::Vector3d w = 0.5 * (cal[i].gyrRadPerS + cal[i - 1].gyrRadPerS) * dt;
+        const double a = w.norm();
+        if (a > 1e-15) dq = (dq * Eigen::Quaterniond(Eigen::AngleAxisd(a, w / a))).normalized();
+        if (i >= st.firstRef) {
+            bridged.push_back(dq);
+            if (i > st.firstRef) dts.push_back(dt);
+        }
+    }
+    for (std::size_t i = st.firstRef; i < endRef; ++i) {
+        st.accMean += cal[i].accMPerS2;
+        st.magMean += cal[i].magUT;
+    }
+    st.accMean /= static_cast<double>(endRef - st.firstRef);
+    st.magMean /= static_cast<double>(endRef - st.firstRef);
+    const Eigen::Matrix3d R_r_m_ref =
+        m.R_r_m_dock * (bridged.empty() ? Eigen::Matrix3d::Identity() : meanQuaternion(bridged).toRotationMatrix());
+
+    const Eigen::Vector3d up = st.accMean.normalized();
+    const Eigen::Vector3d horizontal = st.magMean - st.magMean.dot(up) * up;
+    if (!up.allFinite() || !(horizontal.norm() > 1e-6 * std::max(1e-300, st.magMean.norm()))) {
+        throw std::invalid_argument(
+            "expected a shoulder MARG at rest with a horizontal field component during the reference pose, got "
+            "none (magnetometer or accelerometer reads zero)");
+    }
+    const Eigen::Vector3d north = horizontal.normalized();
+    const Eigen::Vector3d east = north.cross(up);
+    Eigen::Matrix3d R_E_m;
+    R_E_m.row(0) = east.transpose();
+    R_E_m.row(1) = north.transpose();
+    R_E_m.row(2) = up.transpose();
+    st.q_E_m_ref = Eigen::Quaterniond(R_E_m);
+    const Eigen::Matrix3d R = R_r_m_ref * R_E_m.transpose();
+    const double beta = std::atan2(R(1, 0) - R(0, 1), R(0, 0) + R(1, 1));
+    st.R_r_E = Eigen::AngleAxisd(beta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (!dts.empty()) {
+        std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
+        st.dtS = dts[dts.size() / 2];
+    }
+    return st;
 }
 
 /// Per-robot-sample inputs of the closed form.
@@ -464,9 +614,29 @@ ReconstructionResult reconstructSession(const SessionData& original, const Recon
     accT.reserve(s.armAcc.size());
     for (const auto& a : s.armAcc) accT.push_back(a.t);
 
-    const MargTrack marg = runMargFilter(s.shoulderMarg, params);
     ReconstructionResult result;
-    result.calibration = calibrateSession(s, nominal, marg, robotT, accT, params.refineAccMounting);
+    MargTrack marg;
+    if (params.filter == MargFilterKind::Default && params.settledStart) {
+        const MargSensorCalibration sensor = chooseSensorCalibration(meta, s.shoulderMarg);
+        std::vector<MargSample> cal;
+        cal.reserve(s.shoulderMarg.size());
+        for (const MargSample& x : s.shoulderMarg) cal.push_back(sensor.apply(x));
+        const SettledStart st = settledStart(meta, cal);
+        MargFeeder feeder(params);
+        feeder.startSettled(st.q_E_m_ref, st.accMean, st.magMean, st.dtS);
+        marg.t.reserve(cal.size() - st.firstRef);
+        marg.q_E_m.reserve(cal.size() - st.firstRef);
+        for (std::size_t i = st.firstRef; i < cal.size(); ++i) {
+            marg.t.push_back(cal[i].t);
+            marg.q_E_m.push_back(feeder.feed(cal[i]));
+        }
+        result.calibration = calibrateSession(s, nominal, marg, robotT, accT, params.refineAccMounting, &st.R_r_E);
+        result.calibration.sensor = sensor;
+        result.calibration.sensor.referenceFieldUT = st.magMean.norm();
+    } else {
+        marg = runMargFilter(s.shoulderMarg, params);
+        result.calibration = calibrateSession(s, nominal, marg, robotT, accT, params.refineAccMounting);
+    }
 
     // Work from the start of the reference pose: the integration starts there, at q ≈ 0.
     const std::size_t first = static_cast<std::size_t>(
@@ -536,6 +706,7 @@ void OnlineReconstructor::addArmAcc(const AccSample& sample) {
         ++m_dropped;
         return;
     }
+    m_input.addArmAcc(sample);
     AccSample s = sample;
     if (m_left) s.accMPerS2 = mirrorVector(s.accMPerS2);
     m_acc.push_back(s);
@@ -546,11 +717,22 @@ void OnlineReconstructor::addShoulderMarg(const MargSample& sample) {
         ++m_dropped;
         return;
     }
+    m_input.addShoulderMarg(sample);
     MargSample s = sample;
     if (m_left) {
         s.accMPerS2 = mirrorVector(s.accMPerS2);
         s.gyrRadPerS = mirrorAxialVector(s.gyrRadPerS);
         s.magUT = mirrorVector(s.magUT);
+    }
+    if (m_params.reconstruction.filter == MargFilterKind::Default && m_params.reconstruction.settledStart) {
+        // Until calibration the raw samples are kept (the sensor calibration and
+        // the filter's settled start need the dock and the reference pose);
+        // afterwards the filter runs at the MARG's own rate as samples arrive.
+        if (!m_calibrated) {
+            m_marg.push_back(s);
+            return;
+        }
+        s = m_calibration.sensor.apply(s);
     }
     // The filter runs at the MARG's own rate as samples arrive (as offline).
     m_margQ.push_back(m_feeder->feed(s));
@@ -571,9 +753,32 @@ void OnlineReconstructor::tryCalibrate() {
     std::vector<double> robotT, accT;
     for (const auto& r : m_robot) robotT.push_back(r.t);
     for (const auto& a : m_acc) accT.push_back(a.t);
-    MargTrack marg{m_margT, m_margQ};
     try {
-        m_calibration = calibrateSession(s, m_nominal, marg, robotT, accT, m_params.reconstruction.refineAccMounting);
+        if (m_params.reconstruction.filter == MargFilterKind::Default && m_params.reconstruction.settledStart) {
+            // As offline: sensor calibration, settled start at the reference pose,
+            // the filter over what has arrived since.
+            const MargSensorCalibration sensor = chooseSensorCalibration(m_meta, m_marg);
+            std::vector<MargSample> cal;
+            cal.reserve(m_marg.size());
+            for (const MargSample& x : m_marg) cal.push_back(sensor.apply(x));
+            const SettledStart st = settledStart(m_meta, cal);
+            m_feeder->startSettled(st.q_E_m_ref, st.accMean, st.magMean, st.dtS);
+            m_margT.clear();
+            m_margQ.clear();
+            for (std::size_t i = st.firstRef; i < cal.size(); ++i) {
+                m_margT.push_back(cal[i].t);
+                m_margQ.push_back(m_feeder->feed(cal[i]));
+            }
+            m_marg.assign(cal.begin() + static_cast<std::ptrdiff_t>(st.firstRef), cal.end());
+            MargTrack marg{m_margT, m_margQ};
+            m_calibration = calibrateSession(s, m_nominal, marg, robotT, accT, m_params.reconstruction.refineAccMounting,
+                                             &st.R_r_E);
+            m_calibration.sensor = sensor;
+            m_calibration.sensor.referenceFieldUT = st.magMean.norm();
+        } else {
+            MargTrack marg{m_margT, m_margQ};
+            m_calibration = calibrateSession(s, m_nominal, marg, robotT, accT, m_params.reconstruction.refineAccMounting);
+        }
     } catch (const std::invalid_argument& e) {
         m_calibrationStatus = e.what();
         return;

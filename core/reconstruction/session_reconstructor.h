@@ -28,6 +28,7 @@
 #include "core/orientation/shoulder_marg_filter.h"
 #include "core/reconstruction/calibration.h"
 #include "core/reconstruction/ik_integrator.h"
+#include "core/reconstruction/input_check.h"
 #include "core/session/session_data.h"
 
 #include <cstdint>
@@ -62,6 +63,13 @@ struct ReconstructionParams {
     double accSensorFraction = 0.5;
     /// Refine the accelerometer mounting from gravity in the reference pose.
     bool refineAccMounting = true;
+    /// Default filter: calibrate the MARG's sensors (marg_calibration, else a
+    /// fit of mag_rotation and the dock's gyroscope rate) and start the filter
+    /// settled at the reference pose, the dock bridged by the gyroscope
+    /// (docs/reconstruction.md, "Clinic conditions"). false: the issue-3
+    /// behaviour (filter from the first sample, heading taken on the dock, no
+    /// sensor calibration), kept to measure the difference.
+    bool settledStart = true;
     /// Joints from the CLIK integration (Eqs. 1–2); false: plain closed form.
     bool integrate = true;
     ArmIkIntegrator::Params ik;
@@ -143,6 +151,12 @@ public:
     std::size_t droppedSamples() const { return m_dropped; }
     /// Why calibration has not happened yet, or failed (empty when calibrated).
     const std::string& calibrationStatus() const { return m_calibrationStatus; }
+    /// Input sanity of the streams so far (input_check.h): kInputOk, or flags
+    /// of a wrong unit (kInputRefusalFlags: the device problem to show) or of
+    /// an implausible magnitude. Never throws; cheap to poll.
+    InputFlags inputFlags() const { return m_input.flags(); }
+    /// The same with one message per problem ("shoulder_marg.csv: expected …").
+    std::vector<InputProblem> inputProblems() const { return m_input.problems(); }
 
 private:
     void tryCalibrate();
@@ -167,6 +181,7 @@ private:
     bool m_running = false;
     double m_lastEmittedS = -1e300;
     std::size_t m_dropped = 0;
+    StreamInputChecker m_input;
 };
 
 /// The track the analysis needs, from a reconstruction.

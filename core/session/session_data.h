@@ -61,6 +61,15 @@ struct ExerciseInfo {
     double startS = 0.0;                               ///< when the activity starts, s
 };
 
+/// meta.json `marg_calibration` (optional): the sensor calibration the session
+/// was taken with. Calibrated values: m = magSoftIron · (m_raw − magHardIronUT),
+/// ω = ω_raw − gyroBiasRadPerS (all in the MARG frame m). Each part optional.
+struct MargCalibrationInfo {
+    std::optional<Eigen::Vector3d> magHardIronUT;   ///< µT, in m
+    std::optional<Eigen::Matrix3d> magSoftIron;     ///< dimensionless, invertible
+    std::optional<Eigen::Vector3d> gyroBiasRadPerS; ///< rad/s, in m
+};
+
 /// meta.json. Rotations are exact rotations (the reader re-orthonormalises
 /// them after checking), T_ee_w is rigid.
 struct SessionMeta {
@@ -73,6 +82,11 @@ struct SessionMeta {
     Eigen::Matrix3d R_r_m_dock = Eigen::Matrix3d::Identity();  ///< MARG orientation while docked
     TimeInterval referencePose;                                ///< patient holds q = 0
     Eigen::Matrix3d R_r_s0_ref = Eigen::Matrix3d::Identity();  ///< shoulder frame during it
+    /// reference_pose.q_rad: the posture actually held (rad); absent means q = 0.
+    std::optional<Eigen::Matrix<double, 5, 1>> referenceQRad;
+    /// mag_rotation: the MARG turned by hand through many orientations (before the dock).
+    std::optional<TimeInterval> magRotation;
+    std::optional<MargCalibrationInfo> margCalibration;
     std::optional<ExerciseInfo> exercise;
 };
 

@@ -144,6 +144,53 @@ SessionMeta parseSessionMeta(const JsonValue& doc, const MetaTolerances& tol) {
                                formatNumber(meta.referencePose.tStartS));
     }
 
+    if (const JsonValue* q = ref.find("q_rad"); q != nullptr && !q->isNull()) {
+        if (!q->isArray()) q->failExpected("an array of 5 joint angles (rad)");
+        if (q->size() != 5) q->fail("expected 5 joint angles at " + q->where() + ", got " + std::to_string(q->size()));
+        Eigen::Matrix<double, 5, 1> qv;
+        for (std::size_t i = 0; i < 5; ++i) {
+            const JsonValue& e = q->at(i);
+            qv[static_cast<Eigen::Index>(i)] = e.asNumber();
+            if (!(std::abs(qv[static_cast<Eigen::Index>(i)]) <= 1.6)) {
+                e.fail("expected a joint angle in [-1.6, 1.6] rad at " + e.where() + ", got " +
+                       formatNumber(qv[static_cast<Eigen::Index>(i)]) + " (degrees instead of radians?)");
+            }
+        }
+        meta.referenceQRad = qv;
+    }
+    if (const JsonValue* mr = doc.find("mag_rotation"); mr != nullptr && !mr->isNull()) {
+        meta.magRotation = readInterval(*mr);
+    }
+    if (const JsonValue* mc = doc.find("marg_calibration"); mc != nullptr && !mc->isNull()) {
+        (void)mc->asObject();
+        MargCalibrationInfo info;
+        const auto vec3 = [](const JsonValue& v, double limit, const char* unit) {
+            if (!v.isArray()) v.failExpected("an array of 3 numbers");
+            if (v.size() != 3) v.fail("expected 3 numbers at " + v.where() + ", got " + std::to_string(v.size()));
+            Eigen::Vector3d out;
+            for (std::size_t i = 0; i < 3; ++i) {
+                const JsonValue& e = v.at(i);
+                out[static_cast<Eigen::Index>(i)] = e.asNumber();
+                if (!(std::abs(out[static_cast<Eigen::Index>(i)]) <= limit)) {
+                    e.fail("expected |value| <= " + formatNumber(limit) + " " + unit + " at " + e.where() + ", got " +
+                           formatNumber(out[static_cast<Eigen::Index>(i)]));
+                }
+            }
+            return out;
+        };
+        if (const JsonValue* h = mc->find("mag_hard_iron_uT")) info.magHardIronUT = vec3(*h, 1000.0, "uT");
+        if (const JsonValue* g = mc->find("gyro_bias_rad_s")) info.gyroBiasRadPerS = vec3(*g, 1.0, "rad/s");
+        if (const JsonValue* w = mc->find("mag_soft_iron")) {
+            const Eigen::Matrix3d S = readMatrix(*w, 3, 3);
+            const double det = S.determinant();
+            if (!(std::abs(det) > 1e-3) || !S.allFinite()) {
+                w->fail("expected an invertible soft-iron matrix at " + w->where() + ", got det " + formatNumber(det));
+            }
+            info.magSoftIron = S;
+        }
+        meta.margCalibration = info;
+    }
+
     if (const JsonValue* ex = doc.find("exercise"); ex != nullptr && !ex->isNull()) {
         ExerciseInfo info;
         info.kind = ex->at("kind").asString();
@@ -204,7 +251,28 @@ JsonValue sessionMetaToJson(const SessionMeta& meta) {
     ref.set("t_start", meta.referencePose.tStartS);
     ref.set("t_end", meta.referencePose.tEndS);
     ref.set("R_r_s0", matrixJson(meta.R_r_s0_ref));
+    if (meta.referenceQRad) {
+        JsonValue q = JsonValue::array();
+        for (int i = 0; i < 5; ++i) q.push((*meta.referenceQRad)[i]);
+        ref.set("q_rad", std::move(q));
+    }
     doc.set("reference_pose", std::move(ref));
+    if (meta.magRotation) {
+        JsonValue mr = JsonValue::object();
+        mr.set("t_start", meta.magRotation->tStartS);
+        mr.set("t_end", meta.magRotation->tEndS);
+        doc.set("mag_rotation", std::move(mr));
+    }
+    if (meta.margCalibration) {
+        const MargCalibrationInfo& c = *meta.margCalibration;
+        JsonValue mc = JsonValue::object();
+        if (c.magHardIronUT) mc.set("mag_hard_iron_uT", io::JsonArray{c.magHardIronUT->x(), c.magHardIronUT->y(), c.magHardIronUT->z()});
+        if (c.magSoftIron) mc.set("mag_soft_iron", matrixJson(*c.magSoftIron));
+        if (c.gyroBiasRadPerS) {
+            mc.set("gyro_bias_rad_s", io::JsonArray{c.gyroBiasRadPerS->x(), c.gyroBiasRadPerS->y(), c.gyroBiasRadPerS->z()});
+        }
+        doc.set("marg_calibration", std::move(mc));
+    }
     if (meta.exercise) {
         const ExerciseInfo& e = *meta.exercise;
         JsonValue ex = JsonValue::object();

@@ -133,7 +133,7 @@ Eigen::Matrix3d rotationFromRollPitchYaw(double rollRad, double pitchRad, double
 Scenario parseScenario(const JsonValue& doc) {
     Scenario s;
     onlyKeys(doc, {"name", "description", "seed", "subject", "setup", "timeline", "exercise", "trunk", "earth_field",
-                   "magnetic_disturbances", "robot", "arm_acc", "shoulder_marg", "csv_significant_digits"});
+                   "dock_field_distortion", "magnetic_disturbances", "robot", "arm_acc", "shoulder_marg", "csv_significant_digits"});
     if (const JsonValue* n = doc.find("name")) s.name = n->asString();
     if (const JsonValue* d = doc.find("description")) (void)d->asString();
     if (const JsonValue* v = doc.find("seed")) s.seed = static_cast<std::uint64_t>(v->asInteger(0, (1LL << 53)));
@@ -151,7 +151,17 @@ Scenario parseScenario(const JsonValue& doc) {
     }
     if (const JsonValue* setup = doc.find("setup")) {
         onlyKeys(*setup, {"patient_yaw_deg", "reference_abduction_deg", "reference_flexion_deg", "reference_handle_r",
-                          "handle_yaw_ref_deg", "p_ee_w_m", "handle_tilt_sigma_deg", "posture_sigma_deg"});
+                          "handle_yaw_ref_deg", "p_ee_w_m", "handle_tilt_sigma_deg", "posture_sigma_deg",
+                          "reference_q_deg", "reference_release_s"});
+        if (const JsonValue* q = setup->find("reference_q_deg")) {
+            if (!q->isArray() || q->size() != 5) q->failExpected("an array of 5 joint angles (deg)");
+            for (std::size_t i = 0; i < 5; ++i) {
+                const double d = q->at(i).asNumber();
+                if (!(std::abs(d) <= 80.0)) q->at(i).fail("expected |angle| <= 80 deg at " + q->at(i).where() + ", got " + fmt(d));
+                s.referenceQRad[static_cast<Eigen::Index>(i)] = d * kDeg;
+            }
+        }
+        positive(*setup, "reference_release_s", s.referenceReleaseS, 30.0);
         positive(*setup, "handle_tilt_sigma_deg", s.handleTiltSigmaRad, 90.0, kDeg);
         positive(*setup, "posture_sigma_deg", s.postureSigmaRad, 360.0, kDeg);
         number(*setup, "patient_yaw_deg", s.patientYawRad, -180.0, 180.0, kDeg);
@@ -162,7 +172,12 @@ Scenario parseScenario(const JsonValue& doc) {
         vector3(*setup, "p_ee_w_m", s.p_ee_w, 0.3);
     }
     if (const JsonValue* tl = doc.find("timeline")) {
-        onlyKeys(*tl, {"dock_s", "carry_s", "settle_s", "reference_s"});
+        onlyKeys(*tl, {"mag_rotation_s", "dock_s", "carry_s", "settle_s", "reference_s"});
+        number(*tl, "mag_rotation_s", s.timeline.magRotationS, 0.0, 600.0);
+        if (s.timeline.magRotationS > 0.0 && s.timeline.magRotationS < 8.0) {
+            tl->at("mag_rotation_s").fail("expected 0 (none) or at least 8 s at " + tl->at("mag_rotation_s").where() +
+                                          ", got " + fmt(s.timeline.magRotationS));
+        }
         positive(*tl, "dock_s", s.timeline.dockS, 600.0);
         positive(*tl, "carry_s", s.timeline.carryS, 600.0);
         positive(*tl, "settle_s", s.timeline.settleS, 600.0);
@@ -214,6 +229,15 @@ Scenario parseScenario(const JsonValue& doc) {
         number(*ef, "inclination_deg", s.earth.inclinationRad, -90.0, 90.0, kDeg);
         number(*ef, "yaw_robot_to_enu_deg", s.earth.yawRobotToEnuRad, -360.0, 360.0, kDeg);
     }
+    if (const JsonValue* dd = doc.find("dock_field_distortion")) {
+        onlyKeys(*dd, {"magnitude_uT", "direction_r", "extent_m"});
+        number(*dd, "magnitude_uT", s.dockDistortion.magnitudeUT, 0.0, 500.0);
+        vector3(*dd, "direction_r", s.dockDistortion.direction_r, 1e3);
+        if (!(s.dockDistortion.direction_r.norm() > 1e-9)) {
+            dd->at("direction_r").fail("expected a non-zero direction at " + dd->at("direction_r").where());
+        }
+        positive(*dd, "extent_m", s.dockDistortion.extentM, 5.0);
+    }
     if (const JsonValue* md = doc.find("magnetic_disturbances")) {
         for (const JsonValue& d : md->asArray()) {
             onlyKeys(d, {"t_start", "t_end", "ramp_s", "field_r_uT"});
@@ -257,7 +281,7 @@ Scenario parseScenario(const JsonValue& doc) {
     if (const JsonValue* m = doc.find("shoulder_marg")) {
         MargParams& p = s.marg;
         onlyKeys(*m, withTiming({"acc_noise_mps2", "acc_bias_mps2", "gyr_noise_radps", "gyr_bias_radps",
-                                 "gyr_bias_walk", "mag_noise_uT", "mag_bias_uT", "mounting_rpy_deg", "offset_m",
+                                 "gyr_bias_walk", "mag_noise_uT", "mag_bias_uT", "mag_soft_iron", "write_calibration", "mounting_rpy_deg", "offset_m",
                                  "dock_position_r", "dock_rpy_deg"}));
         timing(*m, p.timing);
         number(*m, "acc_noise_mps2", p.accNoiseMPerS2, 0.0, 5.0);
@@ -267,6 +291,19 @@ Scenario parseScenario(const JsonValue& doc) {
         number(*m, "gyr_bias_walk", p.gyrBiasWalkRadPerSSqrtS, 0.0, 0.1);
         number(*m, "mag_noise_uT", p.magNoiseUT, 0.0, 50.0);
         vector3(*m, "mag_bias_uT", p.magBiasUT, 500.0);
+        if (const JsonValue* w = m->find("mag_soft_iron")) {
+            if (!w->isArray() || w->size() != 3) w->failExpected("3 rows of 3 numbers");
+            for (std::size_t r = 0; r < 3; ++r) {
+                const JsonValue& row = w->at(r);
+                if (!row.isArray() || row.size() != 3) row.failExpected("a row of 3 numbers");
+                for (std::size_t c = 0; c < 3; ++c) {
+                    p.magSoftIronDistortion(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row.at(c).asNumber();
+                }
+            }
+            const double det = p.magSoftIronDistortion.determinant();
+            if (!(det > 0.2 && det < 5.0)) w->fail("expected a soft-iron matrix with det in (0.2, 5) at " + w->where() + ", got " + fmt(det));
+        }
+        if (const JsonValue* w = m->find("write_calibration")) p.writeCalibration = w->asBool();
         rpy(*m, "mounting_rpy_deg", p.R_P_m);
         vector3(*m, "offset_m", p.offsetP, 0.2);
         vector3(*m, "dock_position_r", p.dockPosition_r, 3.0);

@@ -10,6 +10,7 @@
 // lengths metres, times seconds, rates Hz, fields µT.
 
 #include "core/io/json.h"
+#include "core/kinematics/arm_model.h"
 #include "core/kinematics/arm_side.h"
 #include "core/session/session_data.h"
 
@@ -74,6 +75,13 @@ struct MargParams {
     double gyrBiasWalkRadPerSSqrtS = 0.0;  ///< bias random walk density, rad/s/√s
     double magNoiseUT = 0.0;
     Eigen::Vector3d magBiasUT = Eigen::Vector3d::Zero();  ///< hard-iron offset, in m
+    /// Soft-iron distortion: raw = magSoftIronDistortion · m_true + magBiasUT
+    /// (so the calibration that undoes it is soft = this⁻¹, hard = magBiasUT).
+    Eigen::Matrix3d magSoftIronDistortion = Eigen::Matrix3d::Identity();
+    /// Write the true sensor calibration into meta.json `marg_calibration`
+    /// (hard iron, soft iron = distortion⁻¹, initial gyroscope bias), as a
+    /// calibration wizard would.
+    bool writeCalibration = false;
     /// MARG orientation on the shoulder relative to the patient frame P
     /// (x right, y forward, z up): R_P_m.
     Eigen::Matrix3d R_P_m = Eigen::Matrix3d::Identity();
@@ -86,6 +94,21 @@ struct EarthField {
     double magnitudeUT = 45.0;
     double inclinationRad = 60.0 * EIGEN_PI / 180.0;  ///< dip below the horizon (north hemisphere > 0)
     double yawRobotToEnuRad = 30.0 * EIGEN_PI / 180.0; ///< R_ENU_r = Rot_z(yaw)
+};
+
+/// A ferrous robot base bends the field near the calibration dock: the field
+/// added at distance d from the dock position is
+/// magnitudeUT · direction_r / (1 + (d / extentM)³) (a dipole-like fall-off:
+/// 1/2 at d = extent, ≈ 6 % at 2.5 · extent).
+struct DockDistortion {
+    double magnitudeUT = 0.0;                                   ///< at the dock, µT (0: none)
+    Eigen::Vector3d direction_r = Eigen::Vector3d::UnitX();    ///< direction in r (normalised)
+    double extentM = 0.1;                                      ///< fall-off distance, m
+    [[nodiscard]] Eigen::Vector3d fieldAt(const Eigen::Vector3d& p_r, const Eigen::Vector3d& dock_r) const {
+        if (magnitudeUT == 0.0) return Eigen::Vector3d::Zero();
+        const double x = (p_r - dock_r).norm() / extentM;
+        return magnitudeUT / (1.0 + x * x * x) * direction_r.normalized();
+    }
 };
 
 struct MagneticDisturbance {
@@ -125,7 +148,12 @@ struct ExerciseParams {
 };
 
 struct Timeline {
-    double dockS = 5.0;       ///< MARG on the dock: [0, dockS]
+    /// Magnetometer calibration by hand before the dock (0: none): the MARG is
+    /// lifted 0.5 m above the dock, turned through many orientations (meta.json
+    /// `mag_rotation` is the turning part) and put on the dock; the dock then
+    /// starts at magRotationS.
+    double magRotationS = 0.0;
+    double dockS = 5.0;       ///< MARG on the dock: [magRotationS, magRotationS + dockS]
     double carryS = 4.0;      ///< hand carry of the MARG to the shoulder
     double settleS = 3.0;     ///< MARG on the shoulder, patient still, before the reference pose
     double referenceS = 5.0;  ///< reference pose q = 0; the exercise starts at its end
@@ -147,6 +175,14 @@ struct Scenario {
     /// Handle position during the reference pose; NaN x: the exercise centre.
     Eigen::Vector3d referenceHandle_r = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     double handleYawRefRad = 0.0;  ///< handle yaw during the reference pose
+    /// Posture held in the reference pose (and before it), rad; 0: the
+    /// paper's q = 0. The shoulder stays where the q = 0 posture would put it
+    /// (same patient, same chair); the handle is wherever this posture puts
+    /// it. Written to meta.json reference_pose.q_rad when non-zero. After the
+    /// reference pose the arm blends into the exercise's posture within
+    /// referenceReleaseS (minimum jerk).
+    JointVector referenceQRad = JointVector::Zero();
+    double referenceReleaseS = 1.5;
     /// Posture cost of the arm's two redundant degrees of freedom (the handle
     /// position fixes three): (handle tilt / σ_tilt)² + Σ (q_i / σ_q)².
     double handleTiltSigmaRad = 0.1;
@@ -156,6 +192,7 @@ struct Scenario {
     ExerciseParams exercise;
     TrunkParams trunk;
     EarthField earth;
+    DockDistortion dockDistortion;
     std::vector<MagneticDisturbance> disturbances;
     RobotParams robot;
     ArmAccParams armAcc;

@@ -159,6 +159,13 @@ public:
     [[nodiscard]] double sessionEnd() const { return m_tEnd; }
     [[nodiscard]] double exerciseStart() const { return m_tExercise; }
     [[nodiscard]] double referenceStart() const { return m_tRefStart; }
+    [[nodiscard]] double dockStart() const { return m_tRotEnd; }
+    [[nodiscard]] double dockEnd() const { return m_tDockEnd; }
+    /// The turning part of the magnetometer-calibration phase (lift and set-down excluded).
+    [[nodiscard]] TimeInterval magRotationInterval() const {
+        const double lift = std::min(1.5, 0.2 * m_tRotEnd);
+        return {lift, m_tRotEnd - lift};
+    }
     [[nodiscard]] const std::vector<MovementTruth>& movements() const { return m_movements; }
     [[nodiscard]] const Eigen::Isometry3d& T_ee_w() const { return m_T_ee_w; }
     [[nodiscard]] const Eigen::Matrix3d& R_r_s0_ref() const { return m_R_r_s0_ref; }
@@ -180,7 +187,7 @@ private:
 
     const Scenario& m_s;
     ArmModel m_model;
-    double m_tDockEnd, m_tCarryEnd, m_tRefStart, m_tExercise, m_tEnd;
+    double m_tRotEnd, m_tDockEnd, m_tCarryEnd, m_tRefStart, m_tExercise, m_tEnd;
     Eigen::Matrix3d m_R_r_P;
     Eigen::Matrix3d m_R_r_s0_ref;
     Eigen::Vector3d m_p_s0_ref;
@@ -205,7 +212,8 @@ World::World(const Scenario& s) : m_s(s) {
     m_model.forearmLengthM = s.forearmLengthM;
     m_model.validate();
     const Timeline& tl = s.timeline;
-    m_tDockEnd = tl.dockS;
+    m_tRotEnd = tl.magRotationS;
+    m_tDockEnd = m_tRotEnd + tl.dockS;
     m_tCarryEnd = m_tDockEnd + tl.carryS;
     m_tRefStart = m_tCarryEnd + tl.settleS;
     m_tExercise = m_tRefStart + tl.referenceS;
@@ -511,13 +519,18 @@ WorldState World::at(double t) const {
     handleAt(t, handle, speed, trunk, seg);
     w.T_r_s0 = shoulderAt(trunk, seg);
     if (t < m_tExercise) {
-        w.q = JointVector::Zero();
+        w.q = m_s.referenceQRad;
     } else {
         w.q = m_grid.empty() ? JointVector::Zero().eval() : solveIk(w.T_r_s0, handle, warmStart(t), t);
+        if (!m_s.referenceQRad.isZero(0.0) && !m_grid.empty() && t < m_tExercise + m_s.referenceReleaseS) {
+            // Leaving the held posture: the offset from the exercise's posture fades out.
+            w.q += (m_s.referenceQRad - m_grid.front()) * (1.0 - minJerk((t - m_tExercise) / m_s.referenceReleaseS));
+        }
     }
     forwardKinematics(m_model, w.q, w.kin);
     w.T_r_ee = w.T_r_s0 * w.kin.T_s0_w() * m_T_w_ee;
-    w.phase = t < m_tDockEnd   ? Phase::Dock
+    w.phase = t < m_tRotEnd    ? Phase::MagRotation
+              : t < m_tDockEnd   ? Phase::Dock
               : t < m_tCarryEnd ? Phase::Carry
               : t < m_tRefStart ? Phase::Settle
               : t < m_tExercise ? Phase::Reference
@@ -554,7 +567,22 @@ WorldState World::at(double t) const {
         Eigen::Isometry3d dock = Eigen::Isometry3d::Identity();
         dock.linear() = m_s.marg.R_r_m_dock;
         dock.translation() = m_s.marg.dockPosition_r;
-        if (t <= m_tDockEnd) {
+        if (t < m_tRotEnd) {
+            // Magnetometer calibration by hand: lifted 0.5 m above the dock
+            // (out of its distorted field), turned through Z–Y–Z angles of
+            // 5, 2 and 7 full turns (about 95 % of the directions of the field in the
+            // sensor), and set down on the dock again.
+            const TimeInterval turning = magRotationInterval();
+            const double lift = turning.tStartS;
+            const double up = minJerk(t / lift) - minJerk((t - turning.tEndS) / lift);
+            const double sigma = minJerk((t - turning.tStartS) / turning.durationS());
+            const Eigen::Matrix3d turn = (Eigen::AngleAxisd(5.0 * 2.0 * kPi * sigma, Eigen::Vector3d::UnitZ()) *
+                                          Eigen::AngleAxisd(2.0 * 2.0 * kPi * sigma, Eigen::Vector3d::UnitY()) *
+                                          Eigen::AngleAxisd(7.0 * 2.0 * kPi * sigma, Eigen::Vector3d::UnitZ()))
+                                             .toRotationMatrix();
+            w.T_r_m.linear() = dock.linear() * turn;
+            w.T_r_m.translation() = dock.translation() + 0.5 * up * Eigen::Vector3d::UnitZ();
+        } else if (t <= m_tDockEnd) {
             w.T_r_m = dock;
         } else {
             Eigen::Isometry3d shoulderRef = Eigen::Isometry3d::Identity();
@@ -639,6 +667,8 @@ SimulationOutput simulate(const Scenario& scenario) {
         twin.marg.dockPosition_r = mirrorVector(scenario.marg.dockPosition_r);
         twin.marg.R_r_m_dock = mirrorRotation(scenario.marg.R_r_m_dock);
         for (MagneticDisturbance& d : twin.disturbances) d.field_r_UT = mirrorVector(d.field_r_UT);
+        twin.dockDistortion.direction_r = mirrorVector(scenario.dockDistortion.direction_r);
+        twin.marg.magSoftIronDistortion = mirrorRotation(scenario.marg.magSoftIronDistortion);
     }
     const World world(twin);
     const double tEnd = world.sessionEnd();
@@ -657,10 +687,20 @@ SimulationOutput simulate(const Scenario& scenario) {
     meta.side = scenario.side;
     meta.T_ee_w = world.T_ee_w();
     meta.R_e_acc = twin.armAcc.R_e_acc;
-    meta.margDock = {0.0, scenario.timeline.dockS};
+    meta.margDock = {world.dockStart(), world.dockEnd()};
+    if (scenario.timeline.magRotationS > 0.0) meta.magRotation = world.magRotationInterval();
+    if (scenario.marg.writeCalibration) {
+        // As the real (left or right) sensor needs it: the twin's sensor reads M·(real).
+        MargCalibrationInfo cal;
+        cal.magHardIronUT = left ? mirrorVector(scenario.marg.magBiasUT) : scenario.marg.magBiasUT;
+        cal.magSoftIron = scenario.marg.magSoftIronDistortion.inverse();
+        cal.gyroBiasRadPerS = left ? mirrorAxialVector(scenario.marg.gyrBiasRadPerS) : scenario.marg.gyrBiasRadPerS;
+        meta.margCalibration = cal;
+    }
     meta.R_r_m_dock = twin.marg.R_r_m_dock;
     meta.referencePose = {world.referenceStart(), world.exerciseStart()};
     meta.R_r_s0_ref = world.R_r_s0_ref();
+    if (!scenario.referenceQRad.isZero(0.0)) meta.referenceQRad = scenario.referenceQRad;
     ExerciseInfo ex;
     ex.kind = "roulette";
     ex.center_r = twin.exercise.center_r;
@@ -735,7 +775,8 @@ SimulationOutput simulate(const Scenario& scenario) {
         Eigen::Vector3d bias = mp.gyrBiasRadPerS;
         double lastT = times.empty() ? 0.0 : times.front();
         for (const double t : times) {
-            const Eigen::Matrix3d R = world.at(t).T_r_m.linear();
+            const Eigen::Isometry3d T_r_m = world.at(t).T_r_m;
+            const Eigen::Matrix3d R = T_r_m.linear();
             MargSample s;
             s.t = t;
             s.accMPerS2 = specificForce(pose, t, R) + mp.accBiasMPerS2;
@@ -745,14 +786,14 @@ SimulationOutput simulate(const Scenario& scenario) {
             if (mp.gyrBiasWalkRadPerSSqrtS > 0.0) bias += mp.gyrBiasWalkRadPerSSqrtS * std::sqrt(t - lastT) * noise.normal3();
             lastT = t;
             s.gyrRadPerS = omega + bias;
-            Eigen::Vector3d field = B_r;
+            Eigen::Vector3d field = B_r + twin.dockDistortion.fieldAt(T_r_m.translation(), twin.marg.dockPosition_r);
             for (const MagneticDisturbance& d : twin.disturbances) {
                 if (!d.window.contains(t)) continue;
                 double g = 1.0;
                 if (d.rampS > 0.0) g = std::min({1.0, (t - d.window.tStartS) / d.rampS, (d.window.tEndS - t) / d.rampS});
                 field += g * d.field_r_UT;
             }
-            s.magUT = R.transpose() * field + mp.magBiasUT;
+            s.magUT = twin.marg.magSoftIronDistortion * (R.transpose() * field) + mp.magBiasUT;
             if (mp.accNoiseMPerS2 > 0.0) s.accMPerS2 += mp.accNoiseMPerS2 * noise.normal3();
             if (mp.gyrNoiseRadPerS > 0.0) s.gyrRadPerS += mp.gyrNoiseRadPerS * noise.normal3();
             if (mp.magNoiseUT > 0.0) s.magUT += mp.magNoiseUT * noise.normal3();

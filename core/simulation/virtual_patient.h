@@ -38,7 +38,7 @@
 namespace armrehab::core::sim {
 
 /// Phase of the session a sample belongs to (truth CSV column `phase`).
-enum class Phase : int { Dock = 0, Carry = 1, Settle = 2, Reference = 3, Exercise = 4, Tail = 5 };
+enum class Phase : int { Dock = 0, Carry = 1, Settle = 2, Reference = 3, Exercise = 4, Tail = 5, MagRotation = 6 };
 
 /// Ground truth at one robot sample (all in the real robot frame r; for a
 /// left arm joint angles are those of the mirrored right arm, per convention).

@@ -7,6 +7,7 @@ target_sources(core_tests PRIVATE
   orientation/orientation_error_test.cpp
   orientation/madgwick_filter_test.cpp
   orientation/shoulder_marg_filter_test.cpp
+  orientation/marg_calibration_test.cpp
 )
 
 if(ARMREHAB_BUILD_BENCHMARKS)

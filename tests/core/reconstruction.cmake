@@ -3,7 +3,11 @@ target_sources(core_tests PRIVATE
   reconstruction/arm_solver_test.cpp
   reconstruction/calibration_test.cpp
   reconstruction/ik_integrator_test.cpp
+  reconstruction/input_check_test.cpp
   reconstruction/local_fit_test.cpp
+  reconstruction/accuracy_eval.cpp
+  reconstruction/accuracy_eval.h
+  reconstruction/clinic_accuracy_test.cpp
   reconstruction/session_accuracy_test.cpp
 )
 

@@ -134,3 +134,25 @@ TEST(ExerciseAnalysis, only_samples_after_the_exercise_start_count) {
     layout.startS = 3.2 * 12;  // second half only
     EXPECT_EQ(analyseExercise(r.track, Eigen::Vector3d(0.2, 0.05, 0.42), layout).movements.size(), 12U);
 }
+
+TEST(RangeOfMotion, a_single_bad_sample_cannot_move_it_but_a_held_extreme_does) {
+    Roulette r = makeRoulette(noBump);
+    RouletteLayout layout;
+    layout.center_r = r.center;
+    layout.radiusM = r.radius;
+    const ExerciseResult clean = analyseExercise(r.track, Eigen::Vector3d(0.2, 0.05, 0.42), layout);
+    // One spike of +0.8 rad in q1 (a start transient, a glitch) in the middle
+    // of a hold, and one at the very first sample: ROM unchanged.
+    std::vector<ArmTrackPoint> spiked = r.track;
+    spiked[400].qRad[0] += 0.8;
+    spiked[0].qRad[4] -= 0.8;
+    const ExerciseResult withSpike = analyseExercise(spiked, Eigen::Vector3d(0.2, 0.05, 0.42), layout);
+    for (std::size_t i = 0; i < kArmDof; ++i) {
+        EXPECT_NEAR(withSpike.joints[i].rangeRad(), clean.joints[i].rangeRad(), 1e-3) << "q" << i + 1;
+    }
+    // The same excursion held for five samples (50 ms) is a real extreme.
+    std::vector<ArmTrackPoint> held = r.track;
+    for (std::size_t k = 400; k < 405; ++k) held[k].qRad[0] = r.qMax[0] + 0.3;
+    const ExerciseResult withHeld = analyseExercise(held, Eigen::Vector3d(0.2, 0.05, 0.42), layout);
+    EXPECT_NEAR(withHeld.joints[0].maxRad, r.qMax[0] + 0.3, 1e-12);
+}

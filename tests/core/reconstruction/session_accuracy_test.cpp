@@ -2,7 +2,8 @@
 // End-to-end accuracy of the reconstruction on the virtual patient (issue 3):
 // every scenario in tests/core/data/scenarios is simulated, reconstructed and
 // compared with its ground truth. Targets, in every scenario: mean joint RMSE
-// ≤ 0.010 rad, shoulder position RMSE ≤ 0.35 cm, ROM error ≤ 2° per joint.
+// ≤ 0.010 rad, shoulder position RMSE ≤ 0.35 cm, ROM error ≤ 1° per joint (issue 9).
+#include "accuracy_eval.h"
 #include "core/analysis/movement_analysis.h"
 #include "core/reconstruction/session_mirror.h"
 #include "core/reconstruction/session_reconstructor.h"
@@ -18,6 +19,10 @@
 #include <map>
 
 using namespace armrehab::core;
+using armrehab::core::testing::Accuracy;
+using armrehab::core::testing::evaluate;
+using armrehab::core::testing::print;
+using armrehab::core::testing::runOnline;
 namespace fs = std::filesystem;
 
 namespace {
@@ -46,81 +51,6 @@ const sim::SimulationOutput& simulated(const std::string& name) {
     return it->second;
 }
 
-struct Accuracy {
-    std::array<double, kArmDof> jointRmseRad{};
-    double meanJointRmseRad = 0.0;
-    double shoulderRmseM = 0.0;
-    double elbowRmseM = 0.0;  ///< reported elbow / wrist positions vs the simulation's
-    double wristRmseM = 0.0;
-    Eigen::Vector3d shoulderRmseAxisM = Eigen::Vector3d::Zero();
-    std::array<double, kArmDof> romErrorRad{};
-    std::size_t compared = 0;
-    std::size_t flagged = 0;
-    std::size_t movementsFound = 0;
-    std::size_t movementsTrue = 0;
-};
-
-Accuracy evaluate(const sim::SimulationOutput& sim, const ReconstructionResult& rec) {
-    Accuracy acc;
-    std::map<double, const sim::TruthSample*> truthAt;
-    for (const auto& t : sim.truth) truthAt[t.t] = &t;
-    std::array<double, kArmDof> se{};
-    Eigen::Vector3d seAxis = Eigen::Vector3d::Zero();
-    std::vector<ArmTrackPoint> truthTrack;
-    for (const auto& s : rec.samples) {
-        const auto it = truthAt.find(s.tS);
-        if (it == truthAt.end()) continue;
-        const sim::TruthSample& t = *it->second;
-        ArmTrackPoint tp;
-        tp.tS = t.t;
-        tp.qRad = t.qRad;
-        tp.p_s_r = t.T_r_s0.translation();
-        tp.p_hand_r = t.T_r_ee.translation();
-        truthTrack.push_back(tp);
-        if (!s.valid()) {
-            ++acc.flagged;
-            continue;
-        }
-        for (int i = 0; i < kArmDof; ++i) {
-            const double d = s.qRad[i] - t.qRad[i];
-            se[static_cast<std::size_t>(i)] += d * d;
-        }
-        seAxis += (s.p_s_r - t.T_r_s0.translation()).cwiseAbs2();
-        acc.elbowRmseM += (s.p_elbow_r - t.p_elbow_r).squaredNorm();
-        acc.wristRmseM += (s.p_wrist_r - t.p_wrist_r).squaredNorm();
-        ++acc.compared;
-    }
-    const double n = static_cast<double>(std::max<std::size_t>(acc.compared, 1));
-    for (std::size_t i = 0; i < kArmDof; ++i) {
-        acc.jointRmseRad[i] = std::sqrt(se[i] / n);
-        acc.meanJointRmseRad += acc.jointRmseRad[i] / kArmDof;
-    }
-    acc.shoulderRmseAxisM = (seAxis / n).cwiseSqrt();
-    acc.shoulderRmseM = std::sqrt(seAxis.sum() / n);
-    acc.elbowRmseM = std::sqrt(acc.elbowRmseM / n);
-    acc.wristRmseM = std::sqrt(acc.wristRmseM / n);
-
-    const RouletteLayout layout = rouletteLayout(sim.session.meta);
-    const ExerciseResult est = analyseExercise(toTrack(rec), rec.calibration.p_s_ref_r, layout);
-    const ExerciseResult truth = analyseExercise(truthTrack, sim.facts.p_shoulder_ref_r, layout);
-    for (std::size_t i = 0; i < kArmDof; ++i) {
-        acc.romErrorRad[i] = std::abs(est.joints[i].rangeRad() - truth.joints[i].rangeRad());
-    }
-    acc.movementsFound = est.movements.size();
-    acc.movementsTrue = sim.movements.size();
-    return acc;
-}
-
-void print(const std::string& name, const Accuracy& a) {
-    std::cout << "[accuracy] " << name << ": mean joint RMSE " << a.meanJointRmseRad << " rad (";
-    for (double v : a.jointRmseRad) std::cout << v << ' ';
-    std::cout << "), shoulder RMSE " << a.shoulderRmseM * 100 << " cm (x/y/z " << a.shoulderRmseAxisM.transpose() * 100
-              << "), elbow " << a.elbowRmseM * 100 << " cm, wrist " << a.wristRmseM * 100 << " cm, ROM error deg (";
-    for (double v : a.romErrorRad) std::cout << v / kDeg << ' ';
-    std::cout << "), compared " << a.compared << ", flagged " << a.flagged << ", movements " << a.movementsFound << "/"
-              << a.movementsTrue << '\n';
-}
-
 class ScenarioAccuracy : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
@@ -136,7 +66,7 @@ TEST_P(ScenarioAccuracy, meets_joint_shoulder_and_rom_targets) {
     // The elbow and wrist the 3D view draws: FK of the estimate from the estimated shoulder.
     EXPECT_LE(a.elbowRmseM, 0.002);  // measured ≤ 0.04 cm: the chain is anchored at the robot's wrist
     EXPECT_LE(a.wristRmseM, 0.002);
-    for (std::size_t i = 0; i < kArmDof; ++i) EXPECT_LE(a.romErrorRad[i], 2.0 * kDeg) << "joint q" << i + 1;
+    for (std::size_t i = 0; i < kArmDof; ++i) EXPECT_LE(a.romErrorRad[i], 1.0 * kDeg) << "joint q" << i + 1;
     EXPECT_EQ(a.movementsFound, a.movementsTrue);
     // Flags only where a sensor really was missing: at most the simulated gaps.
     EXPECT_LT(static_cast<double>(a.flagged), 0.05 * static_cast<double>(a.compared));
@@ -175,26 +105,6 @@ TEST(SessionReconstruction, a_left_arm_session_gives_the_joints_of_its_mirrored_
     EXPECT_EQ(twice.shoulderMarg.back().gyrRadPerS, right.shoulderMarg.back().gyrRadPerS);
 }
 
-namespace {
-/// Feeds a session to the online reconstructor in arrival order, updating
-/// every `updateEveryS` of session time, as the application does.
-std::vector<ReconstructedSample> runOnline(const SessionData& s, OnlineReconstructor::Params params, double updateEveryS) {
-    OnlineReconstructor online(s.meta, params);
-    std::vector<ReconstructedSample> out;
-    std::size_t ir = 0, ia = 0, im = 0;
-    const double tEnd = std::max({s.robot.back().t, s.armAcc.back().t, s.shoulderMarg.back().t});
-    for (double t = updateEveryS; t < tEnd + updateEveryS; t += updateEveryS) {
-        while (ir < s.robot.size() && s.robot[ir].t <= t) online.addRobot(s.robot[ir++]);
-        while (ia < s.armAcc.size() && s.armAcc[ia].t <= t) online.addArmAcc(s.armAcc[ia++]);
-        while (im < s.shoulderMarg.size() && s.shoulderMarg[im].t <= t) online.addShoulderMarg(s.shoulderMarg[im++]);
-        auto some = online.update();
-        out.insert(out.end(), some.begin(), some.end());
-    }
-    EXPECT_TRUE(online.calibrated()) << online.calibrationStatus();
-    EXPECT_EQ(online.droppedSamples(), 0U);
-    return out;
-}
-}  // namespace
 
 TEST(OnlineReconstruction, with_enough_latency_reproduces_the_offline_result) {
     const auto names = scenarioNames();
