@@ -1,4 +1,5 @@
 # The live 3D view: a Qt 6 QOpenGLWidget hosting VTK (docs/architecture.md).
+# Needs only core (ArmFrame is header-only in ui/live/), Qt and VTK.
 add_library(armrehab_ui_view3d STATIC
   arm_scene.cpp
   arm_scene.h
@@ -12,12 +13,12 @@ add_library(armrehab_ui_view3d STATIC
 set_target_properties(armrehab_ui_view3d PROPERTIES AUTOMOC ON)
 target_include_directories(armrehab_ui_view3d PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(armrehab_ui_view3d
-  PUBLIC armrehab_appenv armrehab_core armrehab_devices
+  PUBLIC armrehab_core
          Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
          # VTK types appear in the view headers (vtkNew members).
          VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
-  PRIVATE VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore VTK::RenderingAnnotation
-          VTK::RenderingFreeType VTK::InteractionStyle)
+  PRIVATE VTK::CommonDataModel VTK::CommonMath VTK::FiltersSources VTK::FiltersCore
+          VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle)
 armrehab_set_warnings(armrehab_ui_view3d)
 # Registers the OpenGL2 render window and the interaction styles with VTK's
 # object factories; without it vtkRenderWindow::New() has no implementation.

@@ -3,17 +3,25 @@
 // The 3D view area of the main window: the live VTK arm view when OpenGL is
 // available, otherwise a clear, non-blocking fallback that explains why and
 // tells the therapist that everything else (angles, alerts, recording) works.
+//
+// Above the view: camera preset buttons (Therapist 1, Side 2, Top 3 — the
+// keys work while the panel has focus; cameraActions() lets a window add them
+// to a menu) and the legend of the arm colours.
 
+#include "ui/view3d/arm_scene.h"
+
+#include <QList>
 #include <QWidget>
 
 #include <memory>
 
+class QAction;
 class QLabel;
 
 namespace armrehab::ui {
 
-class ArmScene;
 class VtkViewWidget;
+struct ArmFrame;
 
 class View3DPanel : public QWidget {
     Q_OBJECT
@@ -29,14 +37,40 @@ public:
     /// The scene, or nullptr in fallback mode.
     ArmScene* scene() const { return m_scene.get(); }
 
+    /// The three camera preset actions (Therapist, Side, Top), in that order;
+    /// disabled in fallback mode.
+    QList<QAction*> cameraActions() const { return m_cameraActions; }
+
+    /// Shows one reconstructed instant: places the scene and schedules a render.
+    /// Frames arriving faster than the screen refreshes coalesce (the newest is
+    /// drawn). Invalid frames keep the last pose. GUI thread; no-op in fallback mode.
+    void showFrame(const ArmFrame& frame);
+    /// Arm colour by compensation level (the thresholds are the caller's).
+    void setCompensationLevel(ArmScene::Compensation level);
+    /// The session's roulette and arm (see ArmScene).
+    void setExercise(const core::ExerciseInfo& exercise);
+    void setHighlightedTarget(int index);
+    void setArmSide(core::ArmSide side);
+    /// Schedules a render of the current scene (coalesced).
+    void requestRender();
+
 public slots:
-    /// Resets the camera to the default clinical view (no-op in fallback mode).
+    /// Puts the camera at a preset (no-op in fallback mode).
+    void setCameraPreset(armrehab::ui::ArmScene::CameraPreset preset);
+    /// Resets the camera to the therapist's view (no-op in fallback mode).
     void resetCamera();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
+
     std::unique_ptr<ArmScene> m_scene;
     VtkViewWidget* m_view = nullptr;
     QLabel* m_fallback = nullptr;
+    QLabel* m_legend = nullptr;
+    QList<QAction*> m_cameraActions;
 };
 
 }  // namespace armrehab::ui

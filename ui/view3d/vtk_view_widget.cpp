@@ -9,6 +9,7 @@
 
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkObjectFactory.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkRendererCollection.h>
@@ -16,6 +17,21 @@
 #include <cmath>
 
 namespace armrehab::ui {
+namespace {
+
+/// Trackball camera (left drag rotates, right drag / wheel zooms, middle drag
+/// pans) without the style's one-letter keys: 'a' switches to moving the
+/// actors themselves, 'w' to wireframe, '3' to stereo, 'r' refits the camera,
+/// 'e'/'q' exit — surprises a therapist must not meet by typing in the view.
+class CameraOnlyTrackballStyle : public vtkInteractorStyleTrackballCamera {
+public:
+    static CameraOnlyTrackballStyle* New();
+    vtkTypeMacro(CameraOnlyTrackballStyle, vtkInteractorStyleTrackballCamera)
+    void OnChar() override {}
+};
+vtkStandardNewMacro(CameraOnlyTrackballStyle)
+
+}  // namespace
 
 VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     // VTK must not render before Qt has a context: Render() is a no-op while
@@ -25,7 +41,7 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
     m_renderWindow->SetFrameBlitModeToNoBlit();
     m_renderWindow->SetMultiSamples(0);
     m_interactor->SetRenderWindow(m_renderWindow);
-    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    vtkNew<CameraOnlyTrackballStyle> style;
     m_interactor->SetInteractorStyle(style);
     m_interactor->Initialize();
     // No VTK timers are used by the trackball style or our scene, so the
@@ -66,6 +82,11 @@ void VtkViewWidget::renderNow() {
         return;
     }
     m_renderWindow->Render();  // onFrame() schedules the repaint
+}
+
+void VtkViewWidget::requestRender() {
+    m_renderPending = true;
+    update();
 }
 
 void VtkViewWidget::initializeGL() {
@@ -120,6 +141,7 @@ void VtkViewWidget::paintGL() {
         m_inPaint = false;
         m_renderPending = false;
     }
+    ++m_framesPainted;
 
     // A render may have switched contexts (e.g. a progress dialog repainting).
     makeCurrent();

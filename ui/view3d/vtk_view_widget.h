@@ -33,8 +33,15 @@ public:
     /// widget is shown: the frame is then rendered on first paint.
     void renderNow();
 
+    /// Marks the scene changed and schedules one render in the next paint.
+    /// Calls between two paints coalesce into one render (the newest scene),
+    /// so a producer faster than the screen never queues stale frames.
+    void requestRender();
+
     /// Number of VTK frames rendered since construction (diagnostics, tests).
     quint64 framesRendered() const { return m_framesRendered; }
+    /// Number of paintGL() calls (frames handed to the window) since construction.
+    quint64 framesPainted() const { return m_framesPainted; }
 
 protected:
     void initializeGL() override;
@@ -69,6 +76,7 @@ private:
     bool m_inPaint = false;
     int m_wheelAccumulator = 0;
     quint64 m_framesRendered = 0;
+    quint64 m_framesPainted = 0;
 };
 
 }  // namespace armrehab::ui
