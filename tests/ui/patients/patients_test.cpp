@@ -1,0 +1,533 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The patients feature on a real SQLite file, driven as a therapist would:
+// searching as they type (accents and case ignored), filtering by affected
+// side, sorting, the editor's validation next to the fields (Save disabled),
+// undo/redo of single field edits by keyboard, saving through the audited
+// repository as the logged-in therapist, and the session history opening a
+// session. Screenshots in English and Spanish.
+#include "widget_test_support.h"
+
+#include "ui/patients/patient_browser.h"
+#include "ui/patients/patient_editor.h"
+#include "ui/patients/patient_widgets.h"
+
+#include "db/audit.h"
+#include "db/database.h"
+#include "db/repository.h"
+#include "db/schema.h"
+#include "db/users.h"
+
+#include <QAbstractItemModelTester>
+#include <QApplication>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimeZone>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+using namespace armrehab;
+using namespace armrehab::ui;
+using armrehab::test::saveScreenshot;
+using armrehab::test::ScopedLanguage;
+using Field = PatientEditor::Field;
+
+namespace {
+
+/// A clinic database with one logged-in therapist (a real account, so the
+/// audit log carries its user id).
+struct Clinic {
+    QTemporaryDir dir;
+    std::optional<db::Database> database;
+    db::Actor therapist;
+    std::unique_ptr<db::Repository> repository;
+
+    Clinic() {
+        database.emplace(db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))),
+                                                {.targetVersion = -1, .backupBeforeMigration = false, .backupDir = {}}));
+        db::UserStoreParams params;
+        params.kdfIterations = 2;
+        db::UserStore store(*database, params);
+        const qint64 adminId = store.createUser(std::nullopt, QStringLiteral("admin"), QStringLiteral("Admin"),
+                                                db::Role::Administrator, QStringLiteral("Clinic-key-2026"));
+        const db::Actor admin{adminId, QStringLiteral("admin"), db::Role::Administrator};
+        store.createUser(admin, QStringLiteral("mgarcia"), QStringLiteral("María García"), db::Role::Therapist,
+                         QStringLiteral("Therapy-pass-77"));
+        therapist = store.authenticate(QStringLiteral("mgarcia"), QStringLiteral("Therapy-pass-77"));
+        repository = std::make_unique<db::Repository>(*database, therapist);
+    }
+
+    qint64 add(const QString& record, const QString& family, const QString& given, const QString& side,
+               QDate birth = {}) {
+        db::Patient p;
+        p.recordNumber = record;
+        p.familyName = family;
+        p.givenName = given;
+        p.affectedSide = side;
+        p.dateOfBirth = birth;
+        return repository->addPatient(p);
+    }
+
+    void addSeveral() {
+        add(QStringLiteral("HC-2"), QStringLiteral("Muñoz"), QStringLiteral("José"), QStringLiteral("left"),
+            QDate(1950, 4, 12));
+        add(QStringLiteral("HC-10"), QStringLiteral("García"), QStringLiteral("María"), QStringLiteral("right"),
+            QDate(1962, 11, 3));
+        add(QStringLiteral("HC-7"), QStringLiteral("Ortega"), QStringLiteral("Josefina"), QStringLiteral("left"),
+            QDate(1971, 1, 30));
+        add(QStringLiteral("HC-31"), QStringLiteral("Álvarez"), QStringLiteral("Íñigo"), QStringLiteral("both"));
+        add(QStringLiteral("HC-5"), QStringLiteral("O'Brien"), QStringLiteral("Seán"), QStringLiteral("right"),
+            QDate(1948, 7, 9));
+    }
+
+    std::vector<db::AuditEntry> audit(const QString& action, qint64 patientId) const {
+        std::vector<db::AuditEntry> out;
+        for (const auto& e : db::readAudit(*database, patientId)) {
+            if (e.action == action && e.entity == QLatin1String("patient")) out.push_back(e);
+        }
+        return out;
+    }
+};
+
+/// The family names shown in the view's order.
+QStringList shownFamilies(const PatientListWidget& list) {
+    QStringList out;
+    const QAbstractItemModel* m = list.table()->model();
+    for (int r = 0; r < m->rowCount(); ++r) out << m->index(r, db::PatientListModel::FamilyName).data().toString();
+    return out;
+}
+
+/// Types like a user: ASCII as key presses, anything else as an input method inserts it.
+void typeInto(QWidget* widget, const QString& text) {
+    for (const QChar ch : text) {
+        if (ch.unicode() < 128) {
+            QTest::keyClicks(widget, QString(ch));
+        } else if (auto* edit = qobject_cast<QLineEdit*>(widget)) {
+            edit->insert(QString(ch));
+            emit edit->textEdited(edit->text());
+        }
+    }
+}
+
+void replaceText(QLineEdit* edit, const QString& text) {
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Delete);
+    typeInto(edit, text);
+}
+
+}  // namespace
+
+class PatientsTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void search_ignores_accents_and_case() {
+        Clinic c;
+        c.addSeveral();
+        PatientBrowser browser(*c.repository);
+        QAbstractItemModelTester tester(browser.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        PatientListWidget list(browser);
+        QCOMPARE(browser.totalCount(), 5);
+
+        // Typing into the search field filters as it goes.
+        typeInto(list.searchField(), QStringLiteral("jose"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Muñoz"), QStringLiteral("Ortega")}));  // José, Josefina
+        list.searchField()->clear();
+        typeInto(list.searchField(), QStringLiteral("MUNOZ"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Muñoz")}));
+        // Accents in the query are ignored too; every word must match.
+        list.searchField()->setText(QStringLiteral("josé muñoz"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Muñoz")}));
+        list.searchField()->setText(QStringLiteral("inigo ALVAREZ"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Álvarez")}));
+        // The record number is searched as well.
+        list.searchField()->setText(QStringLiteral("hc-3"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Álvarez")}));  // HC-31
+        list.searchField()->setText(QStringLiteral("o'brien"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("O'Brien")}));
+        // No match says so.
+        list.searchField()->setText(QStringLiteral("zzz"));
+        QCOMPARE(browser.visibleCount(), 0);
+        QVERIFY(!list.findChild<QLabel*>(QStringLiteral("noMatch"))->isHidden());
+        QVERIFY(list.countLabel()->text().contains(QStringLiteral("0 of 5")));
+        list.searchField()->clear();
+        QCOMPARE(browser.visibleCount(), 5);
+    }
+
+    void filters_by_affected_side_together_with_the_search() {
+        Clinic c;
+        c.addSeveral();
+        PatientBrowser browser(*c.repository);
+        PatientListWidget list(browser);
+        QComboBox* side = list.sideFilter();
+        side->setCurrentIndex(side->findData(QStringLiteral("left")));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Muñoz"), QStringLiteral("Ortega")}));
+        side->setCurrentIndex(side->findData(QStringLiteral("right")));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("García"), QStringLiteral("O'Brien")}));
+        list.searchField()->setText(QStringLiteral("maria"));
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("García")}));
+        side->setCurrentIndex(side->findData(QStringLiteral("left")));
+        QCOMPARE(browser.visibleCount(), 0);
+        side->setCurrentIndex(0);  // any side
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("García")}));
+        // The side is shown in words, not as the stored code.
+        QCOMPARE(list.table()->model()->index(0, db::PatientListModel::AffectedSide).data().toString(),
+                 QStringLiteral("Right"));
+    }
+
+    void sorts_by_the_clicked_column() {
+        Clinic c;
+        c.addSeveral();
+        PatientBrowser browser(*c.repository);
+        PatientListWidget list(browser);
+        list.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&list));
+        // Family names by the locale's collation: accents do not send Á to the end.
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Álvarez"), QStringLiteral("García"),
+                                                   QStringLiteral("Muñoz"), QStringLiteral("O'Brien"),
+                                                   QStringLiteral("Ortega")}));
+        list.table()->sortByColumn(db::PatientListModel::FamilyName, Qt::DescendingOrder);
+        QCOMPARE(shownFamilies(list).first(), QStringLiteral("Ortega"));
+        // Record numbers numerically: HC-2 < HC-5 < HC-7 < HC-10 < HC-31.
+        list.table()->sortByColumn(db::PatientListModel::RecordNumber, Qt::AscendingOrder);
+        QStringList records;
+        for (int r = 0; r < 5; ++r) records << list.table()->model()->index(r, 0).data().toString();
+        QCOMPARE(records, QStringList({QStringLiteral("HC-2"), QStringLiteral("HC-5"), QStringLiteral("HC-7"),
+                                       QStringLiteral("HC-10"), QStringLiteral("HC-31")}));
+        // Dates of birth by date, unknown last.
+        list.table()->sortByColumn(db::PatientListModel::DateOfBirth, Qt::AscendingOrder);
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("O'Brien"), QStringLiteral("Muñoz"),
+                                                   QStringLiteral("García"), QStringLiteral("Ortega"),
+                                                   QStringLiteral("Álvarez")}));
+    }
+
+    void keyboard_find_and_new_patient_and_activation() {
+        Clinic c;
+        c.addSeveral();
+        PatientBrowser browser(*c.repository);
+        PatientListWidget list(browser);
+        list.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&list));
+        list.table()->setFocus();
+        QTest::keySequence(list.table(), QKeySequence::Find);
+        QCOMPARE(QApplication::focusWidget(), list.searchField());
+        QSignalSpy activated(&list, &PatientListWidget::patientActivated);
+        QSignalSpy newRequested(&list, &PatientListWidget::newPatientRequested);
+        typeInto(list.searchField(), QStringLiteral("ortega"));
+        QTest::keyClick(list.searchField(), Qt::Key_Return);
+        QCOMPARE(activated.count(), 1);
+        const auto ortega = c.repository->findPatientByRecordNumber(QStringLiteral("HC-7"));
+        QCOMPARE(activated.at(0).at(0).toLongLong(), ortega->id);
+        QTest::keySequence(list.searchField(), QKeySequence::New);
+        QCOMPARE(newRequested.count(), 1);
+    }
+
+    void an_empty_database_offers_to_create_the_first_patient() {
+        Clinic c;
+        PatientBrowser browser(*c.repository);
+        PatientListWidget list(browser);
+        QVERIFY(list.showsEmptyState());
+        QSignalSpy newRequested(&list, &PatientListWidget::newPatientRequested);
+        QTest::mouseClick(list.createFirstButton(), Qt::LeftButton);
+        QCOMPARE(newRequested.count(), 1);
+        c.add(QStringLiteral("HC-1"), QStringLiteral("Pérez"), QStringLiteral("Ana"), QStringLiteral("left"));
+        browser.refresh();
+        QVERIFY(!list.showsEmptyState());
+        QCOMPARE(browser.visibleCount(), 1);
+    }
+
+    void an_out_of_range_segment_length_shows_its_message_and_disables_save() {
+        Clinic c;
+        const qint64 id = c.add(QStringLiteral("HC-1"), QStringLiteral("Pérez"), QStringLiteral("Ana"),
+                                QStringLiteral("left"));
+        PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+        PatientEditorWidget widget(editor);
+        QVERIFY(editor.load(id));
+        auto* upperArm = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::UpperArmCm));
+        QLabel* message = widget.messageLabel(Field::UpperArmCm);
+        replaceText(upperArm, QStringLiteral("75"));
+        // core's plausible upper arm: (0.15, 0.60) m.
+        QVERIFY(!message->isHidden());
+        QVERIFY2(message->text().contains(QStringLiteral("between 15 and 60 cm")) &&
+                     message->text().contains(QStringLiteral("75.0")),
+                 qPrintable(QStringLiteral("expected the range message, got '%1'").arg(message->text())));
+        QVERIFY(!widget.saveButton()->isEnabled());
+        QVERIFY(!widget.saveAction()->isEnabled());
+        // Just inside the limits is accepted; just outside is not.
+        replaceText(upperArm, QStringLiteral("59.9"));
+        QVERIFY(message->isHidden());
+        QVERIFY(widget.saveButton()->isEnabled());
+        replaceText(upperArm, QStringLiteral("15"));
+        QVERIFY(!message->isHidden());
+        replaceText(upperArm, QStringLiteral("abc"));
+        QVERIFY(message->text().contains(QStringLiteral("Enter a number")));
+        auto* forearm = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::ForearmCm));
+        replaceText(upperArm, QStringLiteral("31.5"));
+        replaceText(forearm, QStringLiteral("11"));  // forearm: (0.12, 0.50) m
+        QVERIFY(!widget.messageLabel(Field::ForearmCm)->isHidden());
+        QVERIFY(widget.messageLabel(Field::UpperArmCm)->isHidden());
+        QVERIFY(!widget.saveButton()->isEnabled());
+    }
+
+    void dates_are_checked_against_today_and_each_other() {
+        Clinic c;
+        PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+        editor.edit(Field::RecordNumber, QStringLiteral("HC-9"));
+        editor.edit(Field::FamilyName, QStringLiteral("Ruiz"));
+        QVERIFY(editor.isValid());
+        editor.edit(Field::DateOfBirth, QDate(1960, 5, 1));
+        editor.edit(Field::OnsetDate, QDate(1959, 1, 1));
+        QVERIFY(editor.problem(Field::OnsetDate).contains(QStringLiteral("before the date of birth")));
+        editor.edit(Field::OnsetDate, QDate(2026, 3, 3));
+        QVERIFY(editor.problem(Field::OnsetDate).contains(QStringLiteral("future")));
+        editor.edit(Field::OnsetDate, QDate(2025, 12, 1));
+        QVERIFY(editor.isValid());
+    }
+
+    void undo_of_one_edit_restores_the_old_value() {
+        Clinic c;
+        const qint64 id = c.add(QStringLiteral("HC-1"), QStringLiteral("Pérez"), QStringLiteral("Ana"),
+                                QStringLiteral("left"));
+        PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+        PatientEditorWidget widget(editor);
+        widget.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&widget));
+        QVERIFY(editor.load(id));
+        QVERIFY(!widget.undoAction()->isEnabled());
+
+        auto* family = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::FamilyName));
+        auto* diagnosis = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::Diagnosis));
+        // Typing a whole word is one edit of one field.
+        family->setFocus();
+        family->end(false);
+        QTest::keyClicks(family, QStringLiteral(" Gil"));
+        QTest::keyClick(family, Qt::Key_Tab);  // leaves the field: the edit is complete
+        QCOMPARE(editor.value(Field::FamilyName).toString(), QStringLiteral("Pérez Gil"));
+        diagnosis->setFocus();
+        QTest::keyClicks(diagnosis, QStringLiteral("stroke"));
+        QCOMPARE(editor.undoStack()->count(), 2);
+        QVERIFY(widget.saveButton()->isEnabled());
+
+        // Ctrl+Z in the line edit reaches the record's history: the diagnosis goes first...
+        QTest::keySequence(diagnosis, QKeySequence::Undo);
+        QCOMPARE(diagnosis->text(), QString());
+        QCOMPARE(family->text(), QStringLiteral("Pérez Gil"));
+        // ...then the family name, back to what was stored.
+        QTest::keySequence(diagnosis, QKeySequence::Undo);
+        QCOMPARE(family->text(), QStringLiteral("Pérez"));
+        QCOMPARE(editor.value(Field::FamilyName).toString(), QStringLiteral("Pérez"));
+        QVERIFY(!editor.isModified());
+        QVERIFY(!widget.saveButton()->isEnabled());
+        // Ctrl+Shift+Z redoes.
+        QTest::keyClick(diagnosis, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(family->text(), QStringLiteral("Pérez Gil"));
+        QVERIFY(widget.undoAction()->text().contains(QStringLiteral("family name")));
+    }
+
+    void save_writes_an_audited_record_with_the_actor() {
+        Clinic c;
+        PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+        PatientEditorWidget widget(editor);
+        widget.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&widget));
+        QVERIFY(!widget.saveButton()->isEnabled());  // a blank record cannot be saved
+        QSignalSpy saved(&editor, &PatientEditor::saved);
+
+        replaceText(qobject_cast<QLineEdit*>(widget.fieldWidget(Field::RecordNumber)), QStringLiteral("HC-100"));
+        replaceText(qobject_cast<QLineEdit*>(widget.fieldWidget(Field::FamilyName)), QStringLiteral("Muñoz"));
+        replaceText(qobject_cast<QLineEdit*>(widget.fieldWidget(Field::GivenName)), QStringLiteral("José"));
+        auto* affected = qobject_cast<QComboBox*>(widget.fieldWidget(Field::AffectedSide));
+        affected->setFocus();
+        affected->setCurrentIndex(affected->findData(QStringLiteral("left")));
+        emit affected->activated(affected->currentIndex());
+        replaceText(qobject_cast<QLineEdit*>(widget.fieldWidget(Field::UpperArmCm)), QStringLiteral("31.5"));
+        replaceText(qobject_cast<QLineEdit*>(widget.fieldWidget(Field::ForearmCm)), QStringLiteral("24"));
+        QVERIFY(widget.saveButton()->isEnabled());
+        QTest::keySequence(&widget, QKeySequence::Save);
+        QCOMPARE(saved.count(), 1);
+        const qint64 id = editor.patientId();
+        QVERIFY(id > 0);
+        QVERIFY(!widget.saveButton()->isEnabled());  // nothing left to save
+
+        // Read back through a repository of its own: what was stored, in metres.
+        db::Repository reader(*c.database, c.therapist);
+        const db::Patient p = reader.patient(id);
+        QCOMPARE(p.recordNumber, QStringLiteral("HC-100"));
+        QCOMPARE(p.familyName, QStringLiteral("Muñoz"));
+        QCOMPARE(p.givenName, QStringLiteral("José"));
+        QCOMPARE(p.affectedSide, QStringLiteral("left"));
+        QVERIFY(p.upperArmLengthM && std::abs(*p.upperArmLengthM - 0.315) < 1e-12);
+        QVERIFY(p.forearmLengthM && std::abs(*p.forearmLengthM - 0.24) < 1e-12);
+        QVERIFY(!p.dateOfBirth.isValid());
+
+        const auto created = c.audit(QStringLiteral("create"), id);
+        QCOMPARE(created.size(), std::size_t(1));
+        QCOMPARE(created[0].actor, QStringLiteral("mgarcia"));
+        QCOMPARE(created[0].userId, c.therapist.userId);
+
+        // An edit and a second save: an audited update by the same actor.
+        replaceText(qobject_cast<QLineEdit*>(widget.fieldWidget(Field::Diagnosis)), QStringLiteral("ictus"));
+        QTest::mouseClick(widget.saveButton(), Qt::LeftButton);
+        QCOMPARE(saved.count(), 2);
+        QCOMPARE(reader.patient(id).diagnosis, QStringLiteral("ictus"));
+        const auto updated = c.audit(QStringLiteral("update"), id);
+        QCOMPARE(updated.size(), std::size_t(1));
+        QCOMPARE(updated[0].actor, QStringLiteral("mgarcia"));
+    }
+
+    void a_duplicate_record_number_is_shown_next_to_the_field() {
+        Clinic c;
+        c.add(QStringLiteral("HC-1"), QStringLiteral("Pérez"), QStringLiteral("Ana"), QStringLiteral("left"));
+        PatientEditor editor(*c.repository);
+        PatientEditorWidget widget(editor);
+        editor.edit(Field::RecordNumber, QStringLiteral("HC-1"));
+        editor.edit(Field::FamilyName, QStringLiteral("Otro"));
+        QVERIFY(!editor.save());
+        QVERIFY(editor.isNew());
+        QVERIFY(!widget.messageLabel(Field::RecordNumber)->isHidden());
+        QVERIFY(widget.messageLabel(Field::RecordNumber)->text().contains(QStringLiteral("Another patient")));
+        QVERIFY(!widget.saveButton()->isEnabled());
+        editor.edit(Field::RecordNumber, QStringLiteral("HC-2"));
+        QVERIFY(widget.messageLabel(Field::RecordNumber)->isHidden());
+        QVERIFY(editor.save());
+    }
+
+    void session_history_opens_the_chosen_session() {
+        Clinic c;
+        const qint64 patient = c.add(QStringLiteral("HC-1"), QStringLiteral("Pérez"), QStringLiteral("Ana"),
+                                     QStringLiteral("left"));
+        const qint64 other = c.add(QStringLiteral("HC-2"), QStringLiteral("Ruiz"), QStringLiteral("Luis"),
+                                   QStringLiteral("right"));
+        qint64 older = 0;
+        qint64 newer = 0;
+        for (int i = 0; i < 2; ++i) {
+            db::Session s;
+            s.patientId = patient;
+            s.therapistId = c.therapist.userId;
+            s.startedAt = QDateTime(QDate(2026, 2, 10 + 7 * i), QTime(10, 30), Qt::UTC);
+            s.armSide = QStringLiteral("left");
+            const qint64 id = c.repository->addSession(s);
+            (i == 0 ? older : newer) = id;
+            for (int t = 0; t < 2; ++t) {
+                db::Trial trial;
+                trial.sessionId = id;
+                trial.trialIndex = t;
+                trial.trunkRestraint = t == 1;
+                trial.exerciseKind = QStringLiteral("roulette");
+                trial.plannedMovements = 24;
+                c.repository->addTrial(trial);
+            }
+        }
+        SessionHistoryWidget history(*c.repository);
+        QAbstractItemModelTester tester(history.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        history.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&history));
+        history.setPatient(other, QStringLiteral("Ruiz, Luis"));
+        QVERIFY(history.showsEmptyState());
+        history.setPatient(patient, QStringLiteral("Pérez, Ana"));
+        QVERIFY(!history.showsEmptyState());
+        QCOMPARE(history.model()->rowCount(), 2);
+        QCOMPARE(history.model()->index(0, db::SessionHistoryModel::Trials).data().toInt(), 2);
+
+        QSignalSpy activated(&history, &SessionHistoryWidget::sessionActivated);
+        // Newest first: the first row is the newer session; Down then Enter opens the older one.
+        history.table()->setFocus();
+        QTest::keyClick(history.table(), Qt::Key_Down);
+        QTest::keyClick(history.table(), Qt::Key_Return);
+        QCOMPARE(activated.count(), 1);
+        QCOMPARE(activated.at(0).at(0).toLongLong(), older);
+        history.table()->selectRow(0);
+        QTest::mouseClick(history.openButton(), Qt::LeftButton);
+        QCOMPARE(activated.at(1).at(0).toLongLong(), newer);
+    }
+
+    void screenshots() {
+        for (const QString& language : {QStringLiteral("en"), QStringLiteral("es")}) {
+            ScopedLanguage scoped(language);
+            Clinic c;
+            {
+                PatientBrowser browser(*c.repository);
+                PatientListWidget list(browser);
+                list.resize(list.fontMetrics().averageCharWidth() * 110, list.fontMetrics().height() * 20);
+                list.show();
+                QVERIFY(QTest::qWaitForWindowExposed(&list));
+                QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-empty-") + language).isEmpty());
+            }
+            c.addSeveral();
+            {
+                PatientBrowser browser(*c.repository);
+                PatientListWidget list(browser);
+                list.resize(list.fontMetrics().averageCharWidth() * 110, list.fontMetrics().height() * 20);
+                list.show();
+                QVERIFY(QTest::qWaitForWindowExposed(&list));
+                QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-") + language).isEmpty());
+                list.searchField()->setText(QStringLiteral("jose"));
+                QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-search-") + language).isEmpty());
+            }
+            const qint64 id = c.repository->findPatientByRecordNumber(QStringLiteral("HC-2"))->id;
+            {
+                PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+                PatientEditorWidget widget(editor);
+                QVERIFY(editor.load(id));
+                editor.edit(Field::Diagnosis, QStringLiteral("Ictus isquémico ACM derecha"));
+                editor.edit(Field::OnsetDate, QDate(2025, 11, 20));
+                editor.edit(Field::UpperArmCm, QStringLiteral("31.5"));
+                editor.edit(Field::ForearmCm, QStringLiteral("24"));
+                editor.edit(Field::DominantSide, QStringLiteral("right"));
+                QVERIFY(editor.save());
+                widget.show();
+                QVERIFY(QTest::qWaitForWindowExposed(&widget));
+                QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-") + language).isEmpty());
+                editor.edit(Field::UpperArmCm, QStringLiteral("75"));
+                QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-invalid-") + language).isEmpty());
+            }
+            {
+                PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+                PatientEditorWidget widget(editor);
+                QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-new-") + language).isEmpty());
+            }
+            {
+                for (int i = 0; i < 3; ++i) {
+                    db::Session s;
+                    s.patientId = id;
+                    s.therapistId = c.therapist.userId;
+                    s.startedAt = QDateTime(QDate(2026, 2, 2 + 7 * i), QTime(10, 30), Qt::UTC);
+                    s.armSide = QStringLiteral("left");
+                    const qint64 sid = c.repository->addSession(s);
+                    for (int t = 0; t < 2; ++t) {
+                        db::Trial trial;
+                        trial.sessionId = sid;
+                        trial.trialIndex = t;
+                        trial.trunkRestraint = t == 1;
+                        trial.exerciseKind = QStringLiteral("roulette");
+                        trial.plannedMovements = 24;
+                        c.repository->addTrial(trial);
+                    }
+                }
+                SessionHistoryWidget history(*c.repository);
+                history.setPatient(id, QStringLiteral("Muñoz, José"));
+                history.resize(history.fontMetrics().averageCharWidth() * 150, history.fontMetrics().height() * 14);
+                history.show();
+                QVERIFY(QTest::qWaitForWindowExposed(&history));
+                QVERIFY(!saveScreenshot(&history, QStringLiteral("patients-session-history-") + language).isEmpty());
+                history.setPatient(c.repository->findPatientByRecordNumber(QStringLiteral("HC-5"))->id,
+                                   QStringLiteral("O'Brien, Seán"));
+                QVERIFY(!saveScreenshot(&history, QStringLiteral("patients-session-history-empty-") + language)
+                             .isEmpty());
+            }
+        }
+    }
+};
+
+ARMREHAB_WIDGET_QTEST_MAIN(PatientsTest)
+#include "patients_test.moc"
