@@ -44,6 +44,7 @@ QChartView* makeView(QChart* chart, QWidget* parent) {
     auto* view = new QChartView(chart, parent);
     view->setRenderHint(QPainter::Antialiasing, true);
     view->setMinimumSize(320, 200);
+    view->setCacheMode(QGraphicsView::CacheBackground);
     return view;
 }
 
@@ -120,8 +121,10 @@ void JointAnglesChart::refresh() {
         // axis moves only when the motion leaves the current band.
         const double lo = std::min(-30.0, 30.0 * std::floor(span->minRad * kRadToDeg / 30.0));
         const double hi = std::max(90.0, 30.0 * std::ceil(span->maxRad * kRadToDeg / 30.0));
-        setRangeIfChanged(m_yAxis, lo, hi);
-        m_yAxis->setTickCount(static_cast<int>(std::lround((hi - lo) / 30.0)) + 1);
+        if (m_yAxis->min() != lo || m_yAxis->max() != hi) {
+            m_yAxis->setRange(lo, hi);
+            m_yAxis->setTickCount(static_cast<int>(std::lround((hi - lo) / 30.0)) + 1);
+        }
     }
 }
 
@@ -201,6 +204,10 @@ void RomChart::changeEvent(QEvent* event) {
 void RomChart::refresh() {
     const auto& previous = m_model.previousSession();
     const bool showPrevious = previous.has_value();
+    if (showPrevious != m_previousShown || (showPrevious && previous->startedAt != m_previousStart)) {
+        if (showPrevious) m_previousStart = previous->startedAt;
+        retranslate();  // the legend names the previous session's date
+    }
     if (showPrevious != m_previousShown) {
         if (showPrevious) {
             m_series->take(m_current);
@@ -212,7 +219,6 @@ void RomChart::refresh() {
         }
         m_previousShown = showPrevious;
     }
-    if (showPrevious) retranslate();  // the legend names the previous session's date
     double top = 0.0;
     for (int j = 0; j < core::kArmDof; ++j) {
         const auto now = m_model.romSoFar(j);
@@ -324,7 +330,7 @@ LivePlotsPanel::LivePlotsPanel(const LivePlotModel::Params& params, QWidget* par
     layout->addWidget(m_angles, 3);
     layout->addWidget(m_rom, 2);
     layout->addWidget(m_displacement, 2);
-    setRefreshRateHz(15.0);
+    setRefreshRateHz(10.0);
     // Runs only while frames come: it stops at the first tick with nothing new.
     connect(&m_timer, &QTimer::timeout, this, [this] {
         if (m_model.revision() == m_shownRevision) {
@@ -336,7 +342,7 @@ LivePlotsPanel::LivePlotsPanel(const LivePlotModel::Params& params, QWidget* par
 }
 
 void LivePlotsPanel::setRefreshRateHz(double hz) {
-    const double clamped = std::clamp(std::isfinite(hz) ? hz : 15.0, 1.0, 60.0);
+    const double clamped = std::clamp(std::isfinite(hz) ? hz : 10.0, 1.0, 60.0);
     m_timer.setInterval(static_cast<int>(std::lround(1000.0 / clamped)));
 }
 

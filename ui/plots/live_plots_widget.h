@@ -3,7 +3,7 @@
 // The live plots (Qt Charts) that show a LivePlotModel: joint angles over the
 // last 10 s, ROM so far per joint against the previous session, and shoulder
 // displacement against the caution and alert levels. The widgets hold no
-// state of their own: a timer (default 15 Hz) redraws them from the model
+// state of their own: a timer (default 10 Hz) redraws them from the model
 // when its revision() changed, with QXYSeries::replace() (one scene update
 // per series per refresh, whatever the frame rate). Works on the offscreen
 // platform (no OpenGL).
@@ -82,6 +82,7 @@ private:
     QBarSet* m_current = nullptr;
     QBarSet* m_previous = nullptr;
     bool m_previousShown = false;
+    QDateTime m_previousStart;
     QBarCategoryAxis* m_jointAxis = nullptr;
     QValueAxis* m_degAxis = nullptr;
     QLabel* m_empty = nullptr;
@@ -131,7 +132,8 @@ public:
     [[nodiscard]] RomChart* romChart() const { return m_rom; }
     [[nodiscard]] DisplacementChart* displacementChart() const { return m_displacement; }
 
-    /// Redraw rate while frames come, Hz (clamped to 1…60; default 15).
+    /// Redraw rate while frames come, Hz (clamped to 1…60; default 10: one redraw
+    /// of the three charts with full windows costs ~10–25 ms on the CI machine, plots_bench).
     void setRefreshRateHz(double hz);
     [[nodiscard]] double refreshRateHz() const;
     /// Redraws now if the model changed since the last redraw (tests, pauses).
