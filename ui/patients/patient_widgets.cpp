@@ -349,10 +349,10 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
     form->addRow(tr("&Dominant side:"), withMessage(Field::DominantSide, dominant));
     form->addRow(tr("D&iagnosis:"), withMessage(Field::Diagnosis, diagnosis));
     form->addRow(tr("&Onset:"), withMessage(Field::OnsetDate, onset));
-    form->addRow(tr("&Upper arm length:"),
+    form->addRow(tr("Upper ar&m length:"),
                  withMessage(Field::UpperArmCm, upperArm,
                              rangeHint(PatientEditor::minUpperArmCm(), PatientEditor::maxUpperArmCm())));
-    form->addRow(tr("Fo&rearm length:"),
+    form->addRow(tr("Forearm leng&th:"),
                  withMessage(Field::ForearmCm, forearm,
                              rangeHint(PatientEditor::minForearmCm(), PatientEditor::maxForearmCm())));
     form->addRow(tr("&Notes:"), withMessage(Field::Notes, notes));
@@ -361,7 +361,7 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
     m_undoAction = stack->createUndoAction(this, tr("&Undo"));
     m_undoAction->setObjectName(QStringLiteral("actionUndo"));
     m_undoAction->setShortcuts({QKeySequence(QKeySequence::Undo)});
-    m_redoAction = stack->createRedoAction(this, tr("&Redo"));
+    m_redoAction = stack->createRedoAction(this, tr("Re&do"));
     m_redoAction->setObjectName(QStringLiteral("actionRedo"));
     m_redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     m_saveAction = new QAction(tr("&Save"), this);
