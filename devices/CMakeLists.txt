@@ -5,6 +5,8 @@ add_library(armrehab_devices STATIC
   link_inventory.h
   device_manager.cpp
   device_manager.h
+  live_session.cpp
+  live_session.h
   clock/clock_aligner.cpp
   clock/clock_aligner.h
   shimmer/shimmer_protocol.cpp

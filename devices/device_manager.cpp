@@ -67,6 +67,8 @@ void DeviceManager::assign(ShimmerRole role, const QString& target, ShimmerConfi
     connect(d, &ShimmerDriver::batteryChanged, this, changed);
     connect(d, &ShimmerDriver::statsChanged, this, changed);
     connect(d, &ShimmerDriver::sampleReady, this, [this, role](const ShimmerSample& smp) { emit sample(role, smp); });
+    // The status area shows the battery from the start, not after the first poll period.
+    connect(d, &ShimmerDriver::streamingStarted, d, &ShimmerDriver::requestBattery);
 }
 
 void DeviceManager::startAll() {

@@ -2,6 +2,7 @@
 #include "devices/recording/session_recorder.h"
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
@@ -84,6 +85,7 @@ SessionRecorder::SessionRecorder(const std::filesystem::path& dir, const std::st
         m_robot = openCsv(dir / "robot.csv", "t,px,py,pz,qw,qx,qy,qz\n");
         m_arm = openCsv(dir / "arm_acc.csv", "t,ax,ay,az\n");
         m_marg = openCsv(dir / "shoulder_marg.csv", "t,ax,ay,az,gx,gy,gz,mx,my,mz\n");
+        m_events = openCsv(dir / "events.csv", "t,kind,target,trial\n");
     } catch (...) {
         closeAll();
         throw;
@@ -91,7 +93,7 @@ SessionRecorder::SessionRecorder(const std::filesystem::path& dir, const std::st
 }
 
 void SessionRecorder::closeAll() noexcept {
-    for (std::FILE** f : {&m_robot, &m_arm, &m_marg}) {
+    for (std::FILE** f : {&m_robot, &m_arm, &m_marg, &m_events}) {
         if (*f) std::fclose(*f);
         *f = nullptr;
     }
@@ -100,6 +102,7 @@ void SessionRecorder::closeAll() noexcept {
 const char* SessionRecorder::fileName(const std::FILE* f) const {
     if (f == m_robot) return "robot.csv";
     if (f == m_arm) return "arm_acc.csv";
+    if (f == m_events) return "events.csv";
     return "shoulder_marg.csv";
 }
 
@@ -157,12 +160,38 @@ void SessionRecorder::appendShoulderMarg(double t, const double a[3], const doub
     writeLine(m_marg, line);
 }
 
+void validateSessionEvent(double t, std::string_view kind, int target, int trial, double previousT) {
+    auto num = [](double v) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%.10g", v);
+        return std::string(b);
+    };
+    auto fail = [](const std::string& what) { throw std::invalid_argument("events.csv: " + what); };
+    if (!std::isfinite(t) || t < 0.0) fail("expected a finite session time >= 0 s, got " + num(t));
+    if (t < previousT) {
+        fail("expected t not before the previous event (" + num(previousT) + " s), got " + num(t));
+    }
+    bool known = false;
+    for (const auto k : kSessionEventKinds) known = known || k == kind;
+    if (!known) fail("expected a kind of the contract (trial_start, target_shown, ...), got '" + std::string(kind) + "'");
+    if (target < -1) fail("expected a target index >= 0 or -1 (none), got " + std::to_string(target));
+    if (trial < 1) fail("expected a trial index from 1, got " + std::to_string(trial));
+}
+
+void SessionRecorder::appendEvent(double t, std::string_view kind, int target, int trial) {
+    validateSessionEvent(t, kind, target, trial, m_lastEventS);
+    char line[160];
+    std::snprintf(line, sizeof line, "%.10g,%.*s,%d,%d\n", t, static_cast<int>(kind.size()), kind.data(), target, trial);
+    writeLine(m_events, line);
+    m_lastEventS = t;
+}
+
 void SessionRecorder::syncIfDue(std::chrono::milliseconds maxAge) {
     if (m_finished) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - m_lastSync < maxAge) return;
     m_lastSync = now;
-    for (std::FILE* f : {m_robot, m_arm, m_marg}) {
+    for (std::FILE* f : {m_robot, m_arm, m_marg, m_events}) {
         if (!f) continue;
         std::fflush(f);
         ::fdatasync(::fileno(f));
@@ -172,7 +201,7 @@ void SessionRecorder::syncIfDue(std::chrono::milliseconds maxAge) {
 void SessionRecorder::finish() {
     if (m_finished) return;
     m_finished = true;
-    for (std::FILE** f : {&m_robot, &m_arm, &m_marg}) {
+    for (std::FILE** f : {&m_robot, &m_arm, &m_marg, &m_events}) {
         if (!*f) continue;
         std::fflush(*f);
         ::fdatasync(::fileno(*f));
@@ -189,7 +218,7 @@ RecoveryResult recoverSession(const std::filesystem::path& dir) {
     const std::string running = "\"state\": \"running\"";
     const auto at = meta.find(running);
     if (at == std::string::npos) return RecoveryResult::Complete;
-    for (const char* name : {"robot.csv", "arm_acc.csv", "shoulder_marg.csv"}) cutTornRow(dir / name);
+    for (const char* name : {"robot.csv", "arm_acc.csv", "shoulder_marg.csv", "events.csv"}) cutTornRow(dir / name);
     meta.replace(at, running.size(), "\"state\": \"interrupted\"");
     writeAtomically(metaPath, meta);
     return RecoveryResult::Recovered;

@@ -2,7 +2,9 @@
 #pragma once
 // Crash-safe session recording in the contract format
 // (../shared/spec/session-format.md): SESSION_DIR/{meta.json, robot.csv,
-// arm_acc.csv, shoulder_marg.csv}, written while the session runs.
+// arm_acc.csv, shoulder_marg.csv, events.csv}, written while the session runs.
+// events.csv (the game's events, `t,kind,target,trial`) is created with its
+// header at the start, so a session without events has an events.csv without rows.
 //
 // Append-only CSV files, line-buffered (each row reaches the OS when written, so
 // a killed process loses nothing already appended) and fdatasync'ed at least
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace armrehab::devices {
 
@@ -41,6 +44,10 @@ public:
     void appendRobot(double t, const double p[3], const double q[4]);
     void appendArmAcc(double t, const double acc[3]);
     void appendShoulderMarg(double t, const double acc[3], const double gyr[3], const double mag[3]);
+    /// One row of events.csv. @throws std::invalid_argument (nothing written)
+    /// when the event breaks the contract (see validateSessionEvent); otherwise
+    /// as the other appends.
+    void appendEvent(double t, std::string_view kind, int target, int trial);
     /// fdatasync all files if the last sync is ≥ `maxAge` ago (appends call it too).
     void syncIfDue(std::chrono::milliseconds maxAge = std::chrono::milliseconds(1000));
     /// Syncs, closes and marks the session "complete".
@@ -55,9 +62,21 @@ private:
     std::FILE* m_robot = nullptr;
     std::FILE* m_arm = nullptr;
     std::FILE* m_marg = nullptr;
+    std::FILE* m_events = nullptr;
+    double m_lastEventS = -1e300;
     std::chrono::steady_clock::time_point m_lastSync;
     bool m_finished = false;
 };
+
+/// The event kinds of the contract (session-format.md, events.csv), in its order.
+inline constexpr std::string_view kSessionEventKinds[] = {
+    "trial_start", "target_shown", "target_reached", "target_picked", "target_delivered", "trial_pause",
+    "trial_resume", "trial_end",   "trial_abort",    "calibration_start", "calibration_end"};
+
+/// Checks one events.csv row against the contract: `t` finite, ≥ 0 and not
+/// before `previousT`; `kind` one of kSessionEventKinds; `target` ≥ −1 (−1: no
+/// target); `trial` ≥ 1. @throws std::invalid_argument "events.csv: expected …, got …".
+void validateSessionEvent(double t, std::string_view kind, int target, int trial, double previousT = -1e300);
 
 /// State found by recoverSession().
 enum class RecoveryResult { Complete, Recovered, NotASession };

@@ -52,16 +52,24 @@ SessionRecording::~SessionRecording() {
 template <typename F>
 void SessionRecording::guarded(double t, F&& write) {
     if (m_finished) return;
+    if (m_paused) {
+        ++m_stats.skippedWhilePaused;
+        return;
+    }
     try {
         write();
         m_stats.lastTimeS = std::max(m_stats.lastTimeS, t);
     } catch (const std::exception& e) {
-        m_error = QString::fromStdString(e.what());
-        m_finished = true;
-        m_syncTimer.stop();
-        disconnectSource();
-        emit recordingFailed(m_error);
+        fail(QString::fromStdString(e.what()));
     }
+}
+
+void SessionRecording::fail(const QString& message) {
+    m_error = message;
+    m_finished = true;
+    m_syncTimer.stop();
+    disconnectSource();
+    emit recordingFailed(m_error);
 }
 
 void SessionRecording::disconnectSource() {
@@ -72,6 +80,28 @@ void SessionRecording::disconnectSource() {
 void SessionRecording::updateMeta(const core::SessionMeta& meta) {
     if (m_finished) throw std::logic_error("SessionRecording::updateMeta: the recording has ended");
     m_recorder->updateMeta(sessionMetaJsonText(meta));
+}
+
+void SessionRecording::setPaused(bool paused) {
+    if (m_finished || paused == m_paused) return;
+    m_paused = paused;
+    // The rows before a pause are on disk before the pause is acknowledged.
+    if (paused) m_recorder->syncIfDue(std::chrono::milliseconds(0));
+}
+
+bool SessionRecording::appendEvent(double t, const QString& kind, int target, int trial) {
+    const std::string k = kind.toStdString();
+    validateSessionEvent(t, k, target, trial, m_lastEventS);  // bad input is not a disk failure
+    if (m_finished) return false;
+    // Events are written while the streams are paused (trial_pause, trial_resume).
+    try {
+        m_recorder->appendEvent(t, k, target, trial);
+        ++m_stats.events;
+        m_lastEventS = t;
+    } catch (const std::exception& e) {
+        fail(QString::fromStdString(e.what()));
+    }
+    return !m_finished;
 }
 
 void SessionRecording::finish() {

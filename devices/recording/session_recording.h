@@ -30,6 +30,8 @@ namespace armrehab::devices {
 
 struct RecordingStats {
     std::uint64_t robot = 0, armAcc = 0, shoulderMarg = 0;  ///< rows written per stream
+    std::uint64_t events = 0;                               ///< rows of events.csv
+    std::uint64_t skippedWhilePaused = 0;                   ///< samples not written because the recording was paused
     double lastTimeS = 0.0;                                 ///< latest sample time written, s
 };
 
@@ -55,6 +57,19 @@ public:
     /// Stops taking samples, syncs and marks the session "complete". No-op after a failure.
     void finish();
 
+    /// Pauses the sample streams: every sample the source emitted before this
+    /// call is a row (and reaches the disk now), none after it until
+    /// setPaused(false); events are still recorded while paused (trial_pause,
+    /// trial_resume). The gap reads as missing samples (the contract allows gaps).
+    void setPaused(bool paused);
+    [[nodiscard]] bool isPaused() const { return m_paused; }
+
+    /// One row of events.csv (session-format.md): `t` on the session clock.
+    /// @throws std::invalid_argument when the event breaks the contract
+    /// (nothing written, the recording goes on). Returns false when the
+    /// recording has ended or failed (the failure is reported by recordingFailed()).
+    bool appendEvent(double t, const QString& kind, int target, int trial);
+
     [[nodiscard]] bool hasFailed() const { return !m_error.isEmpty(); }
     [[nodiscard]] QString errorString() const { return m_error; }
     [[nodiscard]] bool isFinished() const { return m_finished; }
@@ -68,6 +83,7 @@ private:
     template <typename F>
     void guarded(double t, F&& write);
     void disconnectSource();
+    void fail(const QString& message);
 
     std::unique_ptr<SessionRecorder> m_recorder;
     QTimer m_syncTimer;
@@ -75,6 +91,8 @@ private:
     RecordingStats m_stats;
     QString m_error;
     bool m_finished = false;
+    bool m_paused = false;
+    double m_lastEventS = -1e300;
 };
 
 }  // namespace armrehab::devices

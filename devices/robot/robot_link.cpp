@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "devices/robot/robot_link.h"
 
+#include <cmath>
+
 #include <QHostInfo>
 
 #include <QNetworkDatagram>
@@ -75,9 +77,9 @@ void RobotLink::send(const Payload& payload, std::uint32_t seq) {
                            m_params.robotPort);
 }
 
-std::uint32_t RobotLink::sendEvent(EventKind kind, std::int16_t target, const QString& text) {
+std::uint32_t RobotLink::sendEvent(EventKind kind, std::int16_t target, const QString& text, std::optional<double> sessionTimeS) {
     PendingEvent e;
-    e.payload.sessionTimeUs = static_cast<std::uint64_t>(std::max(0.0, nowS()) * 1e6);
+    e.payload.sessionTimeUs = static_cast<std::uint64_t>(std::llround(std::max(0.0, sessionTimeS.value_or(nowS())) * 1e6));
     e.payload.kind = kind;
     e.payload.target = target;
     e.payload.text = text.toUtf8().left(200).toStdString();

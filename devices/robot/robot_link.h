@@ -78,8 +78,10 @@ public:
     /// Binds a local UDP port and starts subscribing. @throws std::runtime_error if binding fails.
     void start();
     void stop();
-    /// Sends an exercise event; returns its sequence number (see eventAcknowledged / eventFailed).
-    std::uint32_t sendEvent(robot::EventKind kind, std::int16_t target = -1, const QString& text = {});
+    /// Sends an exercise event stamped `sessionTimeS` (default: now on the session
+    /// clock); returns its sequence number (see eventAcknowledged / eventFailed).
+    std::uint32_t sendEvent(robot::EventKind kind, std::int16_t target = -1, const QString& text = {},
+                            std::optional<double> sessionTimeS = std::nullopt);
     [[nodiscard]] bool isConnected() const { return m_connected; }
     [[nodiscard]] const RobotLinkParams& params() const { return m_params; }
     [[nodiscard]] const RobotLinkStats& stats() const { return m_stats; }

@@ -87,6 +87,25 @@ MessageType Message::type() const {
     }
 }
 
+std::optional<EventKind> eventKindForSessionEvent(std::string_view kind) {
+    struct Entry {
+        std::string_view name;
+        EventKind kind;
+    };
+    static constexpr Entry kTable[] = {
+        {"trial_start", EventKind::ExerciseStart},     {"trial_end", EventKind::ExerciseEnd},
+        {"target_shown", EventKind::TargetShown},      {"target_reached", EventKind::TargetReached},
+        {"trial_pause", EventKind::Pause},             {"trial_resume", EventKind::Resume},
+        {"target_picked", EventKind::TargetPicked},    {"target_delivered", EventKind::TargetDelivered},
+        {"trial_abort", EventKind::ExerciseAbort},     {"calibration_start", EventKind::CalibrationStart},
+        {"calibration_end", EventKind::CalibrationEnd},
+    };
+    for (const auto& e : kTable) {
+        if (e.name == kind) return e.kind;
+    }
+    return std::nullopt;
+}
+
 const char* toString(ParseError e) {
     switch (e) {
     case ParseError::None: return "no error";

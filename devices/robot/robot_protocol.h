@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -49,9 +50,16 @@ struct HeartbeatPayload {
     std::uint64_t timeUs = 0;  ///< sender's clock, µs
     std::uint8_t state = 0;    ///< 0 idle, 1 running, 2 fault
 };
+/// Exercise event kinds (docs/robot-protocol.md). 7…11 were added with the
+/// game's events (events.csv of session-format.md); a robot ignores kinds it
+/// does not know, so older robots keep working.
 enum class EventKind : std::uint16_t {
     ExerciseStart = 1, ExerciseEnd = 2, TargetShown = 3, TargetReached = 4, Pause = 5, Resume = 6,
+    TargetPicked = 7, TargetDelivered = 8, ExerciseAbort = 9, CalibrationStart = 10, CalibrationEnd = 11,
 };
+/// The EVENT kind of an events.csv kind ("trial_start" → ExerciseStart, …);
+/// std::nullopt for a kind outside the contract.
+std::optional<EventKind> eventKindForSessionEvent(std::string_view kind);
 struct EventPayload {
     std::uint64_t sessionTimeUs = 0;  ///< application's session clock, µs
     EventKind kind = EventKind::ExerciseStart;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "devices/sources/live_device_source.h"
 
+#include <chrono>
+
 namespace armrehab::devices {
 namespace {
 
@@ -20,8 +22,15 @@ LiveDeviceSource::~LiveDeviceSource() {
     if (m_running) m_manager.stopAll();
 }
 
+namespace {
+std::int64_t steadyNowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
 double LiveDeviceSource::sessionTimeS() const {
-    return m_startTimeS + (m_clock.isValid() ? static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 : 0.0);
+    const std::int64_t origin = m_originNs.load();
+    return m_startTimeS.load() + (origin != 0 ? static_cast<double>(steadyNowNs() - origin) * 1e-9 : 0.0);
 }
 
 void LiveDeviceSource::start() {
@@ -32,7 +41,7 @@ void LiveDeviceSource::start() {
     }
     m_stats = {};
     m_lastRobotS = m_lastArmS = m_lastMargS = -1e300;
-    m_clock.start();
+    m_originNs.store(steadyNowNs());
     m_manager.setSessionClock([this] { return sessionTimeS(); });
     m_running = true;
     emit started();

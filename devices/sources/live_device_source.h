@@ -22,7 +22,7 @@
 #include "devices/device_manager.h"
 #include "devices/sources/sample_source.h"
 
-#include <QElapsedTimer>
+#include <atomic>
 
 #include <optional>
 
@@ -56,9 +56,13 @@ public:
 
     /// Session time at the moment of start(), s (default 0): lets a recording share
     /// its time origin with other tools (e.g. armrehab-cli record --epoch-ms).
-    void setStartTimeS(double t) { m_startTimeS = t; }
-    /// Session time now, s (the start time before start()).
+    void setStartTimeS(double t) { m_startTimeS.store(t); }
+    /// Session time now, s (the start time before start()). Thread-safe: the
+    /// GUI stamps the game's events with it.
     [[nodiscard]] double sessionTimeS() const;
+    /// std::chrono::steady_clock time (ns since its epoch) of session time
+    /// startTimeS; 0 before the first start().
+    [[nodiscard]] std::int64_t clockOriginNs() const { return m_originNs.load(); }
     [[nodiscard]] const LiveSourceStats& stats() const { return m_stats; }
     [[nodiscard]] bool running() const { return m_running; }
 
@@ -68,9 +72,10 @@ private:
 
     DeviceManager& m_manager;
     std::optional<core::SessionMeta> m_meta;
-    QElapsedTimer m_clock;
+    // Steady-clock origin of session time m_startTimeS, ns; 0 before start().
+    std::atomic<std::int64_t> m_originNs{0};
+    std::atomic<double> m_startTimeS{0.0};
     bool m_running = false;
-    double m_startTimeS = 0.0;
     double m_lastRobotS = -1e300, m_lastArmS = -1e300, m_lastMargS = -1e300;
     LiveSourceStats m_stats;
 };

@@ -4,7 +4,7 @@
 #include "devices/device_manager.h"
 #include "devices/recording/session_recording.h"
 #include "devices/shimmer/shimmer_capture_decoder.h"
-#include "devices/sources/live_device_source.h"
+#include "devices/live_session.h"
 #include "ui/cli/command.h"
 
 #include <QCoreApplication>
@@ -178,16 +178,16 @@ int runRecord(const QStringList& args, CliIo& io) {
         throw RunError(e.what());
     }
 
-    devices::DeviceManager manager;
-    if (parser.isSet(upperArm)) manager.assign(devices::ShimmerRole::UpperArm, parser.value(upperArm), config);
-    if (parser.isSet(shoulder)) manager.assign(devices::ShimmerRole::Shoulder, parser.value(shoulder), config);
-    if (parser.isSet(robot)) manager.assignRobot(robotParams(parser.value(robot)));
-    devices::LiveDeviceSource source(manager);
-    source.setMeta(sessionMeta);
-    QObject::connect(&source, &devices::SampleSource::error, [&](const QString& m) {
-        io.err << "record: " << m << '\n';
-        io.err.flush();
-    });
+    devices::LiveSessionSetup setup;
+    setup.shimmer = config;
+    setup.meta = sessionMeta;
+    if (parser.isSet(upperArm)) setup.upperArm = parser.value(upperArm);
+    if (parser.isSet(shoulder)) setup.shoulder = parser.value(shoulder);
+    if (parser.isSet(robot)) {
+        robotParams(parser.value(robot));  // a malformed HOST[:PORT] is a usage error (exit 2)
+        setup.robot = parser.value(robot);
+    }
+    setup.recordingDir = parser.positionalArguments().first().toStdString();
 
     if (parser.isSet(epoch)) {
         bool ok = false;
@@ -196,48 +196,39 @@ int runRecord(const QStringList& args, CliIo& io) {
         const qint64 waitMs = epochMs - QDateTime::currentMSecsSinceEpoch();
         if (waitMs > 600000) throw UsageError("record: --epoch-ms: expected an instant at most 10 minutes ahead");
         if (waitMs > 0) QThread::msleep(static_cast<unsigned long>(waitMs));
-        source.setStartTimeS(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - epochMs) * 1e-3);
+        setup.startTimeS = static_cast<double>(QDateTime::currentMSecsSinceEpoch() - epochMs) * 1e-3;
     }
-    const std::filesystem::path dir = parser.positionalArguments().first().toStdString();
-    std::unique_ptr<devices::SessionRecording> recording;
-    source.start();
-    try {
-        recording = std::make_unique<devices::SessionRecording>(source, dir, sessionMeta);
-    } catch (const std::exception& e) {
-        source.stop();
-        throw RunError(e.what());
-    }
+    const std::filesystem::path dir = setup.recordingDir;
+    devices::LiveSession session(setup);
+    QObject::connect(&session, &devices::LiveSession::problem, [&](const QString& m) {
+        io.err << "record: " << m << '\n';
+        io.err.flush();
+    });
+    QString startError;
+    QObject::connect(&session, &devices::SampleSource::error, [&](const QString& m) { startError = m; });
+    if (!session.startSession()) throw RunError(("record: " + startError).toStdString());
     QEventLoop loop;
-    QObject::connect(recording.get(), &devices::SessionRecording::recordingFailed, [&](const QString& m) {
-        io.err << "record: recording stopped: " << m << '\n';
+    QObject::connect(&session, &devices::LiveSession::recordingFailed, [&](const QString&) { loop.quit(); });
+    // A unit that cannot be opened or configured at all stops the recording
+    // (a link lost later reconnects and the session goes on).
+    QStringList failedUnits;
+    QObject::connect(&session, &devices::LiveSession::deviceFailed, [&](devices::DeviceLinkSnapshot::Device, const QString& m) {
+        failedUnits << m;
         loop.quit();
     });
-    // Every failure of a link is reported; a unit that cannot be opened or configured
-    // at all stops the recording (a link lost later reconnects and the session goes on).
-    QStringList failedUnits;
-    for (const auto role : {devices::ShimmerRole::UpperArm, devices::ShimmerRole::Shoulder}) {
-        if (auto* d = manager.driver(role)) {
-            QObject::connect(d, &devices::ShimmerDriver::stateChanged, [&loop, &failedUnits, d, role](devices::ShimmerDriver::State st) {
-                if (st == devices::ShimmerDriver::State::Failed) {
-                    failedUnits << QStringLiteral("%1: %2").arg(QLatin1String(devices::roleName(role)), d->lastError());
-                    loop.quit();
-                }
-            });
-        }
-    }
     g_stopRequested = false;
     std::signal(SIGINT, [](int) { g_stopRequested = true; });
     std::signal(SIGTERM, [](int) { g_stopRequested = true; });
     QElapsedTimer clock;
     clock.start();
-    double lastReportS = source.sessionTimeS();
+    double lastReportS = session.sessionTimeS();
     QTimer poll;
     QObject::connect(&poll, &QTimer::timeout, [&] {
-        const double t = source.sessionTimeS();
+        const double t = session.sessionTimeS();
         if (g_stopRequested || (runForS > 0 && clock.elapsed() >= runForS * 1e3)) loop.quit();
         if (t - lastReportS >= 5.0) {  // a progress line every 5 s
             lastReportS = t;
-            const auto& st = recording->stats();
+            const auto& st = session.recording()->stats();
             io.err << QStringLiteral("record: %1 s: robot %2, upper arm %3, shoulder %4 rows\n")
                           .arg(t, 0, 'f', 0)
                           .arg(st.robot)
@@ -251,12 +242,12 @@ int runRecord(const QStringList& args, CliIo& io) {
     poll.stop();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    const bool completed = !recording->hasFailed();
-    if (completed) recording->finish();
-    source.stop();
+    const bool completed = !session.recording()->hasFailed();
+    session.stop();
 
-    const auto& st = source.stats();
-    io.err << "record: " << QString::fromStdString(dir.string()) << ": " << QString::number(source.sessionTimeS(), 'f', 1) << " s\n";
+    const auto& st = session.source()->stats();
+    devices::DeviceManager& manager = *session.manager();
+    io.err << "record: " << QString::fromStdString(dir.string()) << ": " << QString::number(session.sessionTimeS(), 'f', 1) << " s\n";
     if (manager.driver(devices::ShimmerRole::UpperArm)) {
         io.err << linkLine("upper arm", manager.quality(devices::ShimmerRole::UpperArm), st.armAcc) << '\n';
     }

@@ -1,31 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A live session with real devices (or their emulators): the two Shimmer3
-// units and the robot through devices' DeviceManager and LiveDeviceSource, the
-// session recorded while it runs (SessionRecording, crash-safe), and the
-// samples reconstructed for the 3D view by the same LiveFeed the virtual
-// patient uses.
+// A live session with real devices (or their emulators) for the window: the
+// devices-level LiveSession (the same object `armrehab-cli record` uses: the
+// two Shimmer3 units, the robot, the crash-safe recording and events.csv) in
+// its own thread (LiveSessionThread), and its samples reconstructed for the 3D
+// view by the same LiveFeed the virtual patient uses.
 //
-// Threads: the links, the source and the recording live in one device thread
+// Threads: the links, the source and the recording live in the device thread
 // (their event loop never waits for the GUI, and disk writes stay off it); the
-// samples reach the LiveFeed in the GUI thread through queued connections.
-// Link quality and problems arrive as statusChanged()/problem() in the GUI thread.
+// samples reach the LiveFeed in the GUI thread through queued connections, and
+// so does link quality: linkSnapshot() (a value) and statusChanged() (its
+// one-line summary) are re-emitted from the session's queued snapshot signal;
+// nothing here blocks on the device thread except start's set-up and stop().
 
 #include "core/session/session_data.h"
 #include "ui/live/live_feed.h"
 
 #include <QObject>
 #include <QString>
-#include <QThread>
-#include <QTimer>
 
 #include <memory>
 
-namespace armrehab::devices {
-class DeviceManager;
-class LiveDeviceSource;
-class SessionRecording;
-}  // namespace armrehab::devices
+#include "devices/live_session.h"
 
 namespace armrehab::ui {
 
@@ -50,6 +46,16 @@ public:
     void start();
     /// Finishes the recording and disconnects. Idempotent.
     void stop();
+    /// Pause / resume the recording of the samples (the view goes on).
+    void pauseRecording();
+    void resumeRecording();
+    /// Records a game event (events.csv) and sends it to the robot; `t` is
+    /// sessionTimeS() when it happened. A bad event is reported by problem().
+    void appendEvent(double t, const QString& kind, int target, int trial);
+    /// Session time now, s (0 before start()).
+    [[nodiscard]] double sessionTimeS() const { return m_live ? m_live->sessionTimeS() : 0.0; }
+    /// The latest link-quality snapshot received (queued), empty before the first.
+    [[nodiscard]] const devices::LiveSessionSnapshot& lastSnapshot() const { return m_snapshot; }
 
     [[nodiscard]] const DeviceSetup& setup() const { return m_setup; }
     [[nodiscard]] quint64 framesEmitted() const { return m_feed ? m_feed->framesEmitted() : 0; }
@@ -60,20 +66,18 @@ signals:
     void frameReady(const armrehab::ui::ArmFrame& frame);
     /// One line for the status bar: links, loss, recording.
     void statusChanged(const QString& text);
+    /// Link quality of every device, about twice a second (GUI thread).
+    void linkSnapshot(const armrehab::devices::LiveSessionSnapshot& snapshot);
     /// A link or the recording reported a problem (already phrased for the user).
     void problem(const QString& message);
 
 private:
-    void updateStatus();
+    void onSnapshot(const devices::LiveSessionSnapshot& snapshot);
 
     DeviceSetup m_setup;
-    QThread m_thread;
-    QObject* m_context = nullptr;  // lives in m_thread; parent of the device objects
-    devices::DeviceManager* m_manager = nullptr;
-    devices::LiveDeviceSource* m_source = nullptr;
-    devices::SessionRecording* m_recording = nullptr;
+    std::unique_ptr<devices::LiveSessionThread> m_live;
     LiveFeed* m_feed = nullptr;
-    QTimer m_statusTimer;
+    devices::LiveSessionSnapshot m_snapshot;
     bool m_started = false;
     bool m_recordingActive = false;
 };

@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "devices/live_session.h"
+
+#include "devices/recording/session_recorder.h"
+#include "devices/robot/robot_protocol.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace armrehab::devices {
+namespace {
+
+std::size_t slot(DeviceLinkSnapshot::Device d) { return static_cast<std::size_t>(d); }
+
+DeviceLinkSnapshot::Device deviceOf(ShimmerRole role) {
+    return role == ShimmerRole::UpperArm ? DeviceLinkSnapshot::Device::UpperArm : DeviceLinkSnapshot::Device::Shoulder;
+}
+
+std::int64_t steadyNowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+const char* deviceName(DeviceLinkSnapshot::Device device) {
+    switch (device) {
+    case DeviceLinkSnapshot::Device::UpperArm: return "upper-arm sensor";
+    case DeviceLinkSnapshot::Device::Shoulder: return "shoulder sensor";
+    case DeviceLinkSnapshot::Device::Robot: return "robot";
+    }
+    return "device";
+}
+
+const char* statusName(DeviceLinkSnapshot::Status status) {
+    switch (status) {
+    case DeviceLinkSnapshot::Status::Connecting: return "connecting";
+    case DeviceLinkSnapshot::Status::Streaming: return "streaming";
+    case DeviceLinkSnapshot::Status::Reconnecting: return "reconnecting";
+    case DeviceLinkSnapshot::Status::Failed: return "failed";
+    case DeviceLinkSnapshot::Status::Stopped: return "stopped";
+    }
+    return "unknown";
+}
+
+LiveSession::LiveSession(LiveSessionSetup setup, QObject* parent) : SampleSource(parent), m_setup(std::move(setup)) {
+    qRegisterMetaType<LiveSessionSnapshot>();
+    qRegisterMetaType<DeviceLinkSnapshot::Device>();
+    m_snapshotTimer.setParent(this);  // moves with the session to its thread
+    m_snapshotTimer.setInterval(std::max(20, m_setup.snapshotPeriodMs));
+    connect(&m_snapshotTimer, &QTimer::timeout, this, &LiveSession::emitSnapshot);
+}
+
+LiveSession::~LiveSession() {
+    m_snapshotTimer.setParent(nullptr);  // a member: not deleted by the QObject tree
+    try {
+        stop();
+    } catch (const std::exception&) {
+        // stop() reports through problem(); nothing may leave a destructor.
+    }
+}
+
+double LiveSession::sessionTimeS() const {
+    const std::int64_t origin = m_originNs.load();
+    return m_setup.startTimeS + (origin != 0 ? static_cast<double>(steadyNowNs() - origin) * 1e-9 : 0.0);
+}
+
+void LiveSession::fail(const QString& message) {
+    m_error = message;
+    emit error(message);
+}
+
+bool LiveSession::startSession() {
+    if (m_running) return true;
+    m_error.clear();
+    if (m_setup.upperArm.isEmpty() && m_setup.shoulder.isEmpty() && m_setup.robot.isEmpty()) {
+        fail(tr("No device is assigned: pair the sensors and the robot first, or use the virtual patient."));
+        return false;
+    }
+    m_recording.reset();
+    m_source.reset();
+    m_manager = std::make_unique<DeviceManager>();
+    m_manager->setBatteryPollMs(m_setup.batteryPollMs);
+    for (const auto& [role, target] : {std::pair{ShimmerRole::UpperArm, m_setup.upperArm}, std::pair{ShimmerRole::Shoulder, m_setup.shoulder}}) {
+        if (target.isEmpty()) continue;
+        m_manager->assign(role, target, m_setup.shimmer);
+        ShimmerDriver* d = m_manager->driver(role);
+        connect(d, &ShimmerDriver::stateChanged, this, [this, d, role, target = target](ShimmerDriver::State st) {
+            if (st != ShimmerDriver::State::Failed) return;
+            const auto device = deviceOf(role);
+            emit deviceFailed(device, QStringLiteral("%1 %2: %3").arg(QLatin1String(deviceName(device)), target, d->lastError()));
+        });
+    }
+    if (!m_setup.robot.isEmpty()) {
+        try {
+            m_manager->assignRobot(robotLinkParamsFor(m_setup.robot));
+        } catch (const std::exception& e) {
+            m_manager.reset();
+            fail(tr("robot %1: %2").arg(m_setup.robot, QString::fromStdString(e.what())));
+            return false;
+        }
+        connect(m_manager->robotLink(), &RobotLink::eventFailed, this, [this](quint32 seq) {
+            emit problem(tr("robot: event %1 was not acknowledged after %2 tries").arg(seq).arg(m_manager->robotLink()->params().eventRetries + 1));
+        });
+    }
+    m_source = std::make_unique<LiveDeviceSource>(*m_manager);
+    m_source->setMeta(m_setup.meta);
+    m_source->setStartTimeS(m_setup.startTimeS);
+    std::fill(std::begin(m_lastSampleS), std::end(m_lastSampleS), -1.0);
+    m_lastEventS = -1e300;
+    LiveDeviceSource* src = m_source.get();
+    connect(src, &SampleSource::robotSample, this, [this](const core::RobotSample& s) {
+        m_lastSampleS[slot(DeviceLinkSnapshot::Device::Robot)] = s.t;
+        emit robotSample(s);
+    });
+    connect(src, &SampleSource::armAccSample, this, [this](const core::AccSample& s) {
+        m_lastSampleS[slot(DeviceLinkSnapshot::Device::UpperArm)] = s.t;
+        emit armAccSample(s);
+    });
+    connect(src, &SampleSource::shoulderMargSample, this, [this](const core::MargSample& s) {
+        m_lastSampleS[slot(DeviceLinkSnapshot::Device::Shoulder)] = s.t;
+        emit shoulderMargSample(s);
+    });
+    connect(src, &SampleSource::error, this, &LiveSession::problem);
+    src->start();  // the links open from the event loop: no sample before the recording exists
+    m_originNs.store(src->clockOriginNs());
+    if (!m_setup.recordingDir.empty()) {
+        try {
+            m_recording = std::make_unique<SessionRecording>(*src, m_setup.recordingDir, m_setup.meta);
+        } catch (const std::exception& e) {
+            src->stop();
+            fail(tr("Cannot record the session: %1").arg(QString::fromStdString(e.what())));
+            return false;
+        }
+        connect(m_recording.get(), &SessionRecording::recordingFailed, this, [this](const QString& m) {
+            emit recordingFailed(m);
+            emit problem(tr("Recording stopped: %1").arg(m));
+        });
+    }
+    m_running = true;
+    m_snapshotTimer.start();
+    emit started();
+    emitSnapshot();
+    return true;
+}
+
+void LiveSession::stop() {
+    if (!m_running) return;
+    m_running = false;
+    m_snapshotTimer.stop();
+    if (m_recording && !m_recording->isFinished()) {
+        try {
+            m_recording->finish();
+        } catch (const std::exception& e) {
+            emit problem(tr("Finishing the recording: %1").arg(QString::fromStdString(e.what())));
+        }
+    }
+    if (m_source) m_source->stop();
+    emitSnapshot();
+}
+
+void LiveSession::pauseRecording() {
+    if (m_recording) m_recording->setPaused(true);
+}
+
+void LiveSession::resumeRecording() {
+    if (m_recording) m_recording->setPaused(false);
+}
+
+void LiveSession::appendEvent(double t, const QString& kind, int target, int trial) {
+    const std::string k = kind.toStdString();
+    validateSessionEvent(t, k, target, trial, m_lastEventS);
+    m_lastEventS = t;
+    if (m_recording && !m_recording->isFinished()) m_recording->appendEvent(t, kind, target, trial);
+    if (m_running && m_manager && m_manager->robotLink()) {
+        const auto robotKind = robot::eventKindForSessionEvent(k);  // validated above: always known
+        m_manager->robotLink()->sendEvent(*robotKind, static_cast<std::int16_t>(std::min(target, 32767)),
+                                          QStringLiteral("%1 trial=%2").arg(kind).arg(trial), t);
+    }
+}
+
+DeviceLinkSnapshot LiveSession::shimmerLink(ShimmerRole role) const {
+    DeviceLinkSnapshot l;
+    l.device = deviceOf(role);
+    l.target = role == ShimmerRole::UpperArm ? m_setup.upperArm : m_setup.shoulder;
+    const ShimmerDriver* d = m_manager ? m_manager->driver(role) : nullptr;
+    if (!d) {
+        l.status = DeviceLinkSnapshot::Status::Stopped;
+        return l;
+    }
+    const LinkQuality q = m_manager->quality(role);
+    using S = ShimmerDriver::State;
+    switch (q.state) {
+    case S::Streaming: l.status = DeviceLinkSnapshot::Status::Streaming; break;
+    case S::Reconnecting: l.status = DeviceLinkSnapshot::Status::Reconnecting; break;
+    case S::Failed: l.status = DeviceLinkSnapshot::Status::Failed; break;
+    case S::Disconnected: l.status = DeviceLinkSnapshot::Status::Stopped; break;
+    case S::Connecting:
+    case S::Configuring: l.status = DeviceLinkSnapshot::Status::Connecting; break;
+    }
+    l.batteryMilliVolt = q.batteryMilliVolt;
+    l.packetLossPercent = q.packetLossPercent;
+    l.latencyMs = q.latencyMs;
+    l.reconnects = q.reconnects;
+    l.lastError = d->lastError();
+    if (m_source) l.samples = role == ShimmerRole::UpperArm ? m_source->stats().armAcc : m_source->stats().shoulderMarg;
+    return l;
+}
+
+LiveSessionSnapshot LiveSession::snapshot() const {
+    LiveSessionSnapshot s;
+    s.sessionTimeS = sessionTimeS();
+    s.running = m_running;
+    if (!m_setup.upperArm.isEmpty()) s.links.push_back(shimmerLink(ShimmerRole::UpperArm));
+    if (!m_setup.shoulder.isEmpty()) s.links.push_back(shimmerLink(ShimmerRole::Shoulder));
+    if (!m_setup.robot.isEmpty()) {
+        DeviceLinkSnapshot l;
+        l.device = DeviceLinkSnapshot::Device::Robot;
+        l.target = m_setup.robot;
+        if (m_manager && m_manager->robotLink()) {
+            const RobotLinkQuality q = m_manager->robotQuality();
+            const bool everStreamed = m_source && m_source->stats().robot > 0;
+            l.status = !m_running     ? DeviceLinkSnapshot::Status::Stopped
+                       : q.connected  ? DeviceLinkSnapshot::Status::Streaming
+                       : everStreamed ? DeviceLinkSnapshot::Status::Reconnecting
+                                      : DeviceLinkSnapshot::Status::Connecting;
+            l.packetLossPercent = q.packetLossPercent;
+            l.latencyMs = q.latencyMs;
+            l.reconnects = q.linkLosses;
+            if (m_source) l.samples = m_source->stats().robot;
+        } else {
+            l.status = DeviceLinkSnapshot::Status::Stopped;
+        }
+        s.links.push_back(l);
+    }
+    for (auto& l : s.links) {
+        const double last = m_lastSampleS[slot(l.device)];
+        l.lastSampleAgeS = last < 0.0 && l.samples == 0 ? -1.0 : std::max(0.0, s.sessionTimeS - last);
+        if (!m_running && l.status != DeviceLinkSnapshot::Status::Failed) l.status = DeviceLinkSnapshot::Status::Stopped;
+    }
+    if (m_recording) {
+        s.rows = m_recording->stats();
+        s.recordingError = m_recording->errorString();
+        s.recording = !m_recording->isFinished();
+        s.recordingPaused = m_recording->isPaused();
+    }
+    return s;
+}
+
+void LiveSession::emitSnapshot() { emit linkSnapshot(snapshot()); }
+
+LiveSessionThread::LiveSessionThread(LiveSessionSetup setup, QObject* parent) : QObject(parent) {
+    m_thread.setObjectName(QStringLiteral("armrehab-devices"));
+    m_session = new LiveSession(std::move(setup));
+    m_session->moveToThread(&m_thread);
+    m_thread.start();
+}
+
+LiveSessionThread::~LiveSessionThread() {
+    stop();
+    // Deleted in its own thread (its timers and sockets belong to it).
+    QMetaObject::invokeMethod(m_session, [s = m_session] { delete s; }, Qt::BlockingQueuedConnection);
+    m_thread.quit();
+    m_thread.wait();
+}
+
+void LiveSessionThread::start() {
+    QMetaObject::invokeMethod(m_session, [s = m_session] { s->startSession(); }, Qt::QueuedConnection);
+}
+
+void LiveSessionThread::stop() {
+    if (!m_thread.isRunning()) return;
+    QMetaObject::invokeMethod(m_session, [s = m_session] { s->stop(); }, Qt::BlockingQueuedConnection);
+}
+
+void LiveSessionThread::pauseRecording() {
+    QMetaObject::invokeMethod(m_session, [s = m_session] { s->pauseRecording(); }, Qt::QueuedConnection);
+}
+
+void LiveSessionThread::resumeRecording() {
+    QMetaObject::invokeMethod(m_session, [s = m_session] { s->resumeRecording(); }, Qt::QueuedConnection);
+}
+
+void LiveSessionThread::appendEvent(double t, const QString& kind, int target, int trial) {
+    QMetaObject::invokeMethod(
+        m_session,
+        [s = m_session, t, kind, target, trial] {
+            try {
+                s->appendEvent(t, kind, target, trial);
+            } catch (const std::exception& e) {
+                emit s->problem(QString::fromStdString(e.what()));
+            }
+        },
+        Qt::QueuedConnection);
+}
+
+}  // namespace armrehab::devices
