@@ -82,35 +82,43 @@ void drawBox(QPainter& p, const TableProjection& proj, const Eigen::Vector3d& ba
     p.drawPolygon(top);
 }
 
-/// The wrench on the table at `at` (ring head there, handle towards −y).
+/// The wrench on the table at `at` (ring head there, handle towards −y, an
+/// open-end jaw at the far end). Built from simple projected polygons (no
+/// path boolean operations: they cost milliseconds per frame).
 void drawWrench(QPainter& p, const TableProjection& proj, const Eigen::Vector3d& at) {
     const double rOut = RouletteWidget::kWrenchHeadRadiusM, rIn = 0.45 * rOut;
     const double len = RouletteWidget::kWrenchHandleLengthM, w = RouletteWidget::kWrenchHandleWidthM;
+    const Eigen::Vector3d dy(0, -1, 0), dx(1, 0, 0);
+    const QPolygonF handle{proj.project(at + 0.6 * rOut * dy - 0.5 * w * dx), proj.project(at + 0.6 * rOut * dy + 0.5 * w * dx),
+                           proj.project(at + len * dy + 0.5 * w * dx), proj.project(at + len * dy - 0.5 * w * dx)};
+    // Jaw: a disc with a slot opening towards −y (the patient).
+    const Eigen::Vector3d jawCentre = at + (len + 0.6 * rOut) * dy;
+    const double rJaw = 0.85 * rOut, halfSlot = 0.35 * rOut;
+    const double gap = std::asin(halfSlot / rJaw);
+    QPolygonF jaw;
+    const int n = 28;
+    for (int i = 0; i <= n; ++i) {
+        const double a = -kPi / 2.0 + gap + (2.0 * kPi - 2.0 * gap) * i / n;
+        jaw << proj.project(jawCentre + rJaw * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+    }
+    jaw << proj.project(jawCentre - halfSlot * dx) << proj.project(jawCentre + halfSlot * dx);
     QPainterPath head;
+    head.setFillRule(Qt::OddEvenFill);
     head.addPolygon(projectedCircle(proj, at, rOut, 40));
     head.closeSubpath();
-    QPainterPath hole;
-    hole.addPolygon(projectedCircle(proj, at, rIn, 24));
-    hole.closeSubpath();
-    QPainterPath handle;
-    const Eigen::Vector3d dy(0, -1, 0), dx(1, 0, 0);
-    handle.addPolygon(QPolygonF{proj.project(at + 0.6 * rOut * dy - 0.5 * w * dx), proj.project(at + 0.6 * rOut * dy + 0.5 * w * dx),
-                                proj.project(at + len * dy + 0.5 * w * dx), proj.project(at + len * dy - 0.5 * w * dx)});
-    handle.closeSubpath();
-    // Open-end jaw at the far end: a disc with a slot towards the patient.
-    const Eigen::Vector3d jawCentre = at + (len + 0.6 * rOut) * dy;
-    QPainterPath jaw;
-    jaw.addPolygon(projectedCircle(proj, jawCentre, 0.85 * rOut, 32));
-    jaw.closeSubpath();
-    QPainterPath slot;
-    slot.addPolygon(QPolygonF{proj.project(jawCentre - 0.35 * rOut * dx), proj.project(jawCentre + 0.35 * rOut * dx),
-                              proj.project(jawCentre + 1.2 * rOut * dy + 0.35 * rOut * dx),
-                              proj.project(jawCentre + 1.2 * rOut * dy - 0.35 * rOut * dx)});
-    slot.closeSubpath();
-    const QPainterPath wrench = head.united(handle).united(jaw).subtracted(hole).subtracted(slot);
+    head.addPolygon(projectedCircle(proj, at, rIn, 24));
+    head.closeSubpath();
     p.setPen(QPen(QColor(0x40, 0x48, 0x52), 1.5));
     p.setBrush(RouletteWidget::wrenchColour());
-    p.drawPath(wrench);
+    p.drawPolygon(handle);
+    p.drawPolygon(jaw);
+    p.drawPath(head);
+    // Cover the handle's outline where it joins the head and the jaw.
+    p.setPen(Qt::NoPen);
+    p.drawPolygon(QPolygonF{proj.project(at + 0.6 * rOut * dy - 0.5 * (w - 0.004) * dx),
+                            proj.project(at + 0.6 * rOut * dy + 0.5 * (w - 0.004) * dx),
+                            proj.project(at + (len + 0.4 * rOut) * dy + 0.5 * (w - 0.004) * dx),
+                            proj.project(at + (len + 0.4 * rOut) * dy - 0.5 * (w - 0.004) * dx)});
 }
 
 }  // namespace
@@ -224,12 +232,9 @@ void RouletteWidget::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setRenderHint(QPainter::TextAntialiasing, true);
-    p.fillRect(rect(), backgroundColour());
-
     const TableProjection proj = projection();
     const double W = width();
 
-    // Table, circle, centre.
     core::ExerciseInfo ex;
     if (m_game) ex = m_game->exercise();
     else {
@@ -237,15 +242,40 @@ void RouletteWidget::paintEvent(QPaintEvent*) {
         ex.radiusM = 0.18;
     }
     const Eigen::Vector3d& c = ex.center_r;
-    const double h = proj.tableHalfSideM();
-    QPolygonF table{proj.project(c + Eigen::Vector3d(-h, -h, 0)), proj.project(c + Eigen::Vector3d(h, -h, 0)),
-                    proj.project(c + Eigen::Vector3d(h, h, 0)), proj.project(c + Eigen::Vector3d(-h, h, 0))};
-    p.setPen(QPen(tableColour().darker(140), 2.0));
-    p.setBrush(tableColour());
-    p.drawPolygon(table);
-    p.setPen(QPen(QColor(255, 255, 255, 150), std::max(1.5, 0.004 * proj.pixelsPerMetreAt(c)), Qt::DashLine));
-    p.setBrush(Qt::NoBrush);
-    p.drawPolygon(projectedCircle(proj, c, ex.radiusM));
+
+    // The still part (background, table, circle, slots) is drawn once per
+    // size and geometry into an image at the device's resolution: the large
+    // antialiased table fill is most of a frame's cost otherwise.
+    const qreal dpr = p.device() ? p.device()->devicePixelRatioF() : devicePixelRatioF();
+    const QSize deviceSize = (QSizeF(size()) * dpr).toSize();
+    const std::array<double, 9> key{ex.center_r.x(), ex.center_r.y(), ex.center_r.z(), ex.radiusM,
+                                    m_game ? static_cast<double>(m_game->targetCount()) : 0.0,
+                                    m_game ? m_game->targetZoneRadiusM() : 0.0, m_camera.elevationRad,
+                                    m_camera.distanceM, dpr};
+    if (m_staticLayer.size() != deviceSize || key != m_staticKey) {
+        m_staticLayer = QImage(deviceSize, QImage::Format_ARGB32_Premultiplied);
+        m_staticLayer.setDevicePixelRatio(dpr);
+        m_staticKey = key;
+        QPainter sp(&m_staticLayer);
+        sp.setRenderHint(QPainter::Antialiasing, true);
+        sp.fillRect(QRectF(QPointF(0, 0), QSizeF(size())), backgroundColour());
+        const double h = proj.tableHalfSideM();
+        const QPolygonF table{proj.project(c + Eigen::Vector3d(-h, -h, 0)), proj.project(c + Eigen::Vector3d(h, -h, 0)),
+                              proj.project(c + Eigen::Vector3d(h, h, 0)), proj.project(c + Eigen::Vector3d(-h, h, 0))};
+        sp.setPen(QPen(tableColour().darker(140), 2.0));
+        sp.setBrush(tableColour());
+        sp.drawPolygon(table);
+        sp.setPen(QPen(QColor(255, 255, 255, 150), std::max(1.5, 0.004 * proj.pixelsPerMetreAt(c))));
+        sp.setBrush(Qt::NoBrush);
+        sp.drawPolygon(projectedCircle(proj, c, ex.radiusM));
+        if (m_game) {
+            sp.setPen(QPen(QColor(0x50, 0x40, 0x2A, 150), 1.5));
+            for (int k = 0; k < m_game->targetCount(); ++k) {
+                sp.drawPolygon(projectedCircle(proj, m_game->targetPosition_r(k), m_game->targetZoneRadiusM()));
+            }
+        }
+    }
+    p.drawImage(QPointF(0, 0), m_staticLayer);
 
     const QFont baseFont = font();
     if (!m_game) {
@@ -273,10 +303,6 @@ void RouletteWidget::paintEvent(QPaintEvent*) {
     for (int k : order) {
         const Eigen::Vector3d t = g.targetPosition_r(k);
         const double yaw = 2.0 * kPi * k / g.targetCount();
-        // The slot on the table.
-        p.setPen(QPen(QColor(0x50, 0x40, 0x2A, 170), 1.5, Qt::DashLine));
-        p.setBrush(Qt::NoBrush);
-        p.drawPolygon(projectedCircle(proj, t, g.targetZoneRadiusM()));
         if (k == lit && carrying) continue;  // the box is on the wrench
         if (k == lit) {
             QColor glow = litBoxColour();

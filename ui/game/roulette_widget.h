@@ -11,7 +11,10 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 #include <QColor>
+#include <QImage>
 #include <QPointF>
 #include <QRectF>
 #include <QWidget>
@@ -109,6 +112,8 @@ private:
 
     const RouletteGame* m_game = nullptr;
     TableCamera m_camera;
+    QImage m_staticLayer;                 // background, table, circle, slots (device pixels)
+    std::array<double, 9> m_staticKey{};  // geometry, camera and pixel ratio it was drawn for
 };
 
 }  // namespace armrehab::ui

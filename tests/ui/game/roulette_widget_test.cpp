@@ -190,6 +190,29 @@ private slots:
         CHECK_COLOUR(img, proj.project(c + Eigen::Vector3d(-0.02, 0.02, 0)), ui::RouletteWidget::centreActiveColour());
     }
 
+    void benchmarkOneFrame_data() {
+        QTest::addColumn<double>("dpr");
+        QTest::newRow("1x") << 1.0;
+        QTest::newRow("2x") << 2.0;
+    }
+    /// Cost of one frame (1024×720 logical pixels), reported, not asserted.
+    void benchmarkOneFrame() {
+        QFETCH(double, dpr);
+        ui::RouletteGame game(paperExercise());
+        double t = 0.0;
+        game.update(t, game.exercise().center_r);
+        game.start(t);
+        moveTo(game, t, game.targetPosition_r(0), 0.1);
+        ui::RouletteWidget w;
+        w.setGame(&game);
+        w.resize(1024, 720);
+        QImage img((QSizeF(1024, 720) * dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
+        img.setDevicePixelRatio(dpr);
+        QBENCHMARK {
+            w.render(&img);
+        }
+    }
+
     void patientScreenIsTheSecondMonitorWhenThereIsOne() {
         QScreen* primary = QGuiApplication::primaryScreen();
         QVERIFY(primary != nullptr);
