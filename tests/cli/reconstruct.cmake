@@ -1,2 +1,2 @@
-# Process tests of armrehab-cli reconstruct.
-# target_sources(cli_tests PRIVATE reconstruct_cli_test.cpp)
+# Process tests of armrehab-cli reconstruct and rom.
+target_sources(cli_tests PRIVATE reconstruct_cli_test.cpp)

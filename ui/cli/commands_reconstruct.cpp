@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace armrehab::cli {
 namespace {
@@ -47,18 +49,85 @@ struct CommonOptions {
     QCommandLineOption maxGap{QStringLiteral("max-gap"),
                               QStringLiteral("Longest sensor gap bridged by interpolation, s (default 0.25)."),
                               QStringLiteral("s")};
-    void addTo(QCommandLineParser& p) const { p.addOptions({filter, noIntegrate, maxGap}); }
+    QCommandLineOption force{QStringLiteral("force"),
+                             QStringLiteral("Go on although a stream reads like a wrong unit (the output is marked).")};
+    void addTo(QCommandLineParser& p) const { p.addOptions({filter, noIntegrate, maxGap, force}); }
 };
 
-core::ReconstructionResult reconstructDir(const QString& dir, const core::ReconstructionParams& params,
-                                          core::SessionMeta* metaOut) {
+struct DirResult {
+    core::ReconstructionResult result;
+    core::InputCheckResult input;
+    bool forced = false;  ///< a wrong unit was found and --force given
+};
+
+/// Reads, checks the units (input_check.h) and reconstructs a session folder.
+/// A wrong unit stops with the checks' messages unless `force`; then the
+/// problems are reported on stderr and the caller marks its output.
+DirResult reconstructDir(const QString& dir, const core::ReconstructionParams& params, bool force, CliIo& io,
+                         core::SessionMeta* metaOut) {
     const core::SessionData session = core::readSession(std::filesystem::path(dir.toStdString()));
     if (metaOut != nullptr) *metaOut = session.meta;
-    try {
-        return core::reconstructSession(session, params);
-    } catch (const std::invalid_argument& e) {
-        throw RunError(dir.toStdString() + ": " + e.what());
+    DirResult out;
+    out.input = core::checkSessionInput(session);
+    const std::string folder = dir.toStdString();
+    if (out.input.refused() && !force) {
+        std::string msg;
+        for (const auto& p : out.input.problems) {
+            if (p.refusal()) msg += (msg.empty() ? "" : "\n") + folder + "/" + p.message;
+        }
+        throw RunError(msg);
     }
+    for (const auto& p : out.input.problems) {
+        io.err << "warning: " << QString::fromStdString(folder + "/" + p.message) << '\n';
+    }
+    out.forced = out.input.refused();
+    try {
+        out.result = core::reconstructSession(session, params);
+    } catch (const std::invalid_argument& e) {
+        throw RunError(folder + ": " + e.what());
+    }
+    return out;
+}
+
+std::string describeSensor(const core::MargSensorCalibration& c) {
+    std::ostringstream s;
+    s << "magnetometer calibration: ";
+    if (c.magSource == "marg_calibration") {
+        s << "marg_calibration of meta.json";
+    } else if (c.magSource == "mag_rotation") {
+        s << "fit of mag_rotation (residual " << 100.0 * c.magFitResidual << " %, coverage "
+          << 100.0 * c.magFitCoverage << " %, field " << c.magFieldStrengthUT << " uT, hard iron "
+          << c.magHardIronUT.norm() << " uT)";
+    } else {
+        s << "none (the filter's own estimates)";
+        if (!c.magFitRefusal.empty()) s << "; mag_rotation fit refused: " << c.magFitRefusal;
+    }
+    s << "; gyroscope bias: ";
+    if (c.gyroSource == "marg_calibration") {
+        s << "marg_calibration of meta.json";
+    } else if (c.gyroSource == "dock") {
+        s << "mean at rest on the dock (" << c.gyroBiasRadPerS.norm() << " rad/s)";
+    } else {
+        s << "the filter's own estimate";
+    }
+    s << "; field at the reference pose " << c.referenceFieldUT << " uT";
+    return s.str();
+}
+
+core::io::JsonValue number(double v);
+
+core::io::JsonValue sensorJson(const core::MargSensorCalibration& c) {
+    core::io::JsonValue j = core::io::JsonValue::object();
+    j.set("mag_source", c.magSource);
+    j.set("gyro_source", c.gyroSource);
+    j.set("mag_fit_residual", number(c.magFitResidual));
+    j.set("mag_fit_coverage", number(c.magFitCoverage));
+    j.set("mag_field_uT", number(c.magFieldStrengthUT));
+    j.set("mag_hard_iron_uT", number(c.magHardIronUT.norm()));
+    j.set("gyro_bias_rad_s", number(c.gyroBiasRadPerS.norm()));
+    j.set("reference_field_uT", number(c.referenceFieldUT));
+    if (!c.magFitRefusal.empty()) j.set("mag_fit_refusal", c.magFitRefusal);
+    return j;
 }
 
 int runReconstruct(const QStringList& args, CliIo& io) {
@@ -69,9 +138,10 @@ int runReconstruct(const QStringList& args, CliIo& io) {
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("reconstruct"), args, 1, 1);
     if (!parser.isSet(out)) throw UsageError("reconstruct: expected --out FILE.csv");
-    const core::ReconstructionResult result =
-        reconstructDir(parser.positionalArguments().first(),
-                       paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap), nullptr);
+    const DirResult dr = reconstructDir(parser.positionalArguments().first(),
+                                        paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
+                                        parser.isSet(common.force), io, nullptr);
+    const core::ReconstructionResult& result = dr.result;
 
     core::io::CsvWriter writer(std::filesystem::path(parser.value(out).toStdString()),
                                {"t", "q1", "q2", "q3", "q4", "q5", "sx", "sy", "sz"}, {9, true});
@@ -86,6 +156,18 @@ int runReconstruct(const QStringList& args, CliIo& io) {
     if (result.invalidSamples > 0) {
         io.err << "reconstruct: " << result.invalidSamples << " of " << result.samples.size()
                << " samples flagged (a sensor was missing for longer than the gap limit); written as nan\n";
+    }
+    io.err << "reconstruct: " << QString::fromStdString(describeSensor(result.calibration.sensor)) << '\n';
+    if (dr.forced) {
+        // The contract's CSV has no room for a mark: a sidecar file says it.
+        const std::filesystem::path mark = std::filesystem::path(parser.value(out).toStdString() + ".forced.txt");
+        std::ofstream f(mark);
+        f << "written with --force despite:\n";
+        for (const auto& p : dr.input.problems) f << p.message << '\n';
+        f.close();
+        if (!f) throw RunError(mark.string() + ": expected to write the --force mark, got a write error");
+        io.err << "reconstruct: written with --force despite a wrong unit; marked in "
+               << QString::fromStdString(mark.string()) << '\n';
     }
     return 0;
 }
@@ -111,9 +193,10 @@ int runRom(const QStringList& args, CliIo& io) {
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("rom"), args, 1, 1);
     core::SessionMeta meta;
-    const core::ReconstructionResult result =
-        reconstructDir(parser.positionalArguments().first(),
-                       paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap), &meta);
+    const DirResult dr = reconstructDir(parser.positionalArguments().first(),
+                                        paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
+                                        parser.isSet(common.force), io, &meta);
+    const core::ReconstructionResult& result = dr.result;
     const auto track = core::toTrack(result);
     const core::ExerciseResult ex =
         core::analyseExercise(track, result.calibration.p_s_ref_r, core::rouletteLayout(meta));
@@ -158,6 +241,15 @@ int runRom(const QStringList& args, CliIo& io) {
     quality.set("samples", static_cast<double>(ex.totalSamples));
     quality.set("valid_samples", static_cast<double>(ex.validSamples));
     quality.set("acc_mounting_correction", result.calibration.accMountingCorrectionRad);
+    quality.set("marg_calibration", sensorJson(result.calibration.sensor));
+    quality.set("rom_definition",
+                "max - min over the exercise's valid samples of each joint after a centred running median of " +
+                    std::to_string(core::kRomMedianSamples) +
+                    " valid samples: an extreme counts when held for 3 samples; one bad sample cannot move it");
+    core::io::JsonValue problems = core::io::JsonValue::array();
+    for (const auto& p : dr.input.problems) problems.push(p.message);
+    quality.set("input_problems", problems);
+    quality.set("forced", dr.forced);
     doc.set("quality", quality);
     io.out << QString::fromStdString(core::io::writeJson(doc)) << '\n';
     return 0;
@@ -168,9 +260,9 @@ int runRom(const QStringList& args, CliIo& io) {
 std::vector<Command> reconstructCommands() {
     return {
         {QStringLiteral("reconstruct"),
-         QStringLiteral("SESSION_DIR --out FILE.csv [--filter default|madgwick] [--no-integrate] [--max-gap S]"),
+         QStringLiteral("SESSION_DIR --out FILE.csv [--filter default|madgwick] [--no-integrate] [--max-gap S] [--force]"),
          QStringLiteral("Joint angles and shoulder position per robot sample (t,q1..q5,sx,sy,sz)."), runReconstruct},
-        {QStringLiteral("rom"), QStringLiteral("SESSION_DIR [--filter default|madgwick] [--no-integrate] [--max-gap S]"),
+        {QStringLiteral("rom"), QStringLiteral("SESSION_DIR [--filter default|madgwick] [--no-integrate] [--max-gap S] [--force]"),
          QStringLiteral("Range of motion, movements, shoulder displacement and compensation events (JSON)."),
          runRom},
     };
