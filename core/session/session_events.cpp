@@ -241,7 +241,11 @@ void EventsCsvWriter::append(const SessionEvent& event) {
         throw std::invalid_argument(m_path.string() + ": expected t non-decreasing (≥ " + numberText(m_lastT) +
                                     " s), got " + numberText(event.tS) + " s");
     }
-    validateEvents({event});
+    try {
+        validateEvents({event});
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(m_path.string() + ": row " + std::to_string(m_rows + 1) + ": " + e.what());
+    }
     std::string row;
     io::appendNumber(row, event.tS, io::CsvNumberFormat{});
     row += ',';
