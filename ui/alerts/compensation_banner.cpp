@@ -195,12 +195,17 @@ void CompensationBanner::paintEvent(QPaintEvent*) {
     QFont detailFont = font();
     detailFont.setPixelSize(std::max(10, std::min(static_cast<int>(h * 0.15), titleFont.pixelSize() * 2 / 3)));
     const double titleH = QFontMetricsF(titleFont).height();
+    const QRectF detailRect(text.left(), text.top() + titleH, text.width(), text.height() - titleH);
+    while (detailFont.pixelSize() > 9 &&
+           QFontMetricsF(detailFont)
+                   .boundingRect(detailRect, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, detail())
+                   .height() > detailRect.height())
+        detailFont.setPixelSize(detailFont.pixelSize() - 1);
     p.setPen(fg);
     p.setFont(titleFont);
     p.drawText(QRectF(text.left(), text.top(), text.width(), titleH), Qt::AlignLeft | Qt::AlignVCenter, title());
     p.setFont(detailFont);
-    p.drawText(QRectF(text.left(), text.top() + titleH, text.width(), text.height() - titleH),
-               Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, detail());
+    p.drawText(detailRect, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, detail());
 }
 
 }  // namespace armrehab::ui

@@ -261,6 +261,14 @@ private slots:
             test::saveScreenshot(&banner, QString::fromLatin1(c.shot) + QStringLiteral("-es"));
         }
         QVERIFY(banner.detail().contains(QStringLiteral("12.3")));
+        // A narrow window: the title and the detail shrink to fit, nothing is cut.
+        banner.resize(560, 130);
+        test::saveScreenshot(&banner, "alerts-banner-alert-narrow-en");
+        {
+            test::ScopedLanguage es("es");
+            banner.setLevel(AlertLevel::Caution, 0.071);
+            test::saveScreenshot(&banner, "alerts-banner-caution-narrow-es");
+        }
         // Caution and alert differ in luminance, not only in hue (colour-blind
         // safe): WCAG contrast between the two backgrounds ≥ 3, and each
         // background against its text ≥ 4.5 (readable from afar).
