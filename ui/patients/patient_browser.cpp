@@ -67,6 +67,16 @@ int naturalCompare(const QString& a, const QString& b) {
 
 }  // namespace
 
+QString patientDateFormat() {
+    QString f = QLocale().dateFormat(QLocale::ShortFormat);
+    if (!f.contains(QLatin1String("yyyy"))) f.replace(QLatin1String("yy"), QLatin1String("yyyy"));
+    return f;
+}
+
+QString patientDateText(const QDate& date) {
+    return date.isValid() ? QLocale().toString(date, patientDateFormat()) : QString();
+}
+
 // --- PatientFilterProxy ----------------------------------------------------------------------
 
 PatientFilterProxy::PatientFilterProxy(QObject* parent) : QSortFilterProxyModel(parent) {
@@ -96,8 +106,7 @@ QVariant PatientFilterProxy::data(const QModelIndex& index, int role) const {
         return PatientChoices::label(QSortFilterProxyModel::data(index, db::kRawValueRole).toString());
     }
     if (role == Qt::DisplayRole && index.column() == db::PatientListModel::DateOfBirth) {
-        const QDate d = QSortFilterProxyModel::data(index, db::kRawValueRole).toDate();
-        return d.isValid() ? QLocale().toString(d, QLocale::ShortFormat) : QString();
+        return patientDateText(QSortFilterProxyModel::data(index, db::kRawValueRole).toDate());
     }
     return QSortFilterProxyModel::data(index, role);
 }

@@ -31,6 +31,12 @@ public:
     static QString label(const QString& code);
 };
 
+/// A date as patient screens show it: the locale's short format with a
+/// four-digit year (birth dates span a century); empty when invalid.
+QString patientDateText(const QDate& date);
+/// That display format, for date edits.
+QString patientDateFormat();
+
 class PatientFilterProxy : public QSortFilterProxyModel {
     Q_OBJECT
 public:

@@ -39,13 +39,6 @@ QLabel* makeMessage(QWidget* parent) {
     return label;
 }
 
-QString dateFormat() {
-    // Four-digit years: birth dates span a century.
-    QString f = QLocale().dateFormat(QLocale::ShortFormat);
-    if (!f.contains(QLatin1String("yyyy"))) f.replace(QLatin1String("yy"), QLatin1String("yyyy"));
-    return f;
-}
-
 QTableView* makeTable(QWidget* parent) {
     auto* table = new QTableView(parent);
     table->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -265,7 +258,7 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
         auto* edit = new QDateEdit(this);
         edit->setObjectName(QLatin1String(name));
         edit->setCalendarPopup(true);
-        edit->setDisplayFormat(dateFormat());
+        edit->setDisplayFormat(patientDateFormat());
         edit->setDateRange(kUnknownDate, QDate(2100, 12, 31));
         edit->setSpecialValueText(tr("unknown"));
         m_fields[f] = edit;
