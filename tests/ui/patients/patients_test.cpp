@@ -7,6 +7,8 @@
 // session. Screenshots in English and Spanish.
 #include "widget_test_support.h"
 
+#include "ui/accounts/account_session.h"
+#include "ui/accounts/accounts_logic.h"
 #include "ui/patients/patient_browser.h"
 #include "ui/patients/patient_editor.h"
 #include "ui/patients/patient_widgets.h"
@@ -383,6 +385,39 @@ private slots:
         const auto updated = c.audit(QStringLiteral("update"), id);
         QCOMPARE(updated.size(), std::size_t(1));
         QCOMPARE(updated[0].actor, QStringLiteral("mgarcia"));
+    }
+
+    void the_logged_in_therapist_is_the_actor_of_every_save() {
+        Clinic c;
+        db::UserStoreParams params;
+        params.kdfIterations = 2;
+        db::UserStore store(*c.database, params);
+        AccountSession session(*c.database);
+        LoginLogic login(store, params, session);
+        QVERIFY(login.attempt(QStringLiteral("mgarcia"), QStringLiteral("Therapy-pass-77")).ok);
+        {
+            PatientEditor editor(*session.repository());
+            editor.edit(Field::RecordNumber, QStringLiteral("HC-77"));
+            editor.edit(Field::FamilyName, QStringLiteral("Núñez"));
+            QVERIFY(editor.save());
+            const auto created = c.audit(QStringLiteral("create"), editor.patientId());
+            QCOMPARE(created.size(), std::size_t(1));
+            QCOMPARE(created[0].actor, QStringLiteral("mgarcia"));
+            QCOMPARE(created[0].userId, store.findUser(QStringLiteral("mgarcia"))->id);
+            // The list's load is audited for the same actor.
+            PatientBrowser browser(*session.repository());
+            QCOMPARE(browser.totalCount(), 1);
+        }
+        int lists = 0;
+        for (const auto& e : db::readAudit(*c.database, std::nullopt)) {
+            if (e.action == QLatin1String("list")) {
+                QCOMPARE(e.actor, QStringLiteral("mgarcia"));
+                ++lists;
+            }
+        }
+        QCOMPARE(lists, 1);
+        session.logOut();
+        QVERIFY(session.repository() == nullptr);
     }
 
     void a_duplicate_record_number_is_shown_next_to_the_field() {
