@@ -45,6 +45,7 @@ void ShimmerDriver::connectSerial(const QString& path) {
     m_wantConnected = true;
     m_everStreamed = false;
     m_backoffMs = 0;
+    m_lostClock.invalidate();
     openLink();
 }
 
@@ -55,6 +56,7 @@ void ShimmerDriver::connectBluetooth(const QBluetoothAddress& address, quint16 c
     m_wantConnected = true;
     m_everStreamed = false;
     m_backoffMs = 0;
+    m_lostClock.invalidate();
     openLink();
 }
 
@@ -175,8 +177,15 @@ void ShimmerDriver::onLinkError(const QString& message) {
 
 void ShimmerDriver::scheduleReconnect() {
     setState(State::Reconnecting);
+    ++m_stats.reconnectAttempts;
+    if (!m_lostClock.isValid()) m_lostClock.start();
+    if (m_everStreamed && m_lostClock.elapsed() < m_config.sessionRetryForMs) {
+        // During a session a short fixed period: the exponential back-off (8 s at
+        // its longest) let samples resume up to seconds after the unit was back.
+        m_reconnectTimer.start(m_config.sessionRetryMs);
+        return;
+    }
     m_backoffMs = m_backoffMs == 0 ? m_config.reconnectInitialMs : std::min(2 * m_backoffMs, m_config.reconnectMaxMs);
-    ++m_stats.reconnects;
     m_reconnectTimer.start(m_backoffMs);
 }
 
@@ -330,6 +339,8 @@ void ShimmerDriver::buildSequence() {
                           const bool restored = m_everStreamed;
                           m_everStreamed = true;
                           m_backoffMs = 0;
+                          m_lostClock.invalidate();
+                          if (restored) ++m_stats.reconnects;
                           setState(State::Streaming);
                           emit streamingStarted();
                           if (restored) emit linkRestored();

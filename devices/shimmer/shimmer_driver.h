@@ -48,6 +48,13 @@ struct ShimmerConfig {
     int crcBytes = 0;                ///< 0 off, 1 or 2: used only when the firmware supports it
     int commandTimeoutMs = 2000;     ///< per command; one retry
     bool autoReconnect = true;
+    /// After a loss during a session the link is retried every sessionRetryMs
+    /// (so samples flow again within about half a second of the unit's return,
+    /// issue 11) for sessionRetryForMs; a unit gone longer than that falls back
+    /// to the exponential back-off below (reconnectInitialMs doubling up to
+    /// reconnectMaxMs), which also paces a unit that never streamed.
+    int sessionRetryMs = 250;
+    int sessionRetryForMs = 120000;
     int reconnectInitialMs = 200;    ///< first backoff; doubles up to reconnectMaxMs
     int reconnectMaxMs = 8000;
 };
@@ -66,7 +73,8 @@ struct ShimmerLinkStats {
     std::uint64_t lostPackets = 0;
     std::uint64_t skippedBytes = 0;
     std::uint64_t crcErrors = 0;
-    std::uint64_t reconnects = 0;
+    std::uint64_t reconnects = 0;  ///< times the link was lost and came back (streaming again)
+    std::uint64_t reconnectAttempts = 0;
     double excessLatencyMs = 0.0;  ///< smoothed arrival − mapped time (delay above the link minimum)
     [[nodiscard]] double lossPercent() const {
         const double total = static_cast<double>(packets + lostPackets);
@@ -179,6 +187,7 @@ private:
     QTimer m_commandTimer;
     QTimer m_reconnectTimer;
     int m_backoffMs = 0;
+    QElapsedTimer m_lostClock;  // since the loss being retried; invalid while streaming
     bool m_wantConnected = false;
     bool m_everStreamed = false;
     std::function<double()> m_clock;

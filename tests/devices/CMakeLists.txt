@@ -10,6 +10,7 @@ add_executable(devices_tests
   sample_source_test.cpp
   live_session_test.cpp
   live_session_object_test.cpp
+  reconnect_test.cpp
   session_motion_test.cpp
   fuzz/fuzz_targets.cpp
   fuzz/fuzz_targets.h

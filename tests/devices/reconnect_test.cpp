@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Back within half a second of the device (issue 11): a unit lost during a
+// session (the emulator's pty disappears for 0.5, 3 or 30 s of its time) is
+// retried on a short fixed period, so samples flow again within 0.5 s of the
+// unit's return, whatever the outage's length. Times are the emulator's own
+// (true time, from its packet history), not the test's wall clock; the 30 s
+// outage runs the emulator 5× faster with the driver's retry period scaled
+// by the same factor, so the same physics takes 6 s of wall time.
+#include "devices/shimmer/shimmer_driver.h"
+#include "devices/shimmer/shimmer_emulator_pty.h"
+#include "wait_for.h"
+
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace armrehab::devices {
+namespace {
+
+struct Outage {
+    double seconds;  ///< of the emulator's true time
+    double speed;    ///< emulator time per wall time
+};
+
+class Reconnect : public ::testing::TestWithParam<Outage> {};
+
+TEST_P(Reconnect, SamplesFlowAgainWithinHalfASecondOfTheUnitsReturn) {
+    const Outage o = GetParam();
+    QTemporaryDir dir;
+    shimmer::EmulatorParams params;
+    params.seed = 3;
+    shimmer::ShimmerEmulator emu(params);
+    shimmer::ShimmerEmulatorPty pty(emu, o.speed);
+    pty.open(dir.filePath(QStringLiteral("rfcomm-emu")));
+    ShimmerConfig config;
+    config.role = ShimmerRole::UpperArm;
+    config.crcBytes = 2;
+    config.sessionRetryMs = static_cast<int>(250 / o.speed);
+    ShimmerDriver driver(config);
+    std::vector<ShimmerSample> samples;
+    driver.setSampleSink([&](const ShimmerSample& s) { samples.push_back(s); });
+    double backAtTrueS = -1;
+    QObject::connect(&pty, &shimmer::ShimmerEmulatorPty::reconnected, [&] { backAtTrueS = pty.trueTimeS(); });
+    driver.connectSerial(pty.devicePath());
+    ASSERT_TRUE(test::waitFor([&] { return samples.size() > 200; }, 20000)) << driver.lastError().toStdString();
+
+    const std::size_t before = samples.size();
+    const double lostAtTrueS = pty.trueTimeS();
+    pty.disconnectFor(o.seconds);
+    ASSERT_TRUE(test::waitFor([&] { return backAtTrueS > 0 && samples.size() > before + 50; }, static_cast<int>(o.seconds / o.speed * 1000) + 20000))
+        << driver.lastError().toStdString();
+    driver.disconnectDevice();
+
+    // The first sample after the outage (the one with the gap before it), and
+    // when the emulator took it: its packet history, keyed by the 24-bit timestamp.
+    const ShimmerSample* first = nullptr;
+    for (std::size_t i = before; i < samples.size() && !first; ++i) {
+        if (samples[i].lostBefore > 10) first = &samples[i];
+    }
+    ASSERT_NE(first, nullptr);
+    double takenAtTrueS = -1;
+    for (const auto& g : emu.history()) {
+        if ((g.ticks & 0xFFFFFF) == (first->value.ticks & 0xFFFFFF) && g.trueTimeS > lostAtTrueS) takenAtTrueS = g.trueTimeS;
+    }
+    ASSERT_GT(takenAtTrueS, 0.0);
+    const double resumeDelayS = takenAtTrueS - backAtTrueS;
+    std::cout << "outage " << o.seconds << " s: samples again " << resumeDelayS * 1e3 << " ms after the unit returned, "
+              << driver.stats().reconnectAttempts << " attempts\n";
+    EXPECT_GE(resumeDelayS, 0.0);
+    EXPECT_LT(resumeDelayS, 0.5);
+    EXPECT_EQ(driver.stats().reconnects, 1u);
+    // The samples missed are the outage and the resumption, counted as lost (the RTC kept running).
+    EXPECT_GE(first->lostBefore, static_cast<std::uint64_t>(o.seconds * 102.4) - 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Outages, Reconnect, ::testing::Values(Outage{0.5, 1.0}, Outage{3.0, 1.0}, Outage{30.0, 5.0}),
+                         [](const ::testing::TestParamInfo<Outage>& i) {
+                             return "outage_" + std::to_string(static_cast<int>(i.param.seconds * 1000)) + "ms";
+                         });
+
+}  // namespace
+}  // namespace armrehab::devices
