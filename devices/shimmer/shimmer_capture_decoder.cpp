@@ -5,7 +5,9 @@
 
 namespace armrehab::devices::shimmer {
 
-CaptureDecodeResult decodeCapture(const std::vector<CaptureRecord>& records, const CaptureDecodeOptions& options) {
+namespace {
+
+CaptureDecodeResult decodeWith(const std::vector<CaptureRecord>& records, const CaptureDecodeOptions& options) {
     CaptureDecodeResult result;
     StreamDecoder decoder;
     if (options.crcBytes) decoder.setCrcBytes(*options.crcBytes);
@@ -107,7 +109,41 @@ CaptureDecodeResult decodeCapture(const std::vector<CaptureRecord>& records, con
     consume();
     result.stats = decoder.stats();
     if (result.generation == Generation::Unknown) result.generation = decoder.generation();
+    for (const CaptureRecord& r : records) {
+        if (r.direction == CaptureRecord::Direction::DeviceToHost) result.deviceBytes += r.bytes.size();
+    }
     return result;
+}
+
+}  // namespace
+
+CaptureDecodeResult decodeCapture(const std::vector<CaptureRecord>& records, const CaptureDecodeOptions& options) {
+    const bool hostRecords = std::any_of(records.begin(), records.end(),
+                                         [](const CaptureRecord& r) { return r.direction == CaptureRecord::Direction::HostToDevice; });
+    // A framed capture carries the host's SET_CRC; a forced mode is an override.
+    if (hostRecords || options.crcBytes) return decodeWith(records, options);
+    // A raw capture: the mode under which the packets' checksums hold and the
+    // fewest bytes are skipped is the device's (a wrong CRC length misaligns
+    // every packet; a CRC mode on a stream without one fails every check).
+    std::optional<CaptureDecodeResult> best;
+    std::uint64_t bestCost = 0;
+    for (int crc : {0, 1, 2}) {
+        for (std::optional<int> ts : {std::optional<int>{}, std::optional<int>{3}, std::optional<int>{2}}) {
+            if (options.timestampBytes && ts && *ts != *options.timestampBytes) continue;
+            CaptureDecodeOptions o = options;
+            o.crcBytes = crc;
+            if (ts) o.timestampBytes = ts;
+            CaptureDecodeResult r = decodeWith(records, o);
+            const std::uint64_t cost = r.stats.skippedBytes + 16 * r.stats.crcErrors;
+            if (!best || cost < bestCost || (cost == bestCost && r.samples.size() > best->samples.size())) {
+                r.detectedCrcBytes = crc;
+                r.detectedTimestampBytes = o.timestampBytes ? o.timestampBytes : std::optional<int>{};
+                best = std::move(r);
+                bestCost = cost;
+            }
+        }
+    }
+    return std::move(*best);
 }
 
 }  // namespace armrehab::devices::shimmer

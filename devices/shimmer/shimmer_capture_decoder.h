@@ -18,8 +18,8 @@
 namespace armrehab::devices::shimmer {
 
 struct CaptureDecodeOptions {
-    std::optional<int> crcBytes;        ///< force CRC mode from the start (raw captures)
-    std::optional<int> timestampBytes;  ///< force 2 or 3
+    std::optional<int> crcBytes;        ///< force CRC mode from the start (raw captures); default: detected
+    std::optional<int> timestampBytes;  ///< force 2 or 3; default: the firmware reply, else detected
 };
 
 struct CaptureDecodeResult {
@@ -29,6 +29,13 @@ struct CaptureDecodeResult {
     std::optional<FirmwareVersion> firmware;
     Generation generation = Generation::Unknown;
     bool calibrationFound = false;
+    /// For a capture without host → device records (a raw `cat /dev/rfcomm0`):
+    /// the CRC mode and timestamp width that made the stream decode (the
+    /// combination under which the fewest bytes were skipped and no checksum
+    /// failed), unless forced by the options.
+    std::optional<int> detectedCrcBytes;
+    std::optional<int> detectedTimestampBytes;
+    std::uint64_t deviceBytes = 0;  ///< device → host bytes in the capture
 };
 
 /// Never throws on content; malformed bytes are counted as skipped.

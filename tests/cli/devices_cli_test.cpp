@@ -5,6 +5,7 @@
 #include "devices/shimmer/shimmer_emulator.h"
 
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -123,6 +124,84 @@ TEST(CliShimmerDecode, RawAccelerometerOnlyCaptureLeavesGyroAndMagEmpty) {
     const double norm = std::hypot(f[1].toDouble(), f[2].toDouble(), f[3].toDouble());
     EXPECT_NEAR(norm, 9.81, 1.5);
     EXPECT_TRUE(r.err.contains(QStringLiteral("lost packets 0"))) << r.err.toStdString();
+}
+
+// Raw captures (`cat /dev/rfcomm0`) in every CRC mode and timestamp width
+// decode without options to the emulator's truth (|a| ≈ 9.81 at rest-ish, the
+// sample count of the capture's duration, nothing skipped, t from 0).
+class RawCapture : public ::testing::TestWithParam<std::pair<int, int>> {};
+TEST_P(RawCapture, DecodesWithoutOptions) {
+    const auto [crc, tsBytes] = GetParam();
+    QTemporaryDir dir;
+    EmulatorParams ep;
+    if (tsBytes == 2) ep.firmware = FirmwareVersion{3, 0, 4, 0};  // LogAndStream 0.4.0: 16-bit timestamps, no CRC mode
+    ShimmerEmulator emu(ep);
+    const QString cap = dir.filePath(QStringLiteral("raw.bin"));
+    makeCapture(emu, cap.toStdString(), sensor::kLnAccel | sensor::kGyro | sensor::kMag | sensor::kVBatt, crc, 3.0, false);
+    const QString out = dir.filePath(QStringLiteral("out.csv"));
+    const CliResult r = runCli({QStringLiteral("shimmer-decode"), cap, QStringLiteral("--out"), out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.err.endsWith(QLatin1Char('\n')));
+    // A raw capture decoded in CRC mode from its first byte: the few configuration
+    // replies sent before SET_CRC took effect may be skipped, never a packet.
+    const auto skipped = QRegularExpression(QStringLiteral("skipped bytes (\\d+)")).match(r.err);
+    ASSERT_TRUE(skipped.hasMatch()) << r.err.toStdString();
+    EXPECT_LT(skipped.captured(1).toInt(), 32) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("lost packets 0"))) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("detected CRC %1 byte(s)").arg(crc))) << r.err.toStdString();
+    const QStringList lines = readLines(out);
+    EXPECT_NEAR(lines.size() - 1, 3.0 * 102.4, 3.0);
+    double tLast = 0;
+    for (int i = 1; i < lines.size(); ++i) {
+        const QStringList f = lines[i].split(QLatin1Char(','));
+        ASSERT_EQ(f.size(), 10);
+        EXPECT_NEAR(std::hypot(f[1].toDouble(), f[2].toDouble(), f[3].toDouble()), 9.81, 1.5) << lines[i].toStdString();
+        tLast = f[0].toDouble();
+    }
+    EXPECT_NEAR(tLast, 3.0, 0.05);
+}
+INSTANTIATE_TEST_SUITE_P(EveryMode, RawCapture,
+                         ::testing::Values(std::pair{0, 3}, std::pair{1, 3}, std::pair{2, 3}, std::pair{0, 2}),
+                         [](const ::testing::TestParamInfo<std::pair<int, int>>& i) {
+                             return "crc" + std::to_string(i.param.first) + "_ts" + std::to_string(i.param.second);
+                         });
+
+TEST(CliShimmerDecode, RandomBytesAndATruncatedCaptureAreRefused) {
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("out.csv"));
+    // A valid start (the replies and a few packets) followed by random bytes: mostly skipped.
+    ShimmerEmulator emu;
+    const QString cap = dir.filePath(QStringLiteral("raw.bin"));
+    makeCapture(emu, cap.toStdString(), sensor::kLnAccel | sensor::kVBatt, 2, 0.05, false);
+    {
+        QFile f(cap);
+        ASSERT_TRUE(f.open(QIODevice::Append));
+        std::uint64_t x = 88172645463325252ull;
+        QByteArray noise;
+        for (int i = 0; i < 20000; ++i) {
+            x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+            noise.append(static_cast<char>(x & 0xFF));
+        }
+        f.write(noise);
+    }
+    CliResult r = runCli({QStringLiteral("shimmer-decode"), cap, QStringLiteral("--out"), out});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("decode to no packet"))) << r.err.toStdString();
+    EXPECT_FALSE(QFile::exists(out));
+
+    // Truncated: only the first replies, cut inside the inquiry reply.
+    const QString cut = dir.filePath(QStringLiteral("cut.bin"));
+    {
+        QFile f(cap);
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        const QByteArray all = f.readAll();
+        QFile g(cut);
+        ASSERT_TRUE(g.open(QIODevice::WriteOnly));
+        g.write(all.left(40));
+    }
+    r = runCli({QStringLiteral("shimmer-decode"), cut, QStringLiteral("--out"), out});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_FALSE(QFile::exists(out));
 }
 
 TEST(CliShimmerDecode, ErrorsNameTheProblem) {

@@ -17,6 +17,7 @@
 #include <QTimer>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 
@@ -77,6 +78,40 @@ int runShimmerDecode(const QStringList& args, CliIo& io) {
                            .toStdString());
     }
 
+    // Refuse output that is mostly skipped bytes or physically impossible: a
+    // wrong guess of the stream's format must not become a plausible-looking file.
+    const auto& dst = result.stats;
+    if (result.samples.empty() || dst.skippedBytes * 2 > result.deviceBytes) {
+        throw RunError(QStringLiteral("%1: expected a Shimmer3 stream, got %2 of %3 bytes that decode to no packet and %4 samples: "
+                                      "not written (try --crc N / --timestamp-bytes N if the capture lacks its start)")
+                           .arg(capturePath)
+                           .arg(dst.skippedBytes)
+                           .arg(result.deviceBytes)
+                           .arg(result.samples.size())
+                           .toStdString());
+    }
+    std::size_t impossible = 0;
+    constexpr double kMaxAccMPerS2 = 16 * 9.81 * 1.05;   // the widest accelerometer range (±16 g)
+    constexpr double kMaxGyrRadPerS = 2000 * 3.14159265358979 / 180 * 1.05;  // ±2000 °/s
+    constexpr double kMaxMagUT = 8.1 * 100 * 1.05;        // ±8.1 Ga
+    for (const auto& smp : result.samples) {
+        bool bad = !std::isfinite(smp.deviceTimeS) || smp.deviceTimeS > 7 * 86400.0;
+        for (int k = 0; k < 3; ++k) {
+            const auto kk = static_cast<std::size_t>(k);
+            bad = bad || (smp.hasAccel && std::abs(smp.accMPerS2[kk]) > kMaxAccMPerS2) ||
+                  (smp.hasGyro && std::abs(smp.gyrRadPerS[kk]) > kMaxGyrRadPerS) || (smp.hasMag && std::abs(smp.magUT[kk]) > kMaxMagUT);
+        }
+        impossible += bad ? 1 : 0;
+    }
+    if (impossible * 100 > result.samples.size()) {
+        throw RunError(QStringLiteral("%1: expected physically possible samples (|acc| <= 16 g, |gyro| <= 2000 deg/s, "
+                                      "t <= 7 days), got %2 of %3 outside: not written")
+                           .arg(capturePath)
+                           .arg(impossible)
+                           .arg(result.samples.size())
+                           .toStdString());
+    }
+
     QFile file(parser.value(out));
     if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
         throw RunError(QStringLiteral("%1: cannot write: %2").arg(file.fileName(), file.errorString()).toStdString());
@@ -104,7 +139,10 @@ int runShimmerDecode(const QStringList& args, CliIo& io) {
     io.err << "shimmer-decode: " << result.samples.size() << " samples at " << result.inquiry->samplingRateHz() << " Hz"
            << (result.firmware ? QStringLiteral(" (%1)").arg(QString::fromStdString(result.firmware->toString())) : QString())
            << ", skipped bytes " << st.skippedBytes << ", lost packets " << st.lostPackets << ", CRC errors " << st.crcErrors
-           << (result.calibrationFound ? "" : ", no calibration reply: datasheet defaults used") << '\n';
+           << (result.calibrationFound ? "" : ", no calibration reply: datasheet defaults used")
+           << (result.detectedCrcBytes ? QStringLiteral(", detected CRC %1 byte(s)").arg(*result.detectedCrcBytes) : QString())
+           << (result.detectedTimestampBytes ? QStringLiteral(", detected %1-byte timestamps").arg(*result.detectedTimestampBytes) : QString())
+           << '\n';
     return 0;
 }
 
