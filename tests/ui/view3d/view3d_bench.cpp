@@ -14,7 +14,10 @@
 //           the previous frame has been swapped to the window, whatever arrives.
 // Reported: frames rendered by VTK and frames swapped to the window per
 // second, the scene-update cost per arriving frame, and the delay from a
-// frame's arrival to the swap that first shows it (median, 95th percentile, max).
+// frame's arrival to the swap that first shows it (median, 95th percentile, max),
+// and the process's CPU time (all threads, llvmpipe's rasterisers included)
+// per second and per rendered frame: on a loaded machine the wall-clock rates
+// fall with the CPU share the process gets, the CPU time per frame does not.
 #include "core/kinematics/arm_model.h"
 #include "ui/live/arm_frame.h"
 #include "ui/view3d/arm_scene.h"
@@ -28,6 +31,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -41,6 +45,7 @@ struct Options {
     std::vector<double> ratesHz = {50.0, 100.0};
     int width = 1024;
     int height = 640;
+    bool ghost = true;  ///< --ghost 0 hides the translucent reference shoulder
 };
 
 Options parse(const QStringList& args) {
@@ -59,8 +64,10 @@ Options parse(const QStringList& args) {
                 o.width = wh[0].toInt();
                 o.height = wh[1].toInt();
             }
+        } else if (key == QLatin1String("--ghost")) {
+            o.ghost = value.toInt() != 0;
         } else {
-            std::fprintf(stderr, "view3d_bench: unknown option %s (expected --seconds, --rates, --size)\n",
+            std::fprintf(stderr, "view3d_bench: unknown option %s (expected --seconds, --rates, --size, --ghost)\n",
                          qPrintable(key));
         }
     }
@@ -93,6 +100,13 @@ ui::ArmFrame frameAt(double tS) {
     return f;
 }
 
+/// CPU time of the whole process (every thread, llvmpipe's included), s.
+double processCpuS() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -105,6 +119,8 @@ struct Result {
     double swappedPerS = 0.0;
     double arrivedPerS = 0.0;
     double updateUsMean = 0.0;
+    double cpuPercent = 0.0;        ///< process CPU time / wall time, % of one core
+    double cpuMsPerRender = 0.0;    ///< process CPU time per rendered frame
     double latencyMsMedian = 0.0, latencyMsP95 = 0.0, latencyMsMax = 0.0;
 };
 
@@ -157,10 +173,12 @@ Result run(ui::View3DPanel& panel, double rateHz, bool maxMode, double seconds) 
     measuring = true;
     updateNs = 0.0;
     const quint64 renderedStart = view->framesRendered();
+    const double cpuStart = processCpuS();
     wall.restart();
     while (wall.elapsed() < seconds * 1000.0) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
     const double elapsedS = wall.elapsed() / 1000.0;
     const quint64 rendered = view->framesRendered() - renderedStart;
+    const double cpuS = processCpuS() - cpuStart;
     measuring = false;
     producer.stop();
     QObject::disconnect(swap);
@@ -170,6 +188,8 @@ Result run(ui::View3DPanel& panel, double rateHz, bool maxMode, double seconds) 
     r.renderedPerS = rendered / elapsedS;
     r.swappedPerS = swapped / elapsedS;
     r.arrivedPerS = arrived / elapsedS;
+    r.cpuPercent = 100.0 * cpuS / elapsedS;
+    r.cpuMsPerRender = rendered > 0 ? 1e3 * cpuS / static_cast<double>(rendered) : 0.0;
     r.updateUsMean = arrived > 0 ? updateNs / 1e3 / static_cast<double>(arrived) : 0.0;
     r.latencyMsMedian = percentile(latenciesMs, 0.5);
     r.latencyMsP95 = percentile(latenciesMs, 0.95);
@@ -192,23 +212,51 @@ int main(int argc, char** argv) {
     panel.resize(options.width, options.height);
     panel.show();
     panel.scene()->setCompensationLevel(ui::ArmScene::Compensation::Caution);
+    panel.scene()->setReferenceVisible(options.ghost);
     for (int i = 0; i < 20 && panel.view()->framesRendered() == 0; ++i) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     }
     const int* size = panel.view()->renderWindow()->GetSize();
-    std::printf("view3d_bench: GL renderer %s (OpenGL %d.%d), view %d x %d px, MSAA %d, %.0f s per run\n",
+    std::printf("view3d_bench: GL renderer %s (OpenGL %d.%d), view %d x %d px, MSAA %d, ghost %s, %.0f s per run\n",
                 qPrintable(ui::openGlSupport().renderer), ui::openGlSupport().majorVersion,
                 ui::openGlSupport().minorVersion, size[0], size[1], panel.view()->renderWindow()->GetMultiSamples(),
-                options.seconds);
-    std::printf("%-6s %-7s %10s %12s %11s %14s %22s\n", "mode", "rate", "arrived/s", "rendered/s", "swapped/s",
-                "update us/fr", "arrival->swap ms");
-    std::printf("%-6s %-7s %10s %12s %11s %14s %22s\n", "", "", "", "", "", "", "median / p95 / max");
+                options.ghost ? "on" : "off", options.seconds);
+    {
+        // VTK's render alone (no Qt paint or window composition), 100 frames.
+        QElapsedTimer t;
+        std::vector<double> ms;
+        const double cpu0 = processCpuS();
+        for (int i = 0; i < 100; ++i) {
+            panel.scene()->setFrame(frameAt(i * 0.02));
+            t.start();
+            panel.view()->renderNow();
+            ms.push_back(t.nsecsElapsed() / 1e6);
+        }
+        const double cpuMs = (processCpuS() - cpu0) * 1e3 / 100.0;
+        QCoreApplication::processEvents();
+        std::printf("VTK render alone (renderNow, 100 frames): wall median %.2f ms, p95 %.2f ms, max %.2f ms;"
+                    " process CPU %.2f ms per frame\n",
+                    percentile(ms, 0.5), percentile(ms, 0.95), *std::max_element(ms.begin(), ms.end()), cpuMs);
+        std::printf("load average at start: %s", [] {
+            static char line[128] = "?\n";
+            if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+                if (std::fgets(line, sizeof line, f) == nullptr) line[0] = '\0';
+                std::fclose(f);
+            }
+            return line;
+        }());
+    }
+    std::printf("%-6s %-7s %10s %12s %11s %14s %9s %12s %22s\n", "mode", "rate", "arrived/s", "rendered/s",
+                "swapped/s", "update us/fr", "CPU %", "CPU ms/fr", "arrival->swap ms");
+    std::printf("%-6s %-7s %10s %12s %11s %14s %9s %12s %22s\n", "", "", "", "", "", "", "", "",
+                "median / p95 / max");
     for (const double rate : options.ratesHz) {
         for (const bool maxMode : {false, true}) {
             const Result r = run(panel, rate, maxMode, options.seconds);
-            std::printf("%-6s %4.0f Hz %10.1f %12.1f %11.1f %14.1f %8.1f / %5.1f / %5.1f\n",
+            std::printf("%-6s %4.0f Hz %10.1f %12.1f %11.1f %14.1f %9.0f %12.2f %8.1f / %5.1f / %5.1f\n",
                         maxMode ? "max" : "paced", rate, r.arrivedPerS, r.renderedPerS, r.swappedPerS,
-                        r.updateUsMean, r.latencyMsMedian, r.latencyMsP95, r.latencyMsMax);
+                        r.updateUsMean, r.cpuPercent, r.cpuMsPerRender, r.latencyMsMedian, r.latencyMsP95,
+                        r.latencyMsMax);
             std::fflush(stdout);
         }
     }
