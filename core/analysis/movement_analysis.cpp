@@ -73,6 +73,8 @@ void finalize(std::array<JointRange, kArmDof>& ranges) {
 
 }  // namespace
 
+std::vector<JointVector> romJointValues(std::span<const ArmTrackPoint> track) { return robustJoints(track); }
+
 std::vector<Movement> segmentMovements(std::span<const ArmTrackPoint> track, const RouletteLayout& layout,
                                        const SegmentationParams& params) {
     std::vector<Movement> movements;

@@ -68,6 +68,11 @@ std::vector<Movement> segmentMovements(std::span<const ArmTrackPoint> track, con
 /// reconstruction (sensor missing, MARG re-converging) are left out.
 inline constexpr std::size_t kRomMedianSamples = 5;
 
+/// The joint values ROM is taken from, one per track point (NaN for invalid
+/// points): the running median above. Any other ROM (e.g. per movement from
+/// events) should take min/max of these, so that every ROM has one definition.
+std::vector<JointVector> romJointValues(std::span<const ArmTrackPoint> track);
+
 struct JointRange {
     double minRad = 0.0;
     double maxRad = 0.0;
