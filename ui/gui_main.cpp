@@ -229,9 +229,12 @@ int runGuiApplication(int argc, char** argv) {
     }
 
     MainWindow window(*database);
+    if (live) window.startLiveSession(*live);  // before show(): the demo never starts
     window.show();
-    if (live) window.startLiveSession(*live);
 
+    // Automation (--screenshot, --quit-after) also ends a log-in dialog that is
+    // open: QCoreApplication::exit() leaves every event loop.
+    int automationExit = -1;
     if (parser.isSet(options.screenshot)) {
         const QString file = parser.value(options.screenshot);
         bool ok = false;
@@ -242,10 +245,11 @@ int runGuiApplication(int argc, char** argv) {
             return 2;
         }
         // After the layout is done and the first GL frame painted.
-        QTimer::singleShot(delayMs, &window, [&window, file]() {
+        QTimer::singleShot(delayMs, &window, [&window, &automationExit, file]() {
             const bool saved = window.grab().save(file, "PNG");
             if (!saved) qCCritical(lcApp) << "could not save screenshot" << file;
-            QCoreApplication::exit(saved ? 0 : 1);
+            automationExit = saved ? 0 : 1;
+            QCoreApplication::exit(automationExit);
         });
     }
     if (parser.isSet(options.quitAfter)) {
@@ -256,7 +260,17 @@ int runGuiApplication(int argc, char** argv) {
                          qPrintable(parser.value(options.quitAfter)));
             return 2;
         }
-        QTimer::singleShot(ms, &window, &QWidget::close);
+        QTimer::singleShot(ms, &window, [&window, &automationExit]() {
+            window.close();
+            automationExit = 0;
+            QCoreApplication::exit(0);
+        });
+    }
+    // Nothing of a patient is shown before someone logs in (first run: the
+    // administrator is created).
+    if (!window.logInAtStart()) {
+        qCInfo(lcApp) << "exit without log-in";
+        return automationExit >= 0 ? automationExit : 0;
     }
     const int code = QApplication::exec();
     qCInfo(lcApp) << "exit" << code;

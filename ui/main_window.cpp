@@ -3,25 +3,53 @@
 
 #include "core/version.h"
 #include "db/database.h"
+#include "db/repository.h"
+#include "ui/accounts/accounts_controller.h"
+#include "ui/alerts/alert_sound.h"
+#include "ui/alerts/compensation_banner.h"
+#include "ui/alerts/compensation_map.h"
+#include "ui/alerts/compensation_monitor.h"
+#include "ui/app_environment.h"
 #include "ui/live/device_session_player.h"
 #include "ui/live/simulated_patient_player.h"
+#include "ui/plots/live_plots_widget.h"
+#include "ui/plots/previous_rom.h"
+#pragma push_macro("emit")
+#undef emit
+#include "ui/game/roulette_game.h"
+#pragma pop_macro("emit")
+#include "ui/game/roulette_widget.h"
+#include "ui/game/roulette_window.h"
+#include "ui/patients/patient_browser.h"
+#include "ui/patients/patient_editor.h"
+#include "ui/patients/patient_widgets.h"
+#include "ui/session/session_page.h"
+#include "ui/session/session_summary_dialog.h"
+#include "ui/session/trial_summary_widget.h"
+#include "ui/session/session_runner.h"
+#include "ui/settings/app_settings.h"
+#include "ui/settings/settings_dialog.h"
 #include "ui/view3d/arm_scene.h"
 #include "ui/view3d/gl_support.h"
-#include "ui/view3d/vtk_view_widget.h"
 #include "ui/view3d/view3d_panel.h"
+#include "ui/view3d/vtk_view_widget.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QDockWidget>
+#include <QDir>
 #include <QIcon>
 #include <QKeySequence>
 #include <QLabel>
-#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
+#include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
 
 #include <cmath>
 
@@ -30,25 +58,75 @@ namespace armrehab::ui {
 MainWindow::MainWindow(db::Database& database, QWidget* parent)
     : QMainWindow(parent), m_database(database) {
     setObjectName(QStringLiteral("mainWindow"));
-    setWindowTitle(tr("ArmRehab"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/armrehab.svg")));
 
-    m_view3d = new View3DPanel(this);
-    setCentralWidget(m_view3d);
+    m_settings = new AppSettings(nullptr, this);
+    m_accounts = std::make_unique<AccountsController>(m_database, db::UserStoreParams{}, this);
+    m_runner = new SessionRunner(nullptr, this);
 
-    auto* patientsDock = new QDockWidget(tr("Patients"), this);
-    patientsDock->setObjectName(QStringLiteral("patientsDock"));
-    auto* patients = new QListWidget(patientsDock);
-    patients->setObjectName(QStringLiteral("patientList"));
-    patients->setAccessibleName(tr("Patient list"));
-    patientsDock->setWidget(patients);
-    addDockWidget(Qt::LeftDockWidgetArea, patientsDock);
+    // Nothing of a patient is on screen until someone has logged in.
+    m_pages = new QStackedWidget(this);
+    m_lockedNotice = new QLabel(m_pages);
+    m_lockedNotice->setObjectName(QStringLiteral("lockedNotice"));
+    m_lockedNotice->setAlignment(Qt::AlignCenter);
+    m_lockedNotice->setWordWrap(true);
+    QFont big = m_lockedNotice->font();
+    big.setPointSizeF(big.pointSizeF() * 1.5);
+    m_lockedNotice->setFont(big);
+    m_pages->addWidget(m_lockedNotice);
+
+    m_tabs = new QTabWidget(m_pages);
+    m_tabs->setObjectName(QStringLiteral("workspace"));
+    m_pages->addWidget(m_tabs);
+    setCentralWidget(m_pages);
+
+    // The session tab: setup/phase bar above, the live area (3D arm, game,
+    // plots) below.
+    m_sessionPage = new SessionPage(*m_runner, m_tabs);
+    m_sessionPage->setSessionsDirectory(sessionsDirectory());
+    // Live area: the compensation banner over the 3D arm and the game, the
+    // plots below.
+    auto* liveArea = new QWidget;
+    auto* liveLayout = new QVBoxLayout(liveArea);
+    liveLayout->setContentsMargins(0, 0, 0, 0);
+    m_monitor = new CompensationMonitor(this);
+    m_banner = new CompensationBanner(liveArea);
+    m_banner->setMonitor(m_monitor);
+    liveLayout->addWidget(m_banner);
+    m_sound = new AlertSound(this);
+    m_sound->setMonitor(m_monitor);
+    auto* live = new QSplitter(Qt::Vertical, liveArea);
+    live->setObjectName(QStringLiteral("liveSplitter"));
+    auto* top = new QSplitter(Qt::Horizontal, live);
+    m_view3d = new View3DPanel(top);
+    top->addWidget(m_view3d);
+    m_game = new RouletteWidget(top);
+    m_game->setObjectName(QStringLiteral("gameView"));
+    top->addWidget(m_game);
+    live->addWidget(top);
+    m_plots = new LivePlotsPanel(live);
+    live->addWidget(m_plots);
+    live->setStretchFactor(0, 3);
+    live->setStretchFactor(1, 2);
+    liveLayout->addWidget(live, 1);
+    m_sessionPage->setLiveArea(liveArea);
+    m_map = new CompensationMapWidget;
+    m_sessionPage->summary()->setCompensationMap(m_map);
+    // The patients tab is built for each logged-in user (it holds the user's
+    // audited repository); a placeholder keeps its place meanwhile.
+    m_patientsTab = new QWidget(m_tabs);
+    m_patientsTab->setObjectName(QStringLiteral("patientsTab"));
+    new QVBoxLayout(m_patientsTab);
+    m_tabs->addTab(m_patientsTab, QString());
+    m_tabs->addTab(m_sessionPage, QString());
 
     createActions();
 
+    m_statusUser = new QLabel(this);
+    m_statusUser->setObjectName(QStringLiteral("statusUser"));
+    statusBar()->addPermanentWidget(m_statusUser);
     m_statusDatabase = new QLabel(this);
     m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
-    m_statusDatabase->setText(tr("Database: %1").arg(m_database.location()));
     statusBar()->addPermanentWidget(m_statusDatabase);
     // The 3D view's state in a tooltip: a temporary status message would hide
     // the live readout.
@@ -58,24 +136,250 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
                                            .arg(openGlSupport().minorVersion)
                                            .arg(openGlSupport().renderer)
                                      : tr("3D view unavailable: %1").arg(openGlSupport().reason));
-    restoreWindowState();
-
-    // No sensors can be paired yet: show the virtual patient, so that the whole
-    // chain (simulated devices → online reconstruction → 3D view) is visible.
     m_statusLive = new QLabel(this);
     m_statusLive->setObjectName(QStringLiteral("statusLive"));
     statusBar()->addWidget(m_statusLive, 1);
+    restoreWindowState();
+
+    // The session's frames go to the 3D view and the plots.
+    connect(m_runner, &SessionRunner::frameReady, this, &MainWindow::showFrame);
+    connect(m_runner, &SessionRunner::frameReady, m_plots, &LivePlotsPanel::addFrame);
+    connect(m_runner, &SessionRunner::frameReady, m_monitor, &CompensationMonitor::addFrame);
+    connect(m_runner, &SessionRunner::phaseChanged, this, [this](SessionPhase phase) {
+        if (phase == SessionPhase::Preparing) {
+            m_player->stop();  // the session's own frames replace the demo
+            m_plots->model().clear();
+            m_monitor->reset();
+            // ROM so far against the patient's previous session.
+            if (db::Repository* repo = m_accounts->session().repository()) {
+                try {
+                    m_plots->model().setPreviousSession(previousSessionRom(*repo, m_runner->plan().patientId, {}));
+                } catch (const std::exception& e) {
+                    qWarning("previous session: %s", e.what());
+                }
+            }
+        }
+        if (phase == SessionPhase::Dock && m_runner->meta()) {
+            if (m_runner->meta()->exercise) m_view3d->setExercise(*m_runner->meta()->exercise);
+            m_view3d->setArmSide(m_runner->meta()->side);
+        }
+        if (phase == SessionPhase::TrialRunning && m_runner->progress().movementsDone == 0) {
+            m_plots->resetTrial();
+            m_monitor->reset();
+        }
+    });
+    connect(m_runner, &SessionRunner::gameChanged, m_game, [this](RouletteGame* game) {
+        m_game->setGame(game);
+        if (m_gameWindow) m_gameWindow->view()->setGame(game);
+    });
+    connect(m_runner, &SessionRunner::gameEvent, this, [this](const core::SessionEvent& e) {
+        if (e.kind == core::SessionEventKind::TargetShown) {
+            m_view3d->setHighlightedTarget(e.target);
+            const RouletteGame* game = m_runner->game();
+            m_monitor->setMovement(game ? game->completedMovements() : 0, e.target);
+        } else if (e.kind == core::SessionEventKind::TargetDelivered || e.kind == core::SessionEventKind::TrialEnd ||
+                   e.kind == core::SessionEventKind::TrialAbort) {
+            m_monitor->setMovement({}, {});
+            m_view3d->setHighlightedTarget(-1);
+        }
+    });
+    connect(m_runner, &SessionRunner::frameReady, m_game, [this]() {
+        m_game->refresh();
+        if (m_gameWindow) m_gameWindow->view()->refresh();
+    });
+    connect(m_monitor, &CompensationMonitor::levelChanged, this, [this](AlertLevel level, double) {
+        m_view3d->setCompensationLevel(level == AlertLevel::Alert     ? ArmScene::Compensation::Alert
+                                       : level == AlertLevel::Caution ? ArmScene::Compensation::Caution
+                                                                      : ArmScene::Compensation::None);
+        m_runner->setCompensationCue(level == AlertLevel::Alert && m_settings->values().gameCueEnabled);
+    });
+    connect(m_runner, &SessionRunner::trialStored, this, [this](const TrialRecord& record) {
+        CompensationMap map;
+        if (record.analysis) map.addTrialResults(record.analysis->results, m_settings->values().alertDisplacementM);
+        m_map->setMap(map);
+    });
+    connect(m_runner, &SessionRunner::problem, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 15000); });
+
+    // When nothing runs, the virtual patient shows the whole chain working
+    // (simulated devices → online reconstruction → 3D view). A window started
+    // for a live session never starts it (startLiveSession before show()).
     m_player = new SimulatedPatientPlayer(this);
     connect(m_player, &SimulatedPatientPlayer::frameReady, this, &MainWindow::showFrame);
     connect(m_player, &SimulatedPatientPlayer::statusChanged, m_statusLive, &QLabel::setText);
-    if (QSettings().value(QStringLiteral("simulation/enabled"), true).toBool()) m_player->start();
+    m_demoWanted = QSettings().value(QStringLiteral("simulation/enabled"), true).toBool();
+
+    AccountSession& session = m_accounts->session();
+    connect(&session, &AccountSession::loggedIn, this, &MainWindow::onLoggedIn);
+    connect(&session, &AccountSession::aboutToLogOut, this, [this]() {
+        // The repository goes away with the user: store what runs first.
+        if (m_runner->isActive()) m_runner->abort();
+        m_runner->setRepository(nullptr);
+        destroyPatientViews();
+    });
+    connect(&session, &AccountSession::loggedOut, this, &MainWindow::onLoggedOut);
+    connect(&session, &AccountSession::locked, this, [this]() { m_pages->setCurrentWidget(m_lockedNotice); });
+    connect(&session, &AccountSession::unlocked, this, [this]() { m_pages->setCurrentWidget(m_tabs); });
+    connect(m_settings, &AppSettings::changed, this, &MainWindow::applySettings);
+    applySettings(m_settings->values());
+    retranslate();
+    onLoggedOut();
+}
+
+MainWindow::~MainWindow() {
+    // The runner's recording and worker threads end before the repository goes.
+    delete m_runner;
+    m_runner = nullptr;
+}
+
+bool MainWindow::logInAtStart() { return m_accounts->logInAtStart(); }
+
+void MainWindow::logInAs(const db::Actor& actor, const QString& displayName) {
+    m_accounts->session().logIn(actor, displayName);
+}
+
+void MainWindow::buildPatientViews(db::Repository& repository) {
+    destroyPatientViews();
+    QLayout* layout = m_patientsTab->layout();
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_patientViews = new QSplitter(Qt::Horizontal, m_patientsTab);
+    m_patientViews->setObjectName(QStringLiteral("patientViews"));
+    layout->addWidget(m_patientViews);
+    m_browser = new PatientBrowser(repository, m_patientViews);
+    m_patientList = new PatientListWidget(*m_browser, m_patientViews);
+    m_patientViews->addWidget(m_patientList);
+    auto* right = new QWidget(m_patientViews);
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    auto* record = new QTabWidget(right);
+    record->setObjectName(QStringLiteral("patientRecordTabs"));
+    m_editor = new PatientEditor(repository, &QDate::currentDate, m_patientViews);
+    m_editorWidget = new PatientEditorWidget(*m_editor, record);
+    m_history = new SessionHistoryWidget(repository, record);
+    record->addTab(m_editorWidget, tr("Record"));
+    record->addTab(m_history, tr("History"));
+    rightLayout->addWidget(record, 1);
+    m_startForPatient = new QPushButton(tr("Start a session for this patient"), right);
+    m_startForPatient->setObjectName(QStringLiteral("startSessionForPatient"));
+    m_startForPatient->setEnabled(false);
+    rightLayout->addWidget(m_startForPatient, 0, Qt::AlignRight);
+    m_patientViews->addWidget(right);
+    m_patientViews->setStretchFactor(0, 2);
+    m_patientViews->setStretchFactor(1, 3);
+
+    const auto choose = [this](qint64 id) {
+        if (id <= 0) return;
+        if (!m_editor->load(id)) {
+            statusBar()->showMessage(m_editor->loadError(), 10000);
+            return;
+        }
+        const db::Patient p = m_editor->draft();
+        const QString name = p.givenName + QLatin1Char(' ') + p.familyName;
+        m_history->setPatient(id, name);
+        m_sessionPage->setPatient(id, name, p.upperArmLengthM.value_or(0.30), p.forearmLengthM.value_or(0.25),
+                                  p.affectedSide);
+        m_startForPatient->setEnabled(true);
+    };
+    connect(m_patientList, &PatientListWidget::currentPatientChanged, this, choose);
+    connect(m_patientList, &PatientListWidget::patientActivated, this, choose);
+    connect(m_patientList, &PatientListWidget::newPatientRequested, this, [this]() {
+        m_editor->newPatient();
+        m_startForPatient->setEnabled(false);
+        m_editorWidget->setFocus();
+    });
+    connect(m_editor, &PatientEditor::saved, this, [this, choose](qint64 id) {
+        m_browser->refresh();
+        choose(id);
+    });
+    connect(m_history, &SessionHistoryWidget::sessionActivated, this, [this](qint64 sessionId) {
+        db::Repository* repo = m_accounts->session().repository();
+        if (repo == nullptr) return;
+        try {
+            SessionSummaryDialog dialog(*repo, sessionId, this);
+            dialog.exec();
+        } catch (const std::exception& e) {
+            statusBar()->showMessage(tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())), 10000);
+        }
+    });
+    connect(m_startForPatient, &QPushButton::clicked, this, [this]() { m_tabs->setCurrentWidget(m_sessionPage); });
+    connect(m_runner, &SessionRunner::phaseChanged, m_history, [this](SessionPhase phase) {
+        if (phase == SessionPhase::TrialSummary || phase == SessionPhase::Finished || phase == SessionPhase::Aborted) {
+            m_history->refresh();
+        }
+    });
+    m_browser->refresh();
+}
+
+void MainWindow::destroyPatientViews() {
+    delete m_patientViews;  // children: list, editor and history (each holds the repository)
+    m_patientViews = nullptr;
+    m_browser = nullptr;
+    m_patientList = nullptr;
+    m_editor = nullptr;
+    m_editorWidget = nullptr;
+    m_history = nullptr;
+    m_startForPatient = nullptr;
+}
+
+void MainWindow::onLoggedIn() {
+    AccountSession& session = m_accounts->session();
+    m_runner->setRepository(session.repository());
+    if (session.repository() != nullptr) buildPatientViews(*session.repository());
+    m_tabs->setCurrentWidget(m_patientsTab);
+    m_statusUser->setText(tr("Logged in: %1").arg(session.displayName()));
+    m_pages->setCurrentWidget(m_tabs);
+    if (m_demoWanted && m_live == nullptr && !m_runner->isActive()) m_player->start();
+}
+
+void MainWindow::onLoggedOut() {
+    m_player->stop();
+    m_statusUser->setText(tr("Nobody logged in"));
+    m_pages->setCurrentWidget(m_lockedNotice);
+}
+
+void MainWindow::applySettings(const SettingsValues& values) {
+    m_accounts->setIdleLockMinutes(values.idleLockMinutes);
+    CompensationMonitor::Params params = m_monitor->params();
+    params.cautionM = values.cautionDisplacementM;
+    params.alertM = values.alertDisplacementM;
+    params.ruleFraction = values.alertFractionOfMovement;
+    try {
+        m_monitor->setParams(params);
+    } catch (const std::invalid_argument& e) {
+        qWarning("compensation levels: %s", e.what());
+    }
+    m_banner->setLevels(values.cautionDisplacementM, values.alertDisplacementM);
+    m_sound->setEnabled(values.soundEnabled);
+    // The game for the patient: full screen on a second monitor when one is
+    // attached (and the setting allows it), otherwise beside the 3D view.
+    const bool wantWindow = values.gameScreen != QLatin1String(SettingsValues::kGameScreenWindow) &&
+                            RouletteWindow::patientScreen(QGuiApplication::screens(),
+                                                          QGuiApplication::primaryScreen()) != nullptr;
+    if (wantWindow && !m_gameWindow) {
+        m_gameWindow = new RouletteWindow(this);
+        m_gameWindow->setWindowFlag(Qt::Window);
+        m_gameWindow->view()->setGame(m_runner->game());
+        m_gameWindow->present();
+    } else if (!wantWindow && m_gameWindow) {
+        delete m_gameWindow;
+        m_gameWindow = nullptr;
+    }
+    m_sessionPage->setCompensationLevels(values.cautionDisplacementM, values.alertDisplacementM);
+    m_plots->model().setDisplacementLevels(values.cautionDisplacementM, values.alertDisplacementM);
+}
+
+void MainWindow::openSettings() {
+    SettingsDialog dialog(*m_settings, this);
+    dialog.exec();
 }
 
 void MainWindow::startLiveSession(const DeviceSetup& setup) {
+    m_demoWanted = false;
     m_player->stop();
     delete m_live;
     m_live = new DeviceSessionPlayer(setup, this);
     connect(m_live, &DeviceSessionPlayer::frameReady, this, &MainWindow::showFrame);
+    connect(m_live, &DeviceSessionPlayer::frameReady, m_plots, &LivePlotsPanel::addFrame);
     connect(m_live, &DeviceSessionPlayer::statusChanged, this, [this](const QString& text) {
         if (m_live->framesEmitted() == 0) m_statusLive->setText(text);
     });
@@ -87,44 +391,68 @@ void MainWindow::startLiveSession(const DeviceSetup& setup) {
 }
 
 void MainWindow::showFrame(const ArmFrame& frame) {
+    const QString source = m_runner->isActive() ? tr("Session")
+                                                : (m_live ? tr("Live session") : tr("Simulated patient"));
     if (!frame.valid) {
-        m_statusLive->setText(m_live ? tr("Live session: a sensor is missing") : tr("Simulated patient: a sensor is missing"));
+        m_statusLive->setText(tr("%1: a sensor is missing").arg(source));
         return;
     }
-    constexpr double kAlertM = 0.10;  // Passon et al. 2020 (docs/cli.md)
-    const bool alert = frame.shoulderDisplacementM > kAlertM;
+    const SettingsValues& levels = m_settings->values();
+    const bool alert = frame.shoulderDisplacementM > levels.alertDisplacementM;
     const auto deg = [&](int i) { return QString::number(frame.qRad[i] * 180.0 / M_PI, 'f', 0); };
     m_statusLive->setText(tr("%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · "
                              "pronation %5° · shoulder moved %6 cm%7")
                               .arg(deg(0), deg(1), deg(2), deg(3), deg(4))
                               .arg(frame.shoulderDisplacementM * 100.0, 0, 'f', 1)
                               .arg(alert ? tr(" — trunk compensation!") : QString())
-                              .arg(m_live ? tr("Live session") : tr("Simulated patient")));
-    if (ArmScene* scene = m_view3d->scene()) {
-        scene->setArmPoints(frame.shoulder_r, frame.elbow_r, frame.wrist_r);
-        scene->setCompensationAlert(alert);
-        m_view3d->view()->renderNow();
+                              .arg(source));
+    m_view3d->showFrame(frame);
+    // The live session and the demo have no compensation monitor of their
+    // own: colour the arm from the displacement directly.
+    if (!m_runner->isActive()) {
+        m_view3d->setCompensationLevel(alert ? ArmScene::Compensation::Alert
+                                             : (frame.shoulderDisplacementM > levels.cautionDisplacementM
+                                                    ? ArmScene::Compensation::Caution
+                                                    : ArmScene::Compensation::None));
     }
 }
 
-MainWindow::~MainWindow() = default;
-
 void MainWindow::createActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(m_accounts->lockAction());
+    file->addAction(m_accounts->logOutAction());
+    file->addSeparator();
+    QAction* settings = file->addAction(tr("&Settings…"), this, &MainWindow::openSettings);
+    settings->setObjectName(QStringLiteral("actionSettings"));
+    settings->setShortcut(QKeySequence::Preferences);
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setObjectName(QStringLiteral("actionQuit"));
+
+    QMenu* session = menuBar()->addMenu(tr("&Session"));
+    session->setObjectName(QStringLiteral("menuSession"));
+    session->addAction(m_sessionPage->startTrialAction());
+    session->addAction(m_sessionPage->pauseAction());
+    session->addAction(m_sessionPage->nextTrialAction());
+    session->addAction(m_sessionPage->endSessionAction());
+    session->addSeparator();
+    session->addAction(m_sessionPage->abortAction());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* reset = view->addAction(tr("&Reset 3D View"), m_view3d, &View3DPanel::resetCamera);
     reset->setShortcut(QKeySequence(Qt::Key_Home));
     reset->setObjectName(QStringLiteral("actionResetView"));
     reset->setEnabled(m_view3d->hasLiveView());
+    view->addActions(m_view3d->cameraActions());
+    view->addSeparator();
     QAction* fullScreen = view->addAction(tr("&Full Screen"));
     fullScreen->setShortcut(QKeySequence::FullScreen);
     fullScreen->setCheckable(true);
-    connect(fullScreen, &QAction::toggled, this,
-            [this](bool on) { on ? showFullScreen() : showNormal(); });
+    connect(fullScreen, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+
+    QMenu* admin = menuBar()->addMenu(tr("&Administration"));
+    admin->addAction(m_accounts->manageUsersAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About ArmRehab"), this, &MainWindow::showAbout);
@@ -141,10 +469,24 @@ void MainWindow::restoreWindowState() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (m_runner->isActive()) m_runner->abort();  // what was recorded stays; the trial is marked aborted
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
     event->accept();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(tr("ArmRehab"));
+    m_lockedNotice->setText(tr("ArmRehab is locked.\nLog in to see patients and run sessions."));
+    m_tabs->setTabText(m_tabs->indexOf(m_patientsTab), tr("&Patients"));
+    m_tabs->setTabText(m_tabs->indexOf(m_sessionPage), tr("&Session"));
+    m_statusDatabase->setText(tr("Database: %1").arg(m_database.location()));
 }
 
 void MainWindow::showAbout() {

@@ -29,6 +29,16 @@ add_test(NAME ui.main_window_offscreen COMMAND ui_main_window_offscreen_tests)
 set_tests_properties(ui.main_window_offscreen PROPERTIES
   ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")
 
+# A therapist's day end to end (offscreen): accounts, patient, a session of
+# two trials on the virtual patient, results in the database and on screen.
+add_executable(ui_workstation_tests workstation_test.cpp)
+set_target_properties(ui_workstation_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_workstation_tests PRIVATE armrehab_qtest_main armrehab_widget_test_support)
+armrehab_set_warnings(ui_workstation_tests)
+add_test(NAME ui.workstation COMMAND ui_workstation_tests)
+set_tests_properties(ui.workstation PROPERTIES
+  ENVIRONMENT "${ARMREHAB_TEST_ENV_OFFSCREEN}" LABELS "widgets")
+
 add_executable(ui_vtk_render_tests vtk_render_test.cpp)
 set_target_properties(ui_vtk_render_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_vtk_render_tests PRIVATE armrehab_qtest_main

@@ -6,6 +6,7 @@
 #include "core/session/session_io.h"
 #include "core/simulation/virtual_patient.h"
 #include "db/database.h"
+#include "db/schema.h"
 #include "devices/robot/replay_path.h"
 #include "devices/robot/robot_simulator.h"
 #include "devices/shimmer/session_motion.h"
@@ -14,6 +15,8 @@
 #include "ui/app_environment.h"
 #include "ui/live/simulated_patient_player.h"
 #include "ui/main_window.h"
+#include "ui/session/session_page.h"
+#include <QTabWidget>
 #include "ui/view3d/gl_support.h"
 #include "ui/view3d/view3d_panel.h"
 #include "ui/view3d/vtk_view_widget.h"
@@ -30,6 +33,17 @@
 
 using namespace armrehab;
 
+namespace {
+/// A therapist as the accounts feature logs one in (the log-in itself is
+/// tested in tests/ui/accounts).
+void logIn(ui::MainWindow& window) {
+    db::Actor actor;
+    actor.name = QStringLiteral("therapist");
+    actor.role = db::Role::Therapist;
+    window.logInAs(actor, QStringLiteral("Test Therapist"));
+}
+}  // namespace
+
 class MainWindowOffscreenTest : public QObject {
     Q_OBJECT
 
@@ -43,8 +57,10 @@ private slots:
     void window_shows_the_3d_fallback_and_closes_cleanly() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        db::Database database = db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
         auto* window = new ui::MainWindow(database);
+        logIn(*window);
+        window->workspace()->setCurrentWidget(window->sessionPage());  // the live 3D view's tab
         window->show();
         QVERIFY(QTest::qWaitForWindowExposed(window));
 
@@ -73,8 +89,9 @@ private slots:
 
     void the_virtual_patient_moves_while_no_sensor_is_paired() {
         QTemporaryDir dir;
-        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        db::Database database = db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
         ui::MainWindow window(database);
+        logIn(window);
         ui::SimulatedPatientPlayer* player = window.simulatedPatient();
         QVERIFY(player != nullptr);
         QVERIFY(player->isPlaying());
@@ -117,10 +134,11 @@ private slots:
         devices::RobotSimulator robot({}, devices::replayRobotSamples(sim.session.robot, false));
         robot.listen();
 
-        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        db::Database database = db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
         const QString folder = dir.filePath(QStringLiteral("session"));
         {
             ui::MainWindow window(database);
+            logIn(window);
             ui::DeviceSetup setup;
             setup.upperArm = armPty.devicePath();
             setup.shoulder = shoulderPty.devicePath();
@@ -158,7 +176,7 @@ private slots:
     void spanish_translation_is_compiled_in_and_used() {
         ui::installTranslations(*qApp, QStringLiteral("es"));
         QTemporaryDir dir;
-        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        db::Database database = db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
         ui::MainWindow window(database);
         auto* quit = window.findChild<QAction*>(QStringLiteral("actionQuit"));
         QVERIFY(quit != nullptr);

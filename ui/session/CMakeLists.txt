@@ -3,6 +3,8 @@ add_library(armrehab_ui_session STATIC
   session_page.cpp
   session_page.h
   session_runner.cpp
+  session_summary_dialog.cpp
+  session_summary_dialog.h
   session_runner.h
   trial_analysis.cpp
   trial_analysis.h

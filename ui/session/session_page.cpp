@@ -18,6 +18,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStackedWidget>
+#include <QSizePolicy>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -37,10 +38,22 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
     setObjectName(QStringLiteral("sessionPage"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    // Above: the setup form or the phase bar; below, always: the live area
+    // (the virtual patient's demo while idle) or the trial summary.
     m_stack = new QStackedWidget(this);
+    m_stack->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
     layout->addWidget(m_stack);
     buildSetup();
     buildPhaseBar();
+    m_body = new QStackedWidget(this);
+    m_liveArea = new QWidget(m_body);
+    m_liveArea->setObjectName(QStringLiteral("liveArea"));
+    auto* liveLayout = new QVBoxLayout(m_liveArea);
+    liveLayout->setContentsMargins(0, 0, 0, 0);
+    m_summary = new TrialSummaryWidget(m_body);
+    m_body->addWidget(m_liveArea);
+    m_body->addWidget(m_summary);
+    layout->addWidget(m_body, 1);
 
     // Actions with shortcuts; the window also puts them in its Session menu.
     m_startTrial = new QAction(this);
@@ -170,7 +183,6 @@ void SessionPage::buildSetup() {
     m_start->setFont(scaled(m_start->font(), 1.3, true));
     m_start->setMinimumHeight(m_start->fontMetrics().height() * 2);
     outer->addWidget(m_start, 0, Qt::AlignLeft);
-    outer->addStretch(1);
     connect(m_start, &QPushButton::clicked, this, &SessionPage::startFromForm);
     connect(m_trialCount, &QSpinBox::valueChanged, this, &SessionPage::rebuildTrialRows);
     connect(m_source, &QComboBox::currentIndexChanged, this, [this]() {
@@ -200,7 +212,9 @@ void SessionPage::rebuildTrialRows() {
         m_trialRows->addWidget(box);
         m_restraint.push_back(box);
     }
-    retranslate();
+    for (std::size_t i = 0; i < m_restraint.size(); ++i) {
+        m_restraint[i]->setText(tr("Trial %1 with trunk restraint").arg(i + 1));
+    }
 }
 
 void SessionPage::buildPhaseBar() {
@@ -254,15 +268,6 @@ void SessionPage::buildPhaseBar() {
     }
     bar->addLayout(buttons, 1);
     layout->addLayout(bar);
-    m_body = new QStackedWidget(m_session);
-    m_liveArea = new QWidget(m_body);
-    m_liveArea->setObjectName(QStringLiteral("liveArea"));
-    auto* liveLayout = new QVBoxLayout(m_liveArea);
-    liveLayout->setContentsMargins(0, 0, 0, 0);
-    m_summary = new TrialSummaryWidget(m_body);
-    m_body->addWidget(m_liveArea);
-    m_body->addWidget(m_summary);
-    layout->addWidget(m_body, 1);
     m_stack->addWidget(m_session);
 }
 

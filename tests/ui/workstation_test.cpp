@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A therapist's day on the workstation, end to end on the offscreen platform:
+// the first run creates the administrator, the administrator creates a
+// therapist, the therapist logs in, creates a patient (undoing one edit),
+// runs a session of two roulette trials on the virtual patient at an
+// accelerated clock (the second without trunk restraint, with strong
+// compensation), and the clinic database then holds both trials with 24
+// movements each, ROM per joint within 2° of the simulator's own truth and
+// compensation events only in the compensating trial; the summary on screen
+// shows the stored numbers. Every screen on the way is saved in English and
+// Spanish under the build's screenshots/.
+
+#include "qtest_main.h"
+#include "widget_test_support.h"
+
+#include "db/database.h"
+#include "db/repository.h"
+#include "db/schema.h"
+#include "ui/accounts/account_dialogs.h"
+#include "ui/accounts/accounts_controller.h"
+#include "ui/main_window.h"
+#include "ui/patients/patient_editor.h"
+#include "ui/patients/patient_widgets.h"
+#include "ui/session/session_summary_dialog.h"
+#include "ui/session/session_page.h"
+#include "ui/session/session_runner.h"
+#include "ui/session/trial_summary_widget.h"
+#include "ui/session/virtual_session.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPushButton>
+#include <QSet>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace armrehab;
+using armrehab::ui::SessionPhase;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// The same screen in both languages: `<name>-en.png` and `<name>-es.png`.
+void shoot(QWidget* widget, const QString& name) {
+    QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-en")).isEmpty());
+    test::ScopedLanguage spanish(QStringLiteral("es"));
+    QCoreApplication::processEvents();
+    QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-es")).isEmpty());
+}
+
+void type(QLineEdit* edit, const QString& text) {
+    QVERIFY(edit != nullptr);
+    edit->clear();
+    QTest::keyClicks(edit, text);
+}
+
+}  // namespace
+
+class WorkstationTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void a_therapists_day_from_first_run_to_stored_results() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        db::Database database =
+            db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
+        QSettings().setValue(QStringLiteral("simulation/enabled"), false);  // no demo: the session is the test
+        ui::MainWindow window(database);
+        window.resize(1366, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        shoot(&window, QStringLiteral("workstation-locked"));
+        ui::AccountsController& accounts = *window.accounts();
+
+        // 1. First run: the database has no account, the administrator is created.
+        QVERIFY(accounts.firstRunLogic().isNeeded());
+        {
+            ui::FirstRunDialog first(accounts.firstRunLogic(), &window);
+            first.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&first));
+            type(first.form()->userNameEdit(), QStringLiteral("admin"));
+            type(first.form()->displayNameEdit(), QStringLiteral("Clinic Administrator"));
+            type(first.form()->passwordEdit(), QStringLiteral("Correct-Horse-42"));
+            type(first.form()->confirmationEdit(), QStringLiteral("Correct-Horse-42"));
+            shoot(&first, QStringLiteral("first-run"));
+            QVERIFY(first.createButton()->isEnabled());
+            QTest::mouseClick(first.createButton(), Qt::LeftButton);
+            QVERIFY2(accounts.session().isLoggedIn(), qPrintable(first.message()));
+        }
+        QVERIFY(accounts.session().isAdministrator());
+        QVERIFY(!accounts.firstRunLogic().isNeeded());
+
+        // 2. The administrator creates a therapist.
+        {
+            ui::UserAdminModel model(accounts.store(), accounts.firstRunLogic().params(), accounts.session());
+            const ui::AccountOutcome created = model.createTherapist(
+                QStringLiteral("ana"), QStringLiteral("Ana García"), QStringLiteral("Blue-Sky-Rehab-7"),
+                QStringLiteral("Blue-Sky-Rehab-7"));
+            QVERIFY2(created.ok, qPrintable(created.message));
+            ui::UserManagementDialog users(model, &window);
+            users.resize(800, 400);
+            users.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&users));
+            QVERIFY(model.rowOf(QStringLiteral("ana")) >= 0);
+            shoot(&users, QStringLiteral("user-management"));
+        }
+
+        // 3. The therapist logs in (the administrator logs out first).
+        accounts.session().logOut();
+        QVERIFY(!accounts.session().isLoggedIn());
+        {
+            ui::LoginDialog login(accounts.loginLogic(), &window);
+            login.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&login));
+            type(login.userNameEdit(), QStringLiteral("ana"));
+            type(login.passwordEdit(), QStringLiteral("Blue-Sky-Rehab-7"));
+            shoot(&login, QStringLiteral("login"));
+            QTest::mouseClick(login.logInButton(), Qt::LeftButton);
+            QVERIFY2(accounts.session().isLoggedIn(), qPrintable(login.message()));
+        }
+        QVERIFY(!accounts.session().isAdministrator());
+        QCOMPARE(accounts.session().actor().name, QStringLiteral("ana"));
+        db::Repository& repo = *accounts.session().repository();
+
+        // 4. A new patient in the record editor, with one edit undone.
+        window.workspace()->setCurrentWidget(window.patientsTab());
+        ui::PatientListWidget* list = window.patientList();
+        QVERIFY(list != nullptr);
+        QVERIFY(list->showsEmptyState());
+        shoot(&window, QStringLiteral("patients-empty"));
+        list->newPatientAction()->trigger();
+        ui::PatientEditor* editor = window.patientEditor();
+        using Field = ui::PatientEditor::Field;
+        const auto set = [&](Field f, const QVariant& v) {
+            editor->edit(f, v);
+            editor->finishEdit();
+        };
+        set(Field::RecordNumber, QStringLiteral("HC-2026-0042"));
+        set(Field::FamilyName, QStringLiteral("Muñoz"));
+        set(Field::GivenName, QStringLiteral("José"));
+        set(Field::AffectedSide, QStringLiteral("right"));
+        set(Field::UpperArmCm, QLocale().toString(31.0, 'f', 1));
+        set(Field::ForearmCm, QLocale().toString(26.0, 'f', 1));
+        // A forearm of 99 cm is refused next to the field; undo restores 26 cm.
+        set(Field::ForearmCm, QLocale().toString(99.0, 'f', 1));
+        QVERIFY(!editor->problem(Field::ForearmCm).isEmpty());
+        QVERIFY(!window.patientEditorWidget()->saveButton()->isEnabled());
+        shoot(&window, QStringLiteral("patient-editor-invalid"));
+        editor->undoStack()->undo();
+        QCOMPARE(editor->value(Field::ForearmCm).toString(), QLocale().toString(26.0, 'f', 1));
+        QVERIFY(editor->problem(Field::ForearmCm).isEmpty());
+        QVERIFY(window.patientEditorWidget()->saveButton()->isEnabled());
+        QTest::mouseClick(window.patientEditorWidget()->saveButton(), Qt::LeftButton);
+        const qint64 patientId = editor->patientId();
+        QVERIFY2(patientId > 0, qPrintable(editor->saveError()));
+        const db::Patient savedPatient = repo.patient(patientId);
+        QCOMPARE(savedPatient.familyName, QStringLiteral("Muñoz"));
+        QVERIFY(savedPatient.forearmLengthM && std::abs(*savedPatient.forearmLengthM - 0.26) < 1e-9);
+        QVERIFY(!list->showsEmptyState());
+        shoot(&window, QStringLiteral("patients-list"));
+
+        // 5. The session: two trials on the virtual patient at 40×.
+        ui::SessionPage* page = window.sessionPage();
+        ui::SessionRunner* runner = window.sessionRunner();
+        window.workspace()->setCurrentWidget(page);  // the saved patient is the session's patient
+        auto* speed = page->findChild<QDoubleSpinBox*>(QStringLiteral("setupSpeed"));
+        QVERIFY(speed != nullptr);
+        speed->setValue(40.0);
+        auto* restraint1 = page->findChild<QCheckBox*>(QStringLiteral("setupRestraint1"));
+        auto* restraint2 = page->findChild<QCheckBox*>(QStringLiteral("setupRestraint2"));
+        QVERIFY(restraint1 && restraint2);
+        QVERIFY(restraint1->isChecked());   // default plan: restrained first …
+        QVERIFY(!restraint2->isChecked());  // … then without restraint
+        shoot(&window, QStringLiteral("session-setup"));
+
+        // One screenshot of each phase as it comes.
+        QSet<SessionPhase> shot;
+        connect(runner, &ui::SessionRunner::phaseChanged, this, [&](SessionPhase phase) {
+            if (shot.contains(phase)) return;
+            shot.insert(phase);
+            shoot(&window, QStringLiteral("session-%1").arg(QString::fromLatin1(ui::phaseName(phase)).replace(' ', '-')));
+        });
+        auto* start = page->findChild<QPushButton*>(QStringLiteral("setupStart"));
+        QVERIFY(start != nullptr);
+        QTest::mouseClick(start, Qt::LeftButton);
+        QVERIFY2(QTest::qWaitForWindowExposed(&window) && runner->phase() != SessionPhase::Failed,
+                 qPrintable(runner->lastProblem()));
+        const auto waitFor = [&](SessionPhase phase) {
+            return QTest::qWaitFor([&] { return runner->phase() == phase || runner->phase() == SessionPhase::Failed; },
+                                   300000) &&
+                   runner->phase() == phase;
+        };
+        for (int trial = 1; trial <= 2; ++trial) {
+            QVERIFY2(waitFor(SessionPhase::ReadyForTrial), qPrintable(runner->lastProblem()));
+            page->startTrialAction()->trigger();
+            QCOMPARE(runner->phase(), SessionPhase::TrialRunning);
+            QVERIFY2(waitFor(SessionPhase::TrialSummary), qPrintable(runner->lastProblem()));
+            // The summary shows what the database holds.
+            const ui::TrialRecord& record = runner->trials()[static_cast<std::size_t>(trial - 1)];
+            QVERIFY2(record.analysis.has_value(), qPrintable(record.analysisError));
+            const db::TrialResults stored = repo.trialResults(record.trialId);
+            ui::TrialSummaryWidget* summary = page->summary();
+            for (const db::JointRange& j : stored.rom) {
+                QCOMPARE(summary->romText(j.joint), QLocale().toString(j.rangeRad * 180.0 / M_PI, 'f', 1));
+            }
+            QVERIFY(summary->headline().startsWith(QStringLiteral("%1 of 24").arg(stored.movementsDetected)));
+            QCOMPARE(summary->compensationEventsShown(), static_cast<int>(stored.compensationEvents.size()));
+            shoot(&window, QStringLiteral("session-summary-trial%1").arg(trial));
+            page->nextTrialAction()->trigger();
+        }
+        QCOMPARE(runner->phase(), SessionPhase::Finished);
+
+        // 6. What the clinic database holds, against the simulator's truth.
+        const std::vector<db::Trial> trials = repo.sessionTrials(runner->sessionId());
+        QCOMPARE(trials.size(), std::size_t(2));
+        const ui::VirtualSession* truth = runner->virtualSession();
+        QVERIFY(truth != nullptr);
+        for (std::size_t k = 0; k < 2; ++k) {
+            QCOMPARE(trials[k].status, QStringLiteral("complete"));
+            QCOMPARE(trials[k].trunkRestraint, k == 0);
+            const db::TrialResults r = repo.trialResults(trials[k].id);
+            QCOMPARE(r.movementsDetected, 24);
+            const core::JointVector rom = ui::truthRangeOfMotion(truth->trials[k]);
+            QCOMPARE(r.rom.size(), std::size_t(5));
+            for (const db::JointRange& j : r.rom) {
+                const double err = std::abs(j.rangeRad - rom[static_cast<int>(j.joint)]);
+                QVERIFY2(err < 2.0 * kDeg, qPrintable(QStringLiteral("trial %1 q%2: %3° stored vs %4° true")
+                                                          .arg(k + 1)
+                                                          .arg(static_cast<int>(j.joint) + 1)
+                                                          .arg(j.rangeRad / kDeg, 0, 'f', 2)
+                                                          .arg(rom[static_cast<int>(j.joint)] / kDeg, 0, 'f', 2)));
+            }
+            if (k == 0) QVERIFY2(r.compensationEvents.empty(), "compensation in the restrained trial");
+            else QVERIFY2(!r.compensationEvents.empty(), "no compensation in the compensating trial");
+        }
+        const std::vector<db::SessionSummary> history = repo.sessionHistory(patientId);
+        QCOMPARE(history.size(), std::size_t(1));
+        QCOMPARE(history[0].trials, 2);
+        QCOMPARE(history[0].movements, 48);
+        // The patient's history lists the session and opens its summary.
+        window.workspace()->setCurrentWidget(window.patientsTab());
+        QCOMPARE(window.sessionHistory()->model()->rowCount(), 1);
+        shoot(&window, QStringLiteral("patient-history"));
+        ui::SessionSummaryDialog summaryDialog(repo, runner->sessionId(), &window);
+        QCOMPARE(summaryDialog.trialCount(), 2);
+        summaryDialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&summaryDialog));
+        shoot(&summaryDialog, QStringLiteral("session-summary-dialog"));
+    }
+};
+
+ARMREHAB_QTEST_MAIN(WorkstationTest)
+#include "workstation_test.moc"
