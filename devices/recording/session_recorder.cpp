@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace armrehab::devices {
@@ -24,9 +26,21 @@ std::string systemError(const std::filesystem::path& file, const char* what, int
     return file.string() + ": " + what + ": " + std::strerror(err);
 }
 
+/// Opens `file` for the owner only (0600 whatever the umask: health data).
+std::FILE* openPrivate(const std::filesystem::path& file, int flags, const char* mode) {
+    const int fd = ::open(file.c_str(), flags | O_CLOEXEC, S_IRUSR | S_IWUSR);
+    if (fd < 0) return nullptr;
+    if (::fchmod(fd, S_IRUSR | S_IWUSR) != 0) {
+        // A device such as /dev/full (tests) cannot be chmod'ed; a regular file of ours always can.
+    }
+    std::FILE* f = ::fdopen(fd, mode);
+    if (!f) ::close(fd);
+    return f;
+}
+
 void writeAtomically(const std::filesystem::path& file, const std::string& text) {
     const std::filesystem::path tmp = file.string() + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    std::FILE* f = openPrivate(tmp, O_WRONLY | O_CREAT | O_TRUNC, "wb");
     if (!f) throw std::runtime_error(systemError(tmp, "cannot create", errno));
     const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && ::fdatasync(::fileno(f)) == 0;
     const int err = errno;
@@ -59,7 +73,7 @@ void cutTornRow(const std::filesystem::path& file) {
 }
 
 std::FILE* openCsv(const std::filesystem::path& file, const char* header) {
-    std::FILE* f = std::fopen(file.c_str(), "ab");
+    std::FILE* f = openPrivate(file, O_WRONLY | O_CREAT | O_APPEND, "ab");
     if (!f) throw std::runtime_error(systemError(file, "cannot create", errno));
     std::setvbuf(f, nullptr, _IOLBF, 1 << 16);  // every row reaches the OS at its newline
     if (std::fputs(header, f) < 0 || std::fflush(f) != 0) {
@@ -77,6 +91,9 @@ SessionRecorder::SessionRecorder(const std::filesystem::path& dir, const std::st
     // A file-size limit (RLIMIT_FSIZE) must fail the write with EFBIG, not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);
     std::filesystem::create_directories(dir);
+    // The session folder is the owner's only (0700 whatever the umask): on a
+    // shared workstation no other account may read a patient's movements.
+    std::filesystem::permissions(dir, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
     if (std::filesystem::exists(dir / "meta.json")) {
         throw std::runtime_error((dir / "meta.json").string() + ": a session is already recorded here");
     }

@@ -11,6 +11,7 @@
 // once a second (a power loss loses at most the last second). meta.json carries
 // an extra key "recording": {"state": "running" | "complete" | "interrupted"}
 // (readers ignore extra keys), replaced atomically (write + rename).
+// The folder is created 0700 and every file 0600 whatever the umask (health data).
 // recoverSession() truncates a torn last line and marks a "running" session as
 // "interrupted". Not thread-safe: one recorder per session, used by one thread.
 

@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -273,6 +275,29 @@ TEST(SessionEvents, RowsBreakingTheContractAreRefusedAndNothingIsWritten) {
     ASSERT_EQ(rows.size(), 2u);
     EXPECT_EQ(rows[1].kind, "target_shown");
     EXPECT_EQ(rows[1].target, 7);
+}
+
+TEST(SessionPrivacy, TheFolderAndEveryFileAreOwnerOnlyWhateverTheUmask) {
+    QTemporaryDir dir;
+    const mode_t old = ::umask(0);  // the most permissive umask: files would be 0666
+    const std::filesystem::path d = dir.filePath(QStringLiteral("s")).toStdString();
+    {
+        SessionRecorder rec(d, "{}");
+        const double p[3] = {0, 0, 0}, q[4] = {1, 0, 0, 0};
+        rec.appendRobot(0.0, p, q);
+        rec.appendEvent(0.0, "trial_start", -1, 1);
+        rec.updateMeta("{}");
+        rec.finish();
+    }
+    ::umask(old);
+    using P = std::filesystem::perms;
+    EXPECT_EQ(std::filesystem::status(d).permissions() & P::all, P::owner_all);
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(d)) {
+        ++files;
+        EXPECT_EQ(e.status().permissions() & P::all, P::owner_read | P::owner_write) << e.path();
+    }
+    EXPECT_EQ(files, 5);  // meta.json and the four CSVs
 }
 
 TEST(SessionEvents, ATornEventRowIsCutByRecovery) {
