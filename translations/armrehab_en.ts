@@ -21,19 +21,181 @@
     </message>
 </context>
 <context>
+    <name>armrehab::ui::AccountForm</name>
+    <message>
+        <source>e.g. mgarcia</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;User name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Full name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Repeat password:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::AccountsController</name>
+    <message>
+        <source>Log &amp;out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Lock screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Accounts…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End your session; the next user logs in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hide patient data until you enter your password again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create therapist accounts, reset passwords, deactivate accounts</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::AccountsLogic</name>
+    <message>
+        <source>At least %1 characters, not containing the user name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Too short: %1 of at least %2 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The password must not contain the user name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passwords differ.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a user name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A user name has no spaces.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the person&apos;s full name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::AppSettings</name>
+    <message>
+        <source>Choose English or Spanish.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a caution level between %1 and %2 cm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter an alert level between %1 and %2 cm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The alert level must be above the caution level (%1 cm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a share of the movement between %1 and %2 %.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter between %1 and %2 minutes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose where the game is shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::CompensationBanner</name>
+    <message>
+        <source>ALERT: trunk compensation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CAUTION: trunk moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trunk position OK</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder %1 cm from its start position (alert level %2 cm). Ask the patient to sit back and keep the trunk still.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder %1 cm from its start position (caution level %2 cm, therapist-set, not evidence-based for stroke).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder within %1 cm of its start position.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::CompensationMapWidget</name>
+    <message>
+        <source>Target %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compensation map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target %1: alerts %2, cautions %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No compensation events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compensation events per target direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No compensation events in this trial.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alerts: %1 · Cautions: %2 · darker = more events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 without a target.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::DeviceSessionPlayer</name>
-    <message>
-        <source>robot: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recording stopped: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot record the session: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>%1 %2 % lost</source>
         <translation type="unfinished"></translation>
@@ -51,14 +213,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>robot %1 % lost</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>robot connecting…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>recording %1 s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -70,19 +224,192 @@
         <source>Live session · %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Cannot open %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::DisplacementChart</name>
+    <message>
+        <source>Shoulder displacement from the reference position (cm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder displacement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Caution %1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alert %1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No data yet: the displacement appears once the arm is calibrated and the trial runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::FirstRunDialog</name>
+    <message>
+        <source>Welcome to ArmRehab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This database has no accounts yet. Create the administrator: the administrator adds the therapists and can reset their passwords.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Create administrator</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::FirstRunLogic</name>
+    <message>
+        <source>An administrator already exists: log in instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The administrator could not be created: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::JointAnglesChart</name>
+    <message>
+        <source>Joint angles, last %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No data yet: the angles appear once the arm is calibrated and the trial runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::JointNames</name>
+    <message>
+        <source>Shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elbow flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forearm pronation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::LoginDialog</name>
+    <message>
+        <source>Screen locked — ArmRehab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log in — ArmRehab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session of %1 is locked. Enter the password to continue, or log in as another user (this logs %1 out).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log in with your ArmRehab account.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log-in message</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;User name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Unlock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Log in</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::LoginLogic</name>
+    <message>
+        <source>This account is locked after %1 failed log-ins. Try again in %2 min, or ask an administrator to unlock it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter your user name and password.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This account is deactivated. Ask an administrator to reactivate it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The user name or password is not correct.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database could not check the log-in: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::MainWindow</name>
     <message>
         <source>ArmRehab</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Patients</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Patient list</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -138,15 +465,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Simulated patient: a sensor is missing</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source> — trunk compensation!</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Live session: a sensor is missing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -159,6 +478,1041 @@
     </message>
     <message>
         <source>Simulated patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start a session for this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Logged in: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nobody logged in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a sensor is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Administration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ArmRehab is locked.
+Log in to see patients and run sessions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::PatientChoices</name>
+    <message>
+        <source>Female</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Male</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ambidextrous</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::PatientEditor</name>
+    <message>
+        <source>record number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>family name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>given name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>date of birth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dominant side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>onset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>upper arm length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forearm length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient record could not be opened: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a number in cm, e.g. %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expected between %1 and %2 cm, got %3 cm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the clinic&apos;s record number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At most 40 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another patient has this record number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the family name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The date of birth is in the future.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expected a date after 1900.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The onset is in the future.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The onset is before the date of birth.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correct the marked fields first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The record could not be saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::PatientEditorWidget</name>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. ischaemic stroke, left MCA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cm (%1–%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>acromion to elbow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>elbow to wrist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Record number:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Family name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Given name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of &amp;birth:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Se&amp;x:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Affected side:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Dominant side:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>D&amp;iagnosis:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Onset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper ar&amp;m length:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forearm leng&amp;th:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Notes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the patient record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the patient record (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2 — record %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter at least the record number and the family name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correct the marked fields to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::PatientFilterProxy</name>
+    <message>
+        <source>Record no.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Family name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Given name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::PatientListWidget</name>
+    <message>
+        <source>Search record number or name (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Any affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New patient…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create a patient record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Find patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search the patient list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patients yet. Create the first record to start a session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create the first patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patient matches the filter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patient matches “%1”. Check the spelling, or create a new patient (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::RomChart</name>
+    <message>
+        <source>Range of motion so far (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This trial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous session (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No previous session for this patient: nothing to compare with yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::RouletteWidget</name>
+    <message>
+        <source>Roulette game</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Get ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bring the wrench to the centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reach for the lit box</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold still to pick it up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bring the box to the centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Great, that was quick!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Halfway there, keep going!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Just one more box!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial complete. Great work!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused. Rest a moment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The trial has stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waiting for the exercise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boxes: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sit back: keep your back against the chair</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::RouletteWindow</name>
+    <message>
+        <source>ArmRehab: roulette</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SessionHistoryDisplay</name>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Movements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max. shoulder displacement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compensation events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SessionHistoryWidget</name>
+    <message>
+        <source>Sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the results of the selected session (Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient to see their sessions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sessions yet for this patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SessionPage</name>
+    <message>
+        <source>Abort the session?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The trial in progress is stored as aborted; everything recorded so far is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording to replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 with trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient in the patient list first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the recording to replay.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session could not go on: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>still</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Movement %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patient chosen yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;ource</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Virtual patient (simulation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paired sensors and robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Playback &amp;speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Start session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stillness</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preparing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulating the virtual patient for the game&apos;s targets.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening the recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration 1/2: sensor on the dock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave the shoulder sensor on the robot&apos;s dock and do not touch it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration: sensor to the shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Strap the shoulder sensor on the patient&apos;s shoulder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration 2/2: reference pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient holds the reference posture still: upper arm hanging, elbow at 90°, hand on the handle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready for trial %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With trunk restraint. Press Start trial (F5) when the patient is ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without trunk restraint. Press Start trial (F5) when the patient is ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Space pauses, Esc aborts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Press Space to resume.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysing trial %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstructing the recording at full accuracy.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next trial: F6. End the session: Ctrl+E.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last trial done. F6 ends the session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session finished</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The results are stored in the patient&apos;s history.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session aborted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Everything recorded until the abort is kept; the trial is marked aborted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start trial (F5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next trial (F6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done (F6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End session (Ctrl+E)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Abort (Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Start Trial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pause / Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Next Trial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Abort Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;End Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SessionRunner</name>
+    <message>
+        <source>expected at least one trial, got none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log in before starting a session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>choose a patient before starting a session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a playback speed &gt; 0, got %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no folder for the session&apos;s recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open the recording %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paired devices are started from the devices page</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the virtual patient could not be simulated: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the source has no session facts (meta.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot record the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording stopped: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot store the session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the roulette cannot be set up: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot store trial %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SessionSummaryDialog</name>
+    <message>
+        <source>Session summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no results were stored for this trial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 (aborted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This session has no trials.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A therapist-set tier below the alert; not evidence-based for stroke.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> % of the movement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play a sound on alerts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show a cue to the patient in the game</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Second monitor when attached, otherwise a tab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Always a tab of the main window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monitor %1: %2 (%3 × %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>La&amp;nguage:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new language takes effect at the next start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Lock the screen after:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trunk compensation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Caution at shoulder displacement:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Alert at shoulder displacement:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alert when above it for &amp;more than:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). These levels apply to every patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback and game</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the &amp;game on:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monitor %1 (not attached)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -174,6 +1528,250 @@
     </message>
 </context>
 <context>
+    <name>armrehab::ui::TrialSummaryWidget</name>
+    <message>
+        <source>Shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elbow flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forearm pronation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 — with trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 — without trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Min … max (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Movement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder moved (cm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elbow ROM (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Abduction ROM (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No results for this trial: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 movements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shoulder moved up to %1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped early (aborted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not observed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No trunk compensation in this trial.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Trunk compensation: %n event(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::UserAdminModel</name>
+    <message>
+        <source>Only an administrator can manage accounts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The change could not be saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The user name &apos;%1&apos; is taken.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select an account first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>You cannot deactivate your own account.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Administrator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Deactivated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Locked until %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Active</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::UserManagementDialog</name>
+    <message>
+        <source>Accounts — ArmRehab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accounts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New therapist…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create a therapist account (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Reset password…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Deactivate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Un&amp;lock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;activate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New therapist — ArmRehab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The therapist logs in with this user name and password; tell them the password in person.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Create account</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Account %1 created.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select an account first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset password — ArmRehab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New password for %1. Their failed log-ins are cleared.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Set password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Password of %1 changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Account %1 reactivated.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Account %1 deactivated: it can no longer log in.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Account %1 unlocked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::View3DPanel</name>
     <message>
         <source>Drag to rotate, right-drag or wheel to zoom, middle-drag to pan. Press Home to reset the view.</source>
@@ -181,6 +1779,34 @@
     </message>
     <message>
         <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Joint angles, alerts and recording keep working; the 3D arm is shown when the application runs on a display with OpenGL 3.2 or later.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist&apos;s view: behind the patient, above the treated arm (key 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Side view, from the treated arm&apos;s side (key 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Top view, the patient at the bottom of the picture (key 3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm: %1 no compensation %2 caution %3 alert &amp;nbsp; %4 reference shoulder and its displacement</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1,238 +1,1865 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
-<context>
-    <name>armrehab::ui</name>
-    <message>
-        <source>The display platform &quot;%1&quot; has no OpenGL.</source>
-        <translation>La plataforma de visualización «%1» no tiene OpenGL.</translation>
-    </message>
-    <message>
-        <source>No OpenGL context could be created.</source>
-        <translation>No se pudo crear un contexto OpenGL.</translation>
-    </message>
-    <message>
-        <source>The OpenGL context could not be made current.</source>
-        <translation>No se pudo activar el contexto OpenGL.</translation>
-    </message>
-    <message>
-        <source>OpenGL %1.%2 found; the 3D view needs 3.2 or later.</source>
-        <translation>Se encontró OpenGL %1.%2; la vista 3D necesita la versión 3.2 o posterior.</translation>
-    </message>
-</context>
-<context>
-    <name>armrehab::ui::DeviceSessionPlayer</name>
-    <message>
-        <source>robot: %1</source>
-        <translation>robot: %1</translation>
-    </message>
-    <message>
-        <source>Recording stopped: %1</source>
-        <translation>Grabación detenida: %1</translation>
-    </message>
-    <message>
-        <source>Cannot record the session: %1</source>
-        <translation>No se puede grabar la sesión: %1</translation>
-    </message>
-    <message>
-        <source>%1 %2 % lost</source>
-        <translation>%1 %2 % perdido</translation>
-    </message>
-    <message>
-        <source>%1 connecting…</source>
-        <translation>%1 conectando…</translation>
-    </message>
-    <message>
-        <source>upper arm</source>
-        <translation>brazo</translation>
-    </message>
-    <message>
-        <source>shoulder</source>
-        <translation>hombro</translation>
-    </message>
-    <message>
-        <source>robot %1 % lost</source>
-        <translation>robot %1 % perdido</translation>
-    </message>
-    <message>
-        <source>robot connecting…</source>
-        <translation>robot conectando…</translation>
-    </message>
-    <message>
-        <source>recording %1 s</source>
-        <translation>grabando %1 s</translation>
-    </message>
-    <message>
-        <source>calibration: %1</source>
-        <translation>calibración: %1</translation>
-    </message>
-    <message>
-        <source>Live session · %1</source>
-        <translation>Sesión en vivo · %1</translation>
-    </message>
-</context>
-<context>
-    <name>armrehab::ui::MainWindow</name>
-    <message>
-        <source>ArmRehab</source>
-        <translation>ArmRehab</translation>
-    </message>
-    <message>
-        <source>Patients</source>
-        <translation>Pacientes</translation>
-    </message>
-    <message>
-        <source>Patient list</source>
-        <translation>Lista de pacientes</translation>
-    </message>
-    <message>
-        <source>Database: %1</source>
-        <translation>Base de datos: %1</translation>
-    </message>
-    <message>
-        <source>3D view: OpenGL %1.%2 (%3)</source>
-        <translation>Vista 3D: OpenGL %1.%2 (%3)</translation>
-    </message>
-    <message>
-        <source>3D view unavailable: %1</source>
-        <translation>Vista 3D no disponible: %1</translation>
-    </message>
-    <message>
-        <source>&amp;File</source>
-        <translation>&amp;Archivo</translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation>&amp;Salir</translation>
-    </message>
-    <message>
-        <source>&amp;View</source>
-        <translation>&amp;Ver</translation>
-    </message>
-    <message>
-        <source>&amp;Reset 3D View</source>
-        <translation>&amp;Restablecer vista 3D</translation>
-    </message>
-    <message>
-        <source>&amp;Full Screen</source>
-        <translation>&amp;Pantalla completa</translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation>A&amp;yuda</translation>
-    </message>
-    <message>
-        <source>&amp;About ArmRehab</source>
-        <translation>&amp;Acerca de ArmRehab</translation>
-    </message>
-    <message>
-        <source>About &amp;Qt</source>
-        <translation>Acerca de &amp;Qt</translation>
-    </message>
-    <message>
-        <source>About ArmRehab</source>
-        <translation>Acerca de ArmRehab</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;ArmRehab %1&lt;/h3&gt;&lt;p&gt;Robot-aided upper-limb rehabilitation with live reconstruction of the arm from the robot&apos;s handle and two wearable sensors.&lt;/p&gt;&lt;p&gt;Database: %2&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;ArmRehab %1&lt;/h3&gt;&lt;p&gt;Rehabilitación de miembro superior asistida por robot, con reconstrucción en directo del brazo a partir del mango del robot y dos sensores portátiles.&lt;/p&gt;&lt;p&gt;Base de datos: %2&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Simulated patient: a sensor is missing</source>
-        <translation>Paciente simulado: falta un sensor</translation>
-    </message>
-    <message>
-        <source> — trunk compensation!</source>
-        <translation> — ¡compensación con el tronco!</translation>
-    </message>
-    <message>
-        <source>Live session: a sensor is missing</source>
-        <translation>Sesión en vivo: falta un sensor</translation>
-    </message>
-    <message>
-        <source>%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
-        <translation>%8 · abducción %1° · flexión %2° · rotación %3° · codo %4° · pronación %5° · hombro desplazado %6 cm%7</translation>
-    </message>
-    <message>
-        <source>Live session</source>
-        <translation>Sesión en vivo</translation>
-    </message>
-    <message>
-        <source>Simulated patient</source>
-        <translation>Paciente simulado</translation>
-    </message>
-</context>
-<context>
-    <name>armrehab::ui::SimulatedPatientPlayer</name>
-    <message>
-        <source>Simulated patient: preparing…</source>
-        <translation>Paciente simulado: preparando…</translation>
-    </message>
-    <message>
-        <source>Simulated patient unavailable: %1</source>
-        <translation>Paciente simulado no disponible: %1</translation>
-    </message>
-</context>
-<context>
-    <name>armrehab::ui::View3DPanel</name>
-    <message>
-        <source>Drag to rotate, right-drag or wheel to zoom, middle-drag to pan. Press Home to reset the view.</source>
-        <translation>Arrastre para girar; arrastre con el botón derecho o use la rueda para acercar; arrastre con el botón central para desplazar. Pulse Inicio para restablecer la vista.</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Joint angles, alerts and recording keep working; the 3D arm is shown when the application runs on a display with OpenGL 3.2 or later.</source>
-        <translation>&lt;b&gt;Vista 3D no disponible&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Los ángulos articulares, las alertas y la grabación siguen funcionando; el brazo en 3D se muestra cuando la aplicación se ejecuta en una pantalla con OpenGL 3.2 o posterior.</translation>
-    </message>
-</context>
-<context>
-    <name>main</name>
-    <message>
-        <source>Qt platform plug-in (xcb, wayland, offscreen).</source>
-        <translation>Complemento de plataforma de Qt (xcb, wayland, offscreen).</translation>
-    </message>
-    <message>
-        <source>SQLite database file (default: %1).</source>
-        <translation>Archivo de base de datos SQLite (predeterminado: %1).</translation>
-    </message>
-    <message>
-        <source>User-interface language: en or es.</source>
-        <translation>Idioma de la interfaz: en o es.</translation>
-    </message>
-    <message>
-        <source>Close the window after this many milliseconds.</source>
-        <translation>Cerrar la ventana tras estos milisegundos.</translation>
-    </message>
-    <message>
-        <source>Save a PNG of the window once it is shown, then quit.</source>
-        <translation>Guardar un PNG de la ventana cuando se muestre y salir.</translation>
-    </message>
-    <message>
-        <source>ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction.</source>
-        <translation>ArmRehab: rehabilitación de miembro superior asistida por robot con reconstrucción del brazo en directo.</translation>
-    </message>
-    <message>
-        <source>PostgreSQL connection of a clinic server, e.g. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (default: $ARMREHAB_DB_PG, else the embedded SQLite file).</source>
-        <translation>Conexión PostgreSQL a un servidor de la clínica, p. ej. &quot;host=db port=5432 dbname=armrehab user=ws1&quot; (predeterminado: $ARMREHAB_DB_PG; si no, el archivo SQLite integrado).</translation>
-    </message>
-    <message>
-        <source>Delay before --screenshot, ms (default 500).</source>
-        <translation>Espera antes de --screenshot, ms (predeterminado 500).</translation>
-    </message>
-    <message>
-        <source>Upper-arm Shimmer3 of a live session: Bluetooth MAC or serial device.</source>
-        <translation>Shimmer3 del brazo en una sesión en vivo: MAC Bluetooth o dispositivo serie.</translation>
-    </message>
-    <message>
-        <source>Shoulder Shimmer3 (MARG) of a live session: Bluetooth MAC or serial device.</source>
-        <translation>Shimmer3 del hombro (MARG) en una sesión en vivo: MAC Bluetooth o dispositivo serie.</translation>
-    </message>
-    <message>
-        <source>Robot link of a live session, HOST[:PORT] (default port 47800).</source>
-        <translation>Enlace con el robot en una sesión en vivo, HOST[:PUERTO] (puerto predeterminado 47800).</translation>
-    </message>
-    <message>
-        <source>meta.json of a live session: subject, mounting, calibration timeline.</source>
-        <translation>meta.json de una sesión en vivo: sujeto, montaje y cronología de calibración.</translation>
-    </message>
-</context>
+    <context>
+        <name>armrehab::ui</name>
+        <message>
+            <source>The display platform "%1" has no OpenGL.</source>
+            <translation>La plataforma de visualización «%1» no tiene OpenGL.</translation>
+        </message>
+        <message>
+            <source>No OpenGL context could be created.</source>
+            <translation>No se pudo crear un contexto OpenGL.</translation>
+        </message>
+        <message>
+            <source>The OpenGL context could not be made current.</source>
+            <translation>No se pudo activar el contexto OpenGL.</translation>
+        </message>
+        <message>
+            <source>OpenGL %1.%2 found; the 3D view needs 3.2 or later.</source>
+            <translation>Se encontró OpenGL %1.%2; la vista 3D necesita la versión 3.2 o posterior.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::AccountForm</name>
+        <message>
+            <source>e.g. mgarcia</source>
+            <translation>p. ej. mgarcia</translation>
+        </message>
+        <message>
+            <source>&amp;User name:</source>
+            <translation>&amp;Usuario:</translation>
+        </message>
+        <message>
+            <source>&amp;Full name:</source>
+            <translation>&amp;Nombre completo:</translation>
+        </message>
+        <message>
+            <source>&amp;Password:</source>
+            <translation>&amp;Contraseña:</translation>
+        </message>
+        <message>
+            <source>&amp;Repeat password:</source>
+            <translation>&amp;Repetir contraseña:</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::AccountsController</name>
+        <message>
+            <source>Log &amp;out</source>
+            <translation>Cerrar &amp;sesión</translation>
+        </message>
+        <message>
+            <source>&amp;Lock screen</source>
+            <translation>&amp;Bloquear pantalla</translation>
+        </message>
+        <message>
+            <source>&amp;Accounts…</source>
+            <translation>&amp;Cuentas…</translation>
+        </message>
+        <message>
+            <source>End your session; the next user logs in</source>
+            <translation>Termina su sesión; el siguiente usuario inicia la suya</translation>
+        </message>
+        <message>
+            <source>Hide patient data until you enter your password again</source>
+            <translation>Oculta los datos de pacientes hasta que vuelva a introducir su contraseña</translation>
+        </message>
+        <message>
+            <source>Create therapist accounts, reset passwords, deactivate accounts</source>
+            <translation>Crear cuentas de terapeutas, restablecer contraseñas, desactivar cuentas</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::AccountsLogic</name>
+        <message>
+            <source>At least %1 characters, not containing the user name.</source>
+            <translation>Al menos %1 caracteres, sin incluir el nombre de usuario.</translation>
+        </message>
+        <message>
+            <source>Too short: %1 of at least %2 characters.</source>
+            <translation>Demasiado corta: %1 de al menos %2 caracteres.</translation>
+        </message>
+        <message>
+            <source>The password must not contain the user name.</source>
+            <translation>La contraseña no debe contener el nombre de usuario.</translation>
+        </message>
+        <message>
+            <source>The two passwords differ.</source>
+            <translation>Las dos contraseñas no coinciden.</translation>
+        </message>
+        <message>
+            <source>Enter a user name.</source>
+            <translation>Introduzca un nombre de usuario.</translation>
+        </message>
+        <message>
+            <source>A user name has no spaces.</source>
+            <translation>El nombre de usuario no lleva espacios.</translation>
+        </message>
+        <message>
+            <source>Enter the person's full name.</source>
+            <translation>Introduzca el nombre completo de la persona.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::AppSettings</name>
+        <message>
+            <source>Choose English or Spanish.</source>
+            <translation>Elija inglés o español.</translation>
+        </message>
+        <message>
+            <source>Enter a caution level between %1 and %2 cm.</source>
+            <translation>Introduzca un nivel de precaución entre %1 y %2 cm.</translation>
+        </message>
+        <message>
+            <source>Enter an alert level between %1 and %2 cm.</source>
+            <translation>Introduzca un nivel de alerta entre %1 y %2 cm.</translation>
+        </message>
+        <message>
+            <source>The alert level must be above the caution level (%1 cm).</source>
+            <translation>El nivel de alerta debe superar el de precaución (%1 cm).</translation>
+        </message>
+        <message>
+            <source>Enter a share of the movement between %1 and %2 %.</source>
+            <translation>Introduzca una parte del movimiento entre el %1 y el %2 %.</translation>
+        </message>
+        <message>
+            <source>Enter between %1 and %2 minutes.</source>
+            <translation>Introduzca entre %1 y %2 minutos.</translation>
+        </message>
+        <message>
+            <source>Choose where the game is shown.</source>
+            <translation>Elija dónde se muestra el juego.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::CompensationBanner</name>
+        <message>
+            <source>ALERT: trunk compensation</source>
+            <translation>ALERTA: compensación de tronco</translation>
+        </message>
+        <message>
+            <source>CAUTION: trunk moving</source>
+            <translation>PRECAUCIÓN: el tronco se mueve</translation>
+        </message>
+        <message>
+            <source>Trunk position OK</source>
+            <translation>Posición del tronco correcta</translation>
+        </message>
+        <message>
+            <source>Shoulder %1 cm from its start position (alert level %2 cm). Ask the patient to sit back and keep the trunk still.</source>
+            <translation>Hombro a %1 cm de su posición inicial (nivel de alerta %2 cm). Pida al paciente que apoye la espalda y mantenga el tronco quieto.</translation>
+        </message>
+        <message>
+            <source>Shoulder %1 cm from its start position (caution level %2 cm, therapist-set, not evidence-based for stroke).</source>
+            <translation>Hombro a %1 cm de su posición inicial (nivel de precaución %2 cm, fijado por el terapeuta, sin evidencia en ictus).</translation>
+        </message>
+        <message>
+            <source>Shoulder within %1 cm of its start position.</source>
+            <translation>Hombro a menos de %1 cm de su posición inicial.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::CompensationMapWidget</name>
+        <message>
+            <source>Target %1</source>
+            <translation>Objetivo %1</translation>
+        </message>
+        <message>
+            <source>Compensation map</source>
+            <translation>Mapa de compensaciones</translation>
+        </message>
+        <message>
+            <source>target %1: alerts %2, cautions %3</source>
+            <translation>objetivo %1: alertas %2, precauciones %3</translation>
+        </message>
+        <message>
+            <source>No compensation events</source>
+            <translation>Sin episodios de compensación</translation>
+        </message>
+        <message>
+            <source>Compensation events per target direction</source>
+            <translation>Episodios de compensación por dirección del objetivo</translation>
+        </message>
+        <message>
+            <source>No compensation events in this trial.</source>
+            <translation>No ha habido episodios de compensación en este ensayo.</translation>
+        </message>
+        <message>
+            <source>Alerts: %1 · Cautions: %2 · darker = more events</source>
+            <translation>Alertas: %1 · Precauciones: %2 · más oscuro = más episodios</translation>
+        </message>
+        <message>
+            <source>%1 without a target.</source>
+            <translation>%1 sin objetivo.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::DeviceSessionPlayer</name>
+        <message>
+            <source>%1 %2 % lost</source>
+            <translation>%1 %2 % perdido</translation>
+        </message>
+        <message>
+            <source>%1 connecting…</source>
+            <translation>%1 conectando…</translation>
+        </message>
+        <message>
+            <source>upper arm</source>
+            <translation>brazo</translation>
+        </message>
+        <message>
+            <source>shoulder</source>
+            <translation>hombro</translation>
+        </message>
+        <message>
+            <source>recording %1 s</source>
+            <translation>grabando %1 s</translation>
+        </message>
+        <message>
+            <source>calibration: %1</source>
+            <translation>calibración: %1</translation>
+        </message>
+        <message>
+            <source>Live session · %1</source>
+            <translation>Sesión en vivo · %1</translation>
+        </message>
+        <message>
+            <source>Cannot open %1</source>
+            <translation>No se puede abrir %1</translation>
+        </message>
+        <message>
+            <source>robot</source>
+            <translation>robot</translation>
+        </message>
+        <message>
+            <source>%1 reconnecting…</source>
+            <translation>%1 reconectando…</translation>
+        </message>
+        <message>
+            <source>%1 failed</source>
+            <translation>%1 con fallo</translation>
+        </message>
+        <message>
+            <source>recording paused</source>
+            <translation>grabación en pausa</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::DisplacementChart</name>
+        <message>
+            <source>Shoulder displacement from the reference position (cm)</source>
+            <translation>Desplazamiento del hombro respecto a la posición de referencia (cm)</translation>
+        </message>
+        <message>
+            <source>Time (s)</source>
+            <translation>Tiempo (s)</translation>
+        </message>
+        <message>
+            <source>cm</source>
+            <translation>cm</translation>
+        </message>
+        <message>
+            <source>Shoulder displacement</source>
+            <translation>Desplazamiento del hombro</translation>
+        </message>
+        <message>
+            <source>Caution %1 cm</source>
+            <translation>Precaución %1 cm</translation>
+        </message>
+        <message>
+            <source>Alert %1 cm</source>
+            <translation>Alerta %1 cm</translation>
+        </message>
+        <message>
+            <source>No data yet: the displacement appears once the arm is calibrated and the trial runs.</source>
+            <translation>Aún no hay datos: el desplazamiento aparece cuando el brazo está calibrado y el ensayo en marcha.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::FirstRunDialog</name>
+        <message>
+            <source>Welcome to ArmRehab</source>
+            <translation>Bienvenido a ArmRehab</translation>
+        </message>
+        <message>
+            <source>This database has no accounts yet. Create the administrator: the administrator adds the therapists and can reset their passwords.</source>
+            <translation>Esta base de datos aún no tiene cuentas. Cree el administrador: el administrador da de alta a los terapeutas y puede restablecer sus contraseñas.</translation>
+        </message>
+        <message>
+            <source>&amp;Create administrator</source>
+            <translation>&amp;Crear administrador</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::FirstRunLogic</name>
+        <message>
+            <source>An administrator already exists: log in instead.</source>
+            <translation>Ya existe un administrador: inicie sesión.</translation>
+        </message>
+        <message>
+            <source>The administrator could not be created: %1</source>
+            <translation>No se pudo crear el administrador: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::JointAnglesChart</name>
+        <message>
+            <source>Joint angles, last %1 s</source>
+            <translation>Ángulos articulares, últimos %1 s</translation>
+        </message>
+        <message>
+            <source>Time (s)</source>
+            <translation>Tiempo (s)</translation>
+        </message>
+        <message>
+            <source>Angle (°)</source>
+            <translation>Ángulo (°)</translation>
+        </message>
+        <message>
+            <source>No data yet: the angles appear once the arm is calibrated and the trial runs.</source>
+            <translation>Aún no hay datos: los ángulos aparecen cuando el brazo está calibrado y el ensayo en marcha.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::JointNames</name>
+        <message>
+            <source>Shoulder abduction</source>
+            <translation>Abducción de hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder flexion</source>
+            <translation>Flexión de hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder rotation</source>
+            <translation>Rotación de hombro</translation>
+        </message>
+        <message>
+            <source>Elbow flexion</source>
+            <translation>Flexión de codo</translation>
+        </message>
+        <message>
+            <source>Forearm pronation</source>
+            <translation>Pronación de antebrazo</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::LoginDialog</name>
+        <message>
+            <source>Screen locked — ArmRehab</source>
+            <translation>Pantalla bloqueada — ArmRehab</translation>
+        </message>
+        <message>
+            <source>Log in — ArmRehab</source>
+            <translation>Iniciar sesión — ArmRehab</translation>
+        </message>
+        <message>
+            <source>The session of %1 is locked. Enter the password to continue, or log in as another user (this logs %1 out).</source>
+            <translation>La sesión de %1 está bloqueada. Introduzca la contraseña para continuar, o inicie sesión con otro usuario (esto cierra la sesión de %1).</translation>
+        </message>
+        <message>
+            <source>Log in with your ArmRehab account.</source>
+            <translation>Inicie sesión con su cuenta de ArmRehab.</translation>
+        </message>
+        <message>
+            <source>Log-in message</source>
+            <translation>Mensaje de inicio de sesión</translation>
+        </message>
+        <message>
+            <source>&amp;User name:</source>
+            <translation>&amp;Usuario:</translation>
+        </message>
+        <message>
+            <source>&amp;Password:</source>
+            <translation>&amp;Contraseña:</translation>
+        </message>
+        <message>
+            <source>&amp;Unlock</source>
+            <translation>&amp;Desbloquear</translation>
+        </message>
+        <message>
+            <source>&amp;Log in</source>
+            <translation>&amp;Iniciar sesión</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::LoginLogic</name>
+        <message>
+            <source>This account is locked after %1 failed log-ins. Try again in %2 min, or ask an administrator to unlock it.</source>
+            <translation>Esta cuenta está bloqueada tras %1 intentos fallidos. Vuelva a intentarlo dentro de %2 min o pida a un administrador que la desbloquee.</translation>
+        </message>
+        <message>
+            <source>Enter your user name and password.</source>
+            <translation>Introduzca su usuario y contraseña.</translation>
+        </message>
+        <message>
+            <source>This account is deactivated. Ask an administrator to reactivate it.</source>
+            <translation>Esta cuenta está desactivada. Pida a un administrador que la reactive.</translation>
+        </message>
+        <message>
+            <source>The user name or password is not correct.</source>
+            <translation>El usuario o la contraseña no son correctos.</translation>
+        </message>
+        <message>
+            <source>The database could not check the log-in: %1</source>
+            <translation>La base de datos no pudo comprobar el inicio de sesión: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::MainWindow</name>
+        <message>
+            <source>ArmRehab</source>
+            <translation>ArmRehab</translation>
+        </message>
+        <message>
+            <source>Database: %1</source>
+            <translation>Base de datos: %1</translation>
+        </message>
+        <message>
+            <source>3D view: OpenGL %1.%2 (%3)</source>
+            <translation>Vista 3D: OpenGL %1.%2 (%3)</translation>
+        </message>
+        <message>
+            <source>3D view unavailable: %1</source>
+            <translation>Vista 3D no disponible: %1</translation>
+        </message>
+        <message>
+            <source>&amp;File</source>
+            <translation>&amp;Archivo</translation>
+        </message>
+        <message>
+            <source>&amp;Quit</source>
+            <translation>&amp;Salir</translation>
+        </message>
+        <message>
+            <source>&amp;View</source>
+            <translation>&amp;Ver</translation>
+        </message>
+        <message>
+            <source>&amp;Reset 3D View</source>
+            <translation>&amp;Restablecer vista 3D</translation>
+        </message>
+        <message>
+            <source>&amp;Full Screen</source>
+            <translation>&amp;Pantalla completa</translation>
+        </message>
+        <message>
+            <source>&amp;Help</source>
+            <translation>A&amp;yuda</translation>
+        </message>
+        <message>
+            <source>&amp;About ArmRehab</source>
+            <translation>&amp;Acerca de ArmRehab</translation>
+        </message>
+        <message>
+            <source>About &amp;Qt</source>
+            <translation>Acerca de &amp;Qt</translation>
+        </message>
+        <message>
+            <source>About ArmRehab</source>
+            <translation>Acerca de ArmRehab</translation>
+        </message>
+        <message>
+            <source>&lt;h3&gt;ArmRehab %1&lt;/h3&gt;&lt;p&gt;Robot-aided upper-limb rehabilitation with live reconstruction of the arm from the robot's handle and two wearable sensors.&lt;/p&gt;&lt;p&gt;Database: %2&lt;/p&gt;</source>
+            <translation>&lt;h3&gt;ArmRehab %1&lt;/h3&gt;&lt;p&gt;Rehabilitación de miembro superior asistida por robot, con reconstrucción en directo del brazo a partir del mango del robot y dos sensores portátiles.&lt;/p&gt;&lt;p&gt;Base de datos: %2&lt;/p&gt;</translation>
+        </message>
+        <message>
+            <source> — trunk compensation!</source>
+            <translation> — ¡compensación con el tronco!</translation>
+        </message>
+        <message>
+            <source>%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · pronation %5° · shoulder moved %6 cm%7</source>
+            <translation>%8 · abducción %1° · flexión %2° · rotación %3° · codo %4° · pronación %5° · hombro desplazado %6 cm%7</translation>
+        </message>
+        <message>
+            <source>Live session</source>
+            <translation>Sesión en vivo</translation>
+        </message>
+        <message>
+            <source>Simulated patient</source>
+            <translation>Paciente simulado</translation>
+        </message>
+        <message>
+            <source>Record</source>
+            <translation>Ficha</translation>
+        </message>
+        <message>
+            <source>History</source>
+            <translation>Historial</translation>
+        </message>
+        <message>
+            <source>Start a session for this patient</source>
+            <translation>Iniciar una sesión para este paciente</translation>
+        </message>
+        <message>
+            <source>Cannot open the session: %1</source>
+            <translation>No se puede abrir la sesión: %1</translation>
+        </message>
+        <message>
+            <source>Logged in: %1</source>
+            <translation>Sesión iniciada: %1</translation>
+        </message>
+        <message>
+            <source>Nobody logged in</source>
+            <translation>Nadie ha iniciado sesión</translation>
+        </message>
+        <message>
+            <source>Session</source>
+            <translation>Sesión</translation>
+        </message>
+        <message>
+            <source>%1: a sensor is missing</source>
+            <translation>%1: falta un sensor</translation>
+        </message>
+        <message>
+            <source>&amp;Settings…</source>
+            <translation>&amp;Preferencias…</translation>
+        </message>
+        <message>
+            <source>&amp;Session</source>
+            <translation>&amp;Sesión</translation>
+        </message>
+        <message>
+            <source>&amp;Administration</source>
+            <translation>&amp;Administración</translation>
+        </message>
+        <message>
+            <source>ArmRehab is locked.
+Log in to see patients and run sessions.</source>
+            <translation>ArmRehab está bloqueado.
+Inicie sesión para ver pacientes y realizar sesiones.</translation>
+        </message>
+        <message>
+            <source>&amp;Patients</source>
+            <translation>&amp;Pacientes</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::PatientChoices</name>
+        <message>
+            <source>Female</source>
+            <translation>Mujer</translation>
+        </message>
+        <message>
+            <source>Male</source>
+            <translation>Hombre</translation>
+        </message>
+        <message>
+            <source>Other</source>
+            <translation>Otro</translation>
+        </message>
+        <message>
+            <source>Unknown</source>
+            <translation>Desconocido</translation>
+        </message>
+        <message>
+            <source>Left</source>
+            <translation>Izquierdo</translation>
+        </message>
+        <message>
+            <source>Right</source>
+            <translation>Derecho</translation>
+        </message>
+        <message>
+            <source>Both</source>
+            <translation>Ambos</translation>
+        </message>
+        <message>
+            <source>None</source>
+            <translation>Ninguno</translation>
+        </message>
+        <message>
+            <source>Ambidextrous</source>
+            <translation>Ambidiestro</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::PatientEditor</name>
+        <message>
+            <source>record number</source>
+            <translation>número de historia</translation>
+        </message>
+        <message>
+            <source>family name</source>
+            <translation>apellidos</translation>
+        </message>
+        <message>
+            <source>given name</source>
+            <translation>nombre</translation>
+        </message>
+        <message>
+            <source>date of birth</source>
+            <translation>fecha de nacimiento</translation>
+        </message>
+        <message>
+            <source>sex</source>
+            <translation>sexo</translation>
+        </message>
+        <message>
+            <source>affected side</source>
+            <translation>lado afectado</translation>
+        </message>
+        <message>
+            <source>dominant side</source>
+            <translation>lado dominante</translation>
+        </message>
+        <message>
+            <source>diagnosis</source>
+            <translation>diagnóstico</translation>
+        </message>
+        <message>
+            <source>onset</source>
+            <translation>inicio</translation>
+        </message>
+        <message>
+            <source>upper arm length</source>
+            <translation>longitud del brazo</translation>
+        </message>
+        <message>
+            <source>forearm length</source>
+            <translation>longitud del antebrazo</translation>
+        </message>
+        <message>
+            <source>notes</source>
+            <translation>notas</translation>
+        </message>
+        <message>
+            <source>The patient record could not be opened: %1</source>
+            <translation>No se pudo abrir la ficha del paciente: %1</translation>
+        </message>
+        <message>
+            <source>Enter a number in cm, e.g. %1.</source>
+            <translation>Introduzca un número en cm, p. ej. %1.</translation>
+        </message>
+        <message>
+            <source>Expected between %1 and %2 cm, got %3 cm.</source>
+            <translation>Se esperaba entre %1 y %2 cm; se ha introducido %3 cm.</translation>
+        </message>
+        <message>
+            <source>Enter the clinic's record number.</source>
+            <translation>Introduzca el número de historia clínica.</translation>
+        </message>
+        <message>
+            <source>At most 40 characters.</source>
+            <translation>Como máximo 40 caracteres.</translation>
+        </message>
+        <message>
+            <source>Another patient has this record number.</source>
+            <translation>Otro paciente tiene este número de historia.</translation>
+        </message>
+        <message>
+            <source>Enter the family name.</source>
+            <translation>Introduzca los apellidos.</translation>
+        </message>
+        <message>
+            <source>The date of birth is in the future.</source>
+            <translation>La fecha de nacimiento es posterior a hoy.</translation>
+        </message>
+        <message>
+            <source>Expected a date after 1900.</source>
+            <translation>Se esperaba una fecha posterior a 1900.</translation>
+        </message>
+        <message>
+            <source>The onset is in the future.</source>
+            <translation>La fecha de inicio es posterior a hoy.</translation>
+        </message>
+        <message>
+            <source>The onset is before the date of birth.</source>
+            <translation>La fecha de inicio es anterior a la de nacimiento.</translation>
+        </message>
+        <message>
+            <source>Correct the marked fields first.</source>
+            <translation>Corrija primero los campos marcados.</translation>
+        </message>
+        <message>
+            <source>The record could not be saved: %1</source>
+            <translation>No se pudo guardar la ficha: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::PatientEditorWidget</name>
+        <message>
+            <source>unknown</source>
+            <translation>desconocida</translation>
+        </message>
+        <message>
+            <source>e.g. ischaemic stroke, left MCA</source>
+            <translation>p. ej. ictus isquémico, ACM izquierda</translation>
+        </message>
+        <message>
+            <source>cm (%1–%2)</source>
+            <translation>cm (%1–%2)</translation>
+        </message>
+        <message>
+            <source>acromion to elbow</source>
+            <translation>del acromion al codo</translation>
+        </message>
+        <message>
+            <source>elbow to wrist</source>
+            <translation>del codo a la muñeca</translation>
+        </message>
+        <message>
+            <source>&amp;Record number:</source>
+            <translation>Nº de &amp;historia:</translation>
+        </message>
+        <message>
+            <source>&amp;Family name:</source>
+            <translation>&amp;Apellidos:</translation>
+        </message>
+        <message>
+            <source>&amp;Given name:</source>
+            <translation>&amp;Nombre:</translation>
+        </message>
+        <message>
+            <source>Date of &amp;birth:</source>
+            <translation>Fecha de naci&amp;miento:</translation>
+        </message>
+        <message>
+            <source>Se&amp;x:</source>
+            <translation>Se&amp;xo:</translation>
+        </message>
+        <message>
+            <source>&amp;Affected side:</source>
+            <translation>Lado a&amp;fectado:</translation>
+        </message>
+        <message>
+            <source>&amp;Dominant side:</source>
+            <translation>Lado &amp;dominante:</translation>
+        </message>
+        <message>
+            <source>D&amp;iagnosis:</source>
+            <translation>D&amp;iagnóstico:</translation>
+        </message>
+        <message>
+            <source>&amp;Onset:</source>
+            <translation>Ini&amp;cio:</translation>
+        </message>
+        <message>
+            <source>Upper ar&amp;m length:</source>
+            <translation>Longitud del &amp;brazo:</translation>
+        </message>
+        <message>
+            <source>Forearm leng&amp;th:</source>
+            <translation>Longitud del an&amp;tebrazo:</translation>
+        </message>
+        <message>
+            <source>&amp;Notes:</source>
+            <translation>N&amp;otas:</translation>
+        </message>
+        <message>
+            <source>&amp;Undo</source>
+            <translation>Deshac&amp;er</translation>
+        </message>
+        <message>
+            <source>Re&amp;do</source>
+            <translation>Rehace&amp;r</translation>
+        </message>
+        <message>
+            <source>&amp;Save</source>
+            <translation>&amp;Guardar</translation>
+        </message>
+        <message>
+            <source>Save the patient record</source>
+            <translation>Guardar la ficha del paciente</translation>
+        </message>
+        <message>
+            <source>Save the patient record (%1)</source>
+            <translation>Guardar la ficha del paciente (%1)</translation>
+        </message>
+        <message>
+            <source>New patient</source>
+            <translation>Nuevo paciente</translation>
+        </message>
+        <message>
+            <source>%1, %2 — record %3</source>
+            <translation>%1, %2 — historia %3</translation>
+        </message>
+        <message>
+            <source>Enter at least the record number and the family name.</source>
+            <translation>Introduzca al menos el número de historia y los apellidos.</translation>
+        </message>
+        <message>
+            <source>Correct the marked fields to save.</source>
+            <translation>Corrija los campos marcados para guardar.</translation>
+        </message>
+        <message>
+            <source>Unsaved changes.</source>
+            <translation>Cambios sin guardar.</translation>
+        </message>
+        <message>
+            <source>Saved.</source>
+            <translation>Guardado.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::PatientFilterProxy</name>
+        <message>
+            <source>Record no.</source>
+            <translation>Nº historia</translation>
+        </message>
+        <message>
+            <source>Family name</source>
+            <translation>Apellidos</translation>
+        </message>
+        <message>
+            <source>Given name</source>
+            <translation>Nombre</translation>
+        </message>
+        <message>
+            <source>Date of birth</source>
+            <translation>Fecha de nacimiento</translation>
+        </message>
+        <message>
+            <source>Affected side</source>
+            <translation>Lado afectado</translation>
+        </message>
+        <message>
+            <source>Diagnosis</source>
+            <translation>Diagnóstico</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::PatientListWidget</name>
+        <message>
+            <source>Search record number or name (%1)</source>
+            <translation>Buscar por nº de historia o nombre (%1)</translation>
+        </message>
+        <message>
+            <source>Search patients</source>
+            <translation>Buscar pacientes</translation>
+        </message>
+        <message>
+            <source>Affected side filter</source>
+            <translation>Filtro por lado afectado</translation>
+        </message>
+        <message>
+            <source>Any affected side</source>
+            <translation>Cualquier lado afectado</translation>
+        </message>
+        <message>
+            <source>Affected: %1</source>
+            <translation>Afectado: %1</translation>
+        </message>
+        <message>
+            <source>&amp;New patient…</source>
+            <translation>&amp;Nuevo paciente…</translation>
+        </message>
+        <message>
+            <source>Create a patient record</source>
+            <translation>Crear una ficha de paciente</translation>
+        </message>
+        <message>
+            <source>&amp;Find patient</source>
+            <translation>&amp;Buscar paciente</translation>
+        </message>
+        <message>
+            <source>Search the patient list</source>
+            <translation>Buscar en la lista de pacientes</translation>
+        </message>
+        <message>
+            <source>Patients</source>
+            <translation>Pacientes</translation>
+        </message>
+        <message>
+            <source>No patients yet. Create the first record to start a session.</source>
+            <translation>Aún no hay pacientes. Cree la primera ficha para empezar una sesión.</translation>
+        </message>
+        <message>
+            <source>Create the first patient</source>
+            <translation>Crear el primer paciente</translation>
+        </message>
+        <message>
+            <source>%1 patients</source>
+            <translation>%1 pacientes</translation>
+        </message>
+        <message>
+            <source>%1 of %2 patients</source>
+            <translation>%1 de %2 pacientes</translation>
+        </message>
+        <message>
+            <source>No patient matches the filter.</source>
+            <translation>Ningún paciente cumple el filtro.</translation>
+        </message>
+        <message>
+            <source>No patient matches “%1”. Check the spelling, or create a new patient (%2).</source>
+            <translation>Ningún paciente coincide con «%1». Revise la ortografía o cree un paciente nuevo (%2).</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::RomChart</name>
+        <message>
+            <source>Range of motion so far (°)</source>
+            <translation>Rango de movimiento hasta ahora (°)</translation>
+        </message>
+        <message>
+            <source>This trial</source>
+            <translation>Este ensayo</translation>
+        </message>
+        <message>
+            <source>Previous session (%1)</source>
+            <translation>Sesión anterior (%1)</translation>
+        </message>
+        <message>
+            <source>Previous session</source>
+            <translation>Sesión anterior</translation>
+        </message>
+        <message>
+            <source>Range (°)</source>
+            <translation>Rango (°)</translation>
+        </message>
+        <message>
+            <source>No previous session for this patient: nothing to compare with yet.</source>
+            <translation>Este paciente no tiene sesiones anteriores: todavía no hay con qué comparar.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::RouletteWidget</name>
+        <message>
+            <source>Roulette game</source>
+            <translation>Juego de la ruleta</translation>
+        </message>
+        <message>
+            <source>Get ready</source>
+            <translation>Prepárese</translation>
+        </message>
+        <message>
+            <source>Bring the wrench to the centre</source>
+            <translation>Lleve la llave al centro</translation>
+        </message>
+        <message>
+            <source>Reach for the lit box</source>
+            <translation>Alcance la caja iluminada</translation>
+        </message>
+        <message>
+            <source>Hold still to pick it up</source>
+            <translation>Quédese quieto para cogerla</translation>
+        </message>
+        <message>
+            <source>Bring the box to the centre</source>
+            <translation>Lleve la caja al centro</translation>
+        </message>
+        <message>
+            <source>Well done!</source>
+            <translation>¡Muy bien!</translation>
+        </message>
+        <message>
+            <source>Great, that was quick!</source>
+            <translation>¡Estupendo, qué rápido!</translation>
+        </message>
+        <message>
+            <source>Halfway there, keep going!</source>
+            <translation>¡Ya va por la mitad, siga así!</translation>
+        </message>
+        <message>
+            <source>Just one more box!</source>
+            <translation>¡Solo falta una caja!</translation>
+        </message>
+        <message>
+            <source>Trial complete. Great work!</source>
+            <translation>Ensayo terminado. ¡Gran trabajo!</translation>
+        </message>
+        <message>
+            <source>Paused. Rest a moment</source>
+            <translation>En pausa. Descanse un momento</translation>
+        </message>
+        <message>
+            <source>The trial has stopped</source>
+            <translation>El ensayo se ha detenido</translation>
+        </message>
+        <message>
+            <source>Waiting for the exercise</source>
+            <translation>Esperando el ejercicio</translation>
+        </message>
+        <message>
+            <source>Score: %1</source>
+            <translation>Puntos: %1</translation>
+        </message>
+        <message>
+            <source>Boxes: %1 of %2</source>
+            <translation>Cajas: %1 de %2</translation>
+        </message>
+        <message>
+            <source>Paused</source>
+            <translation>En pausa</translation>
+        </message>
+        <message>
+            <source>Score: %1 of %2</source>
+            <translation>Puntos: %1 de %2</translation>
+        </message>
+        <message>
+            <source>Stopped</source>
+            <translation>Detenido</translation>
+        </message>
+        <message>
+            <source>Sit back: keep your back against the chair</source>
+            <translation>Siéntese bien: mantenga la espalda apoyada en la silla</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::RouletteWindow</name>
+        <message>
+            <source>ArmRehab: roulette</source>
+            <translation>ArmRehab: ruleta</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SessionHistoryDisplay</name>
+        <message>
+            <source>yes</source>
+            <translation>sí</translation>
+        </message>
+        <message>
+            <source>no</source>
+            <translation>no</translation>
+        </message>
+        <message>
+            <source>%1 cm</source>
+            <translation>%1 cm</translation>
+        </message>
+        <message>
+            <source>Date</source>
+            <translation>Fecha</translation>
+        </message>
+        <message>
+            <source>Therapist</source>
+            <translation>Terapeuta</translation>
+        </message>
+        <message>
+            <source>Arm</source>
+            <translation>Brazo</translation>
+        </message>
+        <message>
+            <source>Trials</source>
+            <translation>Ensayos</translation>
+        </message>
+        <message>
+            <source>Movements</source>
+            <translation>Movimientos</translation>
+        </message>
+        <message>
+            <source>Trunk restraint</source>
+            <translation>Sujeción de tronco</translation>
+        </message>
+        <message>
+            <source>Max. shoulder displacement</source>
+            <translation>Desplaz. máx. del hombro</translation>
+        </message>
+        <message>
+            <source>Compensation events</source>
+            <translation>Eventos de compensación</translation>
+        </message>
+        <message>
+            <source>Recording</source>
+            <translation>Grabación</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SessionHistoryWidget</name>
+        <message>
+            <source>Sessions</source>
+            <translation>Sesiones</translation>
+        </message>
+        <message>
+            <source>&amp;Open summary</source>
+            <translation>&amp;Abrir resumen</translation>
+        </message>
+        <message>
+            <source>Show the results of the selected session (Enter)</source>
+            <translation>Mostrar los resultados de la sesión seleccionada (Intro)</translation>
+        </message>
+        <message>
+            <source>Sessions of %1</source>
+            <translation>Sesiones de %1</translation>
+        </message>
+        <message>
+            <source>Choose a patient to see their sessions.</source>
+            <translation>Elija un paciente para ver sus sesiones.</translation>
+        </message>
+        <message>
+            <source>No sessions yet for this patient.</source>
+            <translation>Este paciente aún no tiene sesiones.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SessionPage</name>
+        <message>
+            <source>Abort the session?</source>
+            <translation>¿Interrumpir la sesión?</translation>
+        </message>
+        <message>
+            <source>The trial in progress is stored as aborted; everything recorded so far is kept.</source>
+            <translation>El ensayo en curso se guarda como interrumpido; se conserva todo lo registrado hasta ahora.</translation>
+        </message>
+        <message>
+            <source>Recording to replay</source>
+            <translation>Registro que reproducir</translation>
+        </message>
+        <message>
+            <source>Trial %1 with trunk restraint</source>
+            <translation>Ensayo %1 con sujeción del tronco</translation>
+        </message>
+        <message>
+            <source>Choose a patient in the patient list first.</source>
+            <translation>Elija primero un paciente en la lista de pacientes.</translation>
+        </message>
+        <message>
+            <source>Choose the recording to replay.</source>
+            <translation>Elija el registro que desea reproducir.</translation>
+        </message>
+        <message>
+            <source>The session could not go on: %1</source>
+            <translation>La sesión no pudo continuar: %1</translation>
+        </message>
+        <message>
+            <source>%1 s left</source>
+            <translation>quedan %1 s</translation>
+        </message>
+        <message>
+            <source>still</source>
+            <translation>quieto</translation>
+        </message>
+        <message>
+            <source>moving</source>
+            <translation>en movimiento</translation>
+        </message>
+        <message>
+            <source>Movement %1 of %2</source>
+            <translation>Movimiento %1 de %2</translation>
+        </message>
+        <message>
+            <source>New session</source>
+            <translation>Nueva sesión</translation>
+        </message>
+        <message>
+            <source>Patient: %1</source>
+            <translation>Paciente: %1</translation>
+        </message>
+        <message>
+            <source>No patient chosen yet</source>
+            <translation>Todavía no se ha elegido ningún paciente</translation>
+        </message>
+        <message>
+            <source>&amp;Arm</source>
+            <translation>&amp;Brazo</translation>
+        </message>
+        <message>
+            <source>Right arm</source>
+            <translation>Brazo derecho</translation>
+        </message>
+        <message>
+            <source>Left arm</source>
+            <translation>Brazo izquierdo</translation>
+        </message>
+        <message>
+            <source>S&amp;ource</source>
+            <translation>&amp;Origen</translation>
+        </message>
+        <message>
+            <source>Virtual patient (simulation)</source>
+            <translation>Paciente virtual (simulación)</translation>
+        </message>
+        <message>
+            <source>Replay a recording</source>
+            <translation>Reproducir un registro</translation>
+        </message>
+        <message>
+            <source>Paired sensors and robot</source>
+            <translation>Sensores emparejados y robot</translation>
+        </message>
+        <message>
+            <source>Session folder</source>
+            <translation>Carpeta de la sesión</translation>
+        </message>
+        <message>
+            <source>&amp;Browse…</source>
+            <translation>&amp;Examinar…</translation>
+        </message>
+        <message>
+            <source>Playback &amp;speed</source>
+            <translation>&amp;Velocidad de reproducción</translation>
+        </message>
+        <message>
+            <source>&amp;Trials</source>
+            <translation>&amp;Ensayos</translation>
+        </message>
+        <message>
+            <source>&amp;Start session</source>
+            <translation>&amp;Iniciar sesión</translation>
+        </message>
+        <message>
+            <source>Stillness</source>
+            <translation>Quietud</translation>
+        </message>
+        <message>
+            <source>Preparing…</source>
+            <translation>Preparando…</translation>
+        </message>
+        <message>
+            <source>Simulating the virtual patient for the game's targets.</source>
+            <translation>Simulando el paciente virtual para los objetivos del juego.</translation>
+        </message>
+        <message>
+            <source>Opening the recording.</source>
+            <translation>Abriendo el registro.</translation>
+        </message>
+        <message>
+            <source>Calibration 1/2: sensor on the dock</source>
+            <translation>Calibración 1/2: sensor en la base</translation>
+        </message>
+        <message>
+            <source>Leave the shoulder sensor on the robot's dock and do not touch it.</source>
+            <translation>Deje el sensor del hombro en la base del robot y no lo toque.</translation>
+        </message>
+        <message>
+            <source>Calibration: sensor to the shoulder</source>
+            <translation>Calibración: sensor al hombro</translation>
+        </message>
+        <message>
+            <source>Strap the shoulder sensor on the patient's shoulder.</source>
+            <translation>Sujete el sensor del hombro en el hombro del paciente.</translation>
+        </message>
+        <message>
+            <source>Calibration 2/2: reference pose</source>
+            <translation>Calibración 2/2: postura de referencia</translation>
+        </message>
+        <message>
+            <source>The patient holds the reference posture still: upper arm hanging, elbow at 90°, hand on the handle.</source>
+            <translation>El paciente mantiene quieta la postura de referencia: brazo colgando, codo a 90°, mano en el mango.</translation>
+        </message>
+        <message>
+            <source>Ready for trial %1 of %2</source>
+            <translation>Listo para el ensayo %1 de %2</translation>
+        </message>
+        <message>
+            <source>With trunk restraint. Press Start trial (F5) when the patient is ready.</source>
+            <translation>Con sujeción del tronco. Pulse Iniciar ensayo (F5) cuando el paciente esté listo.</translation>
+        </message>
+        <message>
+            <source>Without trunk restraint. Press Start trial (F5) when the patient is ready.</source>
+            <translation>Sin sujeción del tronco. Pulse Iniciar ensayo (F5) cuando el paciente esté listo.</translation>
+        </message>
+        <message>
+            <source>Trial %1 of %2</source>
+            <translation>Ensayo %1 de %2</translation>
+        </message>
+        <message>
+            <source>Space pauses, Esc aborts.</source>
+            <translation>Espacio pausa, Esc interrumpe.</translation>
+        </message>
+        <message>
+            <source>Trial %1 paused</source>
+            <translation>Ensayo %1 en pausa</translation>
+        </message>
+        <message>
+            <source>Press Space to resume.</source>
+            <translation>Pulse Espacio para continuar.</translation>
+        </message>
+        <message>
+            <source>Analysing trial %1…</source>
+            <translation>Analizando el ensayo %1…</translation>
+        </message>
+        <message>
+            <source>Reconstructing the recording at full accuracy.</source>
+            <translation>Reconstruyendo el registro con la máxima precisión.</translation>
+        </message>
+        <message>
+            <source>Trial %1 done</source>
+            <translation>Ensayo %1 terminado</translation>
+        </message>
+        <message>
+            <source>Next trial: F6. End the session: Ctrl+E.</source>
+            <translation>Siguiente ensayo: F6. Terminar la sesión: Ctrl+E.</translation>
+        </message>
+        <message>
+            <source>Last trial done. F6 ends the session.</source>
+            <translation>Último ensayo terminado. F6 termina la sesión.</translation>
+        </message>
+        <message>
+            <source>Session finished</source>
+            <translation>Sesión terminada</translation>
+        </message>
+        <message>
+            <source>The results are stored in the patient's history.</source>
+            <translation>Los resultados se han guardado en el historial del paciente.</translation>
+        </message>
+        <message>
+            <source>Session aborted</source>
+            <translation>Sesión interrumpida</translation>
+        </message>
+        <message>
+            <source>Everything recorded until the abort is kept; the trial is marked aborted.</source>
+            <translation>Se conserva todo lo registrado hasta la interrupción; el ensayo queda marcado como interrumpido.</translation>
+        </message>
+        <message>
+            <source>Start trial (F5)</source>
+            <translation>Iniciar ensayo (F5)</translation>
+        </message>
+        <message>
+            <source>Resume (Space)</source>
+            <translation>Continuar (Espacio)</translation>
+        </message>
+        <message>
+            <source>Pause (Space)</source>
+            <translation>Pausa (Espacio)</translation>
+        </message>
+        <message>
+            <source>Next trial (F6)</source>
+            <translation>Siguiente ensayo (F6)</translation>
+        </message>
+        <message>
+            <source>Done (F6)</source>
+            <translation>Hecho (F6)</translation>
+        </message>
+        <message>
+            <source>End session (Ctrl+E)</source>
+            <translation>Terminar sesión (Ctrl+E)</translation>
+        </message>
+        <message>
+            <source>Abort (Esc)</source>
+            <translation>Interrumpir (Esc)</translation>
+        </message>
+        <message>
+            <source>&amp;Start Trial</source>
+            <translation>&amp;Iniciar ensayo</translation>
+        </message>
+        <message>
+            <source>&amp;Pause / Resume</source>
+            <translation>&amp;Pausa / continuar</translation>
+        </message>
+        <message>
+            <source>&amp;Next Trial</source>
+            <translation>&amp;Siguiente ensayo</translation>
+        </message>
+        <message>
+            <source>&amp;Abort Session</source>
+            <translation>I&amp;nterrumpir sesión</translation>
+        </message>
+        <message>
+            <source>&amp;End Session</source>
+            <translation>&amp;Terminar sesión</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SessionRunner</name>
+        <message>
+            <source>expected at least one trial, got none</source>
+            <translation>se esperaba al menos un ensayo y no hay ninguno</translation>
+        </message>
+        <message>
+            <source>log in before starting a session</source>
+            <translation>inicie sesión antes de empezar una sesión de terapia</translation>
+        </message>
+        <message>
+            <source>choose a patient before starting a session</source>
+            <translation>elija un paciente antes de empezar una sesión</translation>
+        </message>
+        <message>
+            <source>expected a playback speed &gt; 0, got %1</source>
+            <translation>se esperaba una velocidad de reproducción &gt; 0 y se obtuvo %1</translation>
+        </message>
+        <message>
+            <source>no folder for the session's recording</source>
+            <translation>no hay carpeta para el registro de la sesión</translation>
+        </message>
+        <message>
+            <source>cannot open the recording %1: %2</source>
+            <translation>no se puede abrir el registro %1: %2</translation>
+        </message>
+        <message>
+            <source>paired devices are started from the devices page</source>
+            <translation>los dispositivos emparejados se inician desde la página de dispositivos</translation>
+        </message>
+        <message>
+            <source>the virtual patient could not be simulated: %1</source>
+            <translation>no se pudo simular el paciente virtual: %1</translation>
+        </message>
+        <message>
+            <source>the source has no session facts (meta.json)</source>
+            <translation>la fuente no tiene los datos de la sesión (meta.json)</translation>
+        </message>
+        <message>
+            <source>cannot create the folder %1</source>
+            <translation>no se puede crear la carpeta %1</translation>
+        </message>
+        <message>
+            <source>cannot record the session: %1</source>
+            <translation>no se puede registrar la sesión: %1</translation>
+        </message>
+        <message>
+            <source>The recording stopped: %1</source>
+            <translation>El registro se detuvo: %1</translation>
+        </message>
+        <message>
+            <source>cannot store the session: %1</source>
+            <translation>no se puede guardar la sesión: %1</translation>
+        </message>
+        <message>
+            <source>the roulette cannot be set up: %1</source>
+            <translation>no se puede preparar la ruleta: %1</translation>
+        </message>
+        <message>
+            <source>cannot store trial %1: %2</source>
+            <translation>no se puede guardar el ensayo %1: %2</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SessionSummaryDialog</name>
+        <message>
+            <source>Session summary</source>
+            <translation>Resumen de la sesión</translation>
+        </message>
+        <message>
+            <source>no results were stored for this trial</source>
+            <translation>no se guardaron resultados para este ensayo</translation>
+        </message>
+        <message>
+            <source>Trial %1 (aborted)</source>
+            <translation>Ensayo %1 (interrumpido)</translation>
+        </message>
+        <message>
+            <source>Trial %1</source>
+            <translation>Ensayo %1</translation>
+        </message>
+        <message>
+            <source>This session has no trials.</source>
+            <translation>Esta sesión no tiene ensayos.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SettingsDialog</name>
+        <message>
+            <source>Settings</source>
+            <translation>Ajustes</translation>
+        </message>
+        <message>
+            <source> cm</source>
+            <translation> cm</translation>
+        </message>
+        <message>
+            <source>A therapist-set tier below the alert; not evidence-based for stroke.</source>
+            <translation>Nivel previo a la alerta fijado por el terapeuta; sin evidencia específica en ictus.</translation>
+        </message>
+        <message>
+            <source> % of the movement</source>
+            <translation> % del movimiento</translation>
+        </message>
+        <message>
+            <source> min</source>
+            <translation> min</translation>
+        </message>
+        <message>
+            <source>Play a sound on alerts</source>
+            <translation>Reproducir un sonido en las alertas</translation>
+        </message>
+        <message>
+            <source>Show a cue to the patient in the game</source>
+            <translation>Mostrar un aviso al paciente en el juego</translation>
+        </message>
+        <message>
+            <source>Second monitor when attached, otherwise a tab</source>
+            <translation>Segundo monitor si está conectado; si no, una pestaña</translation>
+        </message>
+        <message>
+            <source>Always a tab of the main window</source>
+            <translation>Siempre una pestaña de la ventana principal</translation>
+        </message>
+        <message>
+            <source>Monitor %1: %2 (%3 × %4)</source>
+            <translation>Monitor %1: %2 (%3 × %4)</translation>
+        </message>
+        <message>
+            <source>General</source>
+            <translation>General</translation>
+        </message>
+        <message>
+            <source>La&amp;nguage:</source>
+            <translation>&amp;Idioma:</translation>
+        </message>
+        <message>
+            <source>A new language takes effect at the next start.</source>
+            <translation>El nuevo idioma se aplica en el próximo inicio.</translation>
+        </message>
+        <message>
+            <source>&amp;Lock the screen after:</source>
+            <translation>&amp;Bloquear la pantalla tras:</translation>
+        </message>
+        <message>
+            <source>Trunk compensation</source>
+            <translation>Compensación de tronco</translation>
+        </message>
+        <message>
+            <source>&amp;Caution at shoulder displacement:</source>
+            <translation>&amp;Precaución con un desplazamiento del hombro de:</translation>
+        </message>
+        <message>
+            <source>&amp;Alert at shoulder displacement:</source>
+            <translation>&amp;Alerta con un desplazamiento del hombro de:</translation>
+        </message>
+        <message>
+            <source>Alert when above it for &amp;more than:</source>
+            <translation>Alertar si lo supera durante &amp;más del:</translation>
+        </message>
+        <message>
+            <source>Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). These levels apply to every patient.</source>
+            <translation>Valores por defecto: alerta por encima de 10 cm durante más del 20 % de un movimiento (Passon 2020). Estos niveles se aplican a todos los pacientes.</translation>
+        </message>
+        <message>
+            <source>Feedback and game</source>
+            <translation>Avisos y juego</translation>
+        </message>
+        <message>
+            <source>Show the &amp;game on:</source>
+            <translation>Mostrar el &amp;juego en:</translation>
+        </message>
+        <message>
+            <source>Monitor %1 (not attached)</source>
+            <translation>Monitor %1 (no conectado)</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::SimulatedPatientPlayer</name>
+        <message>
+            <source>Simulated patient: preparing…</source>
+            <translation>Paciente simulado: preparando…</translation>
+        </message>
+        <message>
+            <source>Simulated patient unavailable: %1</source>
+            <translation>Paciente simulado no disponible: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::TrialSummaryWidget</name>
+        <message>
+            <source>Shoulder abduction</source>
+            <translation>Abducción del hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder flexion</source>
+            <translation>Flexión del hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder rotation</source>
+            <translation>Rotación del hombro</translation>
+        </message>
+        <message>
+            <source>Elbow flexion</source>
+            <translation>Flexión del codo</translation>
+        </message>
+        <message>
+            <source>Forearm pronation</source>
+            <translation>Pronación del antebrazo</translation>
+        </message>
+        <message>
+            <source>Trial summary</source>
+            <translation>Resumen del ensayo</translation>
+        </message>
+        <message>
+            <source>Trial %1 — with trunk restraint</source>
+            <translation>Ensayo %1 — con sujeción del tronco</translation>
+        </message>
+        <message>
+            <source>Trial %1 — without trunk restraint</source>
+            <translation>Ensayo %1 — sin sujeción del tronco</translation>
+        </message>
+        <message>
+            <source>Joint</source>
+            <translation>Articulación</translation>
+        </message>
+        <message>
+            <source>Range of motion (°)</source>
+            <translation>Rango de movimiento (°)</translation>
+        </message>
+        <message>
+            <source>Min … max (°)</source>
+            <translation>Mín … máx (°)</translation>
+        </message>
+        <message>
+            <source>Movement</source>
+            <translation>Movimiento</translation>
+        </message>
+        <message>
+            <source>Target</source>
+            <translation>Objetivo</translation>
+        </message>
+        <message>
+            <source>Duration (s)</source>
+            <translation>Duración (s)</translation>
+        </message>
+        <message>
+            <source>Shoulder moved (cm)</source>
+            <translation>Desplazamiento del hombro (cm)</translation>
+        </message>
+        <message>
+            <source>Elbow ROM (°)</source>
+            <translation>ROM del codo (°)</translation>
+        </message>
+        <message>
+            <source>Abduction ROM (°)</source>
+            <translation>ROM de abducción (°)</translation>
+        </message>
+        <message>
+            <source>No results for this trial: %1</source>
+            <translation>No hay resultados para este ensayo: %1</translation>
+        </message>
+        <message>
+            <source>%1 of %2 movements</source>
+            <translation>%1 de %2 movimientos</translation>
+        </message>
+        <message>
+            <source>shoulder moved up to %1 cm</source>
+            <translation>el hombro se desplazó hasta %1 cm</translation>
+        </message>
+        <message>
+            <source>stopped early (aborted)</source>
+            <translation>detenido antes de tiempo (interrumpido)</translation>
+        </message>
+        <message>
+            <source>not observed</source>
+            <translation>no observado</translation>
+        </message>
+        <message>
+            <source>No trunk compensation in this trial.</source>
+            <translation>Sin compensación del tronco en este ensayo.</translation>
+        </message>
+        <message numerus="yes">
+            <source>Trunk compensation: %n event(s).</source>
+            <translation>
+                <numerusform>Compensación del tronco: %n evento.</numerusform>
+                <numerusform>Compensación del tronco: %n eventos.</numerusform>
+            </translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::UserAdminModel</name>
+        <message>
+            <source>Only an administrator can manage accounts.</source>
+            <translation>Solo un administrador puede gestionar cuentas.</translation>
+        </message>
+        <message>
+            <source>The change could not be saved: %1</source>
+            <translation>No se pudo guardar el cambio: %1</translation>
+        </message>
+        <message>
+            <source>The user name '%1' is taken.</source>
+            <translation>El usuario «%1» ya existe.</translation>
+        </message>
+        <message>
+            <source>Select an account first.</source>
+            <translation>Seleccione primero una cuenta.</translation>
+        </message>
+        <message>
+            <source>You cannot deactivate your own account.</source>
+            <translation>No puede desactivar su propia cuenta.</translation>
+        </message>
+        <message>
+            <source>Administrator</source>
+            <translation>Administrador</translation>
+        </message>
+        <message>
+            <source>Therapist</source>
+            <translation>Terapeuta</translation>
+        </message>
+        <message>
+            <source>Deactivated</source>
+            <translation>Desactivada</translation>
+        </message>
+        <message>
+            <source>Locked until %1</source>
+            <translation>Bloqueada hasta las %1</translation>
+        </message>
+        <message>
+            <source>Active</source>
+            <translation>Activa</translation>
+        </message>
+        <message>
+            <source>User name</source>
+            <translation>Usuario</translation>
+        </message>
+        <message>
+            <source>Name</source>
+            <translation>Nombre</translation>
+        </message>
+        <message>
+            <source>Role</source>
+            <translation>Rol</translation>
+        </message>
+        <message>
+            <source>Status</source>
+            <translation>Estado</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::UserManagementDialog</name>
+        <message>
+            <source>Accounts — ArmRehab</source>
+            <translation>Cuentas — ArmRehab</translation>
+        </message>
+        <message>
+            <source>Accounts</source>
+            <translation>Cuentas</translation>
+        </message>
+        <message>
+            <source>&amp;New therapist…</source>
+            <translation>&amp;Nuevo terapeuta…</translation>
+        </message>
+        <message>
+            <source>Create a therapist account (%1)</source>
+            <translation>Crear una cuenta de terapeuta (%1)</translation>
+        </message>
+        <message>
+            <source>&amp;Reset password…</source>
+            <translation>&amp;Restablecer contraseña…</translation>
+        </message>
+        <message>
+            <source>&amp;Deactivate</source>
+            <translation>&amp;Desactivar</translation>
+        </message>
+        <message>
+            <source>Un&amp;lock</source>
+            <translation>Desb&amp;loquear</translation>
+        </message>
+        <message>
+            <source>Re&amp;activate</source>
+            <translation>Re&amp;activar</translation>
+        </message>
+        <message>
+            <source>New therapist — ArmRehab</source>
+            <translation>Nuevo terapeuta — ArmRehab</translation>
+        </message>
+        <message>
+            <source>The therapist logs in with this user name and password; tell them the password in person.</source>
+            <translation>El terapeuta inicia sesión con este usuario y contraseña; comuníquele la contraseña en persona.</translation>
+        </message>
+        <message>
+            <source>&amp;Create account</source>
+            <translation>&amp;Crear cuenta</translation>
+        </message>
+        <message>
+            <source>Account %1 created.</source>
+            <translation>Cuenta %1 creada.</translation>
+        </message>
+        <message>
+            <source>Select an account first.</source>
+            <translation>Seleccione primero una cuenta.</translation>
+        </message>
+        <message>
+            <source>Reset password — ArmRehab</source>
+            <translation>Restablecer contraseña — ArmRehab</translation>
+        </message>
+        <message>
+            <source>New password for %1. Their failed log-ins are cleared.</source>
+            <translation>Nueva contraseña para %1. Se borran sus intentos fallidos.</translation>
+        </message>
+        <message>
+            <source>&amp;Set password</source>
+            <translation>&amp;Establecer contraseña</translation>
+        </message>
+        <message>
+            <source>Password of %1 changed.</source>
+            <translation>Contraseña de %1 cambiada.</translation>
+        </message>
+        <message>
+            <source>Account %1 reactivated.</source>
+            <translation>Cuenta %1 reactivada.</translation>
+        </message>
+        <message>
+            <source>Account %1 deactivated: it can no longer log in.</source>
+            <translation>Cuenta %1 desactivada: ya no puede iniciar sesión.</translation>
+        </message>
+        <message>
+            <source>Account %1 unlocked.</source>
+            <translation>Cuenta %1 desbloqueada.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::View3DPanel</name>
+        <message>
+            <source>Drag to rotate, right-drag or wheel to zoom, middle-drag to pan. Press Home to reset the view.</source>
+            <translation>Arrastre para girar; arrastre con el botón derecho o use la rueda para acercar; arrastre con el botón central para desplazar. Pulse Inicio para restablecer la vista.</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Joint angles, alerts and recording keep working; the 3D arm is shown when the application runs on a display with OpenGL 3.2 or later.</source>
+            <translation>&lt;b&gt;Vista 3D no disponible&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Los ángulos articulares, las alertas y la grabación siguen funcionando; el brazo en 3D se muestra cuando la aplicación se ejecuta en una pantalla con OpenGL 3.2 o posterior.</translation>
+        </message>
+        <message>
+            <source>Therapist</source>
+            <translation>Terapeuta</translation>
+        </message>
+        <message>
+            <source>Side</source>
+            <translation>Lateral</translation>
+        </message>
+        <message>
+            <source>Top</source>
+            <translation>Superior</translation>
+        </message>
+        <message>
+            <source>Therapist's view: behind the patient, above the treated arm (key 1)</source>
+            <translation>Vista del terapeuta: detrás del paciente, por encima del brazo tratado (tecla 1)</translation>
+        </message>
+        <message>
+            <source>Side view, from the treated arm's side (key 2)</source>
+            <translation>Vista lateral, desde el lado del brazo tratado (tecla 2)</translation>
+        </message>
+        <message>
+            <source>Top view, the patient at the bottom of the picture (key 3)</source>
+            <translation>Vista superior, con el paciente en la parte inferior de la imagen (tecla 3)</translation>
+        </message>
+        <message>
+            <source>Arm: %1 no compensation %2 caution %3 alert &amp;nbsp; %4 reference shoulder and its displacement</source>
+            <translation>Brazo: %1 sin compensación %2 precaución %3 alerta &amp;nbsp; %4 hombro de referencia y su desplazamiento</translation>
+        </message>
+    </context>
+    <context>
+        <name>main</name>
+        <message>
+            <source>Qt platform plug-in (xcb, wayland, offscreen).</source>
+            <translation>Complemento de plataforma de Qt (xcb, wayland, offscreen).</translation>
+        </message>
+        <message>
+            <source>SQLite database file (default: %1).</source>
+            <translation>Archivo de base de datos SQLite (predeterminado: %1).</translation>
+        </message>
+        <message>
+            <source>User-interface language: en or es.</source>
+            <translation>Idioma de la interfaz: en o es.</translation>
+        </message>
+        <message>
+            <source>Close the window after this many milliseconds.</source>
+            <translation>Cerrar la ventana tras estos milisegundos.</translation>
+        </message>
+        <message>
+            <source>Save a PNG of the window once it is shown, then quit.</source>
+            <translation>Guardar un PNG de la ventana cuando se muestre y salir.</translation>
+        </message>
+        <message>
+            <source>ArmRehab: robot-aided upper-limb rehabilitation with live arm reconstruction.</source>
+            <translation>ArmRehab: rehabilitación de miembro superior asistida por robot con reconstrucción del brazo en directo.</translation>
+        </message>
+        <message>
+            <source>PostgreSQL connection of a clinic server, e.g. "host=db port=5432 dbname=armrehab user=ws1" (default: $ARMREHAB_DB_PG, else the embedded SQLite file).</source>
+            <translation>Conexión PostgreSQL a un servidor de la clínica, p. ej. "host=db port=5432 dbname=armrehab user=ws1" (predeterminado: $ARMREHAB_DB_PG; si no, el archivo SQLite integrado).</translation>
+        </message>
+        <message>
+            <source>Delay before --screenshot, ms (default 500).</source>
+            <translation>Espera antes de --screenshot, ms (predeterminado 500).</translation>
+        </message>
+        <message>
+            <source>Upper-arm Shimmer3 of a live session: Bluetooth MAC or serial device.</source>
+            <translation>Shimmer3 del brazo en una sesión en vivo: MAC Bluetooth o dispositivo serie.</translation>
+        </message>
+        <message>
+            <source>Shoulder Shimmer3 (MARG) of a live session: Bluetooth MAC or serial device.</source>
+            <translation>Shimmer3 del hombro (MARG) en una sesión en vivo: MAC Bluetooth o dispositivo serie.</translation>
+        </message>
+        <message>
+            <source>Robot link of a live session, HOST[:PORT] (default port 47800).</source>
+            <translation>Enlace con el robot en una sesión en vivo, HOST[:PUERTO] (puerto predeterminado 47800).</translation>
+        </message>
+        <message>
+            <source>meta.json of a live session: subject, mounting, calibration timeline.</source>
+            <translation>meta.json de una sesión en vivo: sujeto, montaje y cronología de calibración.</translation>
+        </message>
+    </context>
 </TS>

@@ -42,6 +42,9 @@ qt_add_translations(armrehab_ui_resources
     "${PROJECT_SOURCE_DIR}/translations/armrehab_en.ts"
     "${PROJECT_SOURCE_DIR}/translations/armrehab_es.ts"
   SOURCES ${ARMREHAB_UI_TR_SOURCES}
+  # Headers resolve from the repository root, so lupdate sees each class's
+  # namespace (the context tr() uses at run time).
+  INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}"
   RESOURCE_PREFIX "/i18n"
   LUPDATE_OPTIONS -no-obsolete -locations none)
 

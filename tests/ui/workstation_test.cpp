@@ -51,9 +51,13 @@ constexpr double kDeg = M_PI / 180.0;
 /// The same screen in both languages: `<name>-en.png` and `<name>-es.png`.
 void shoot(QWidget* widget, const QString& name) {
     QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-en")).isEmpty());
-    test::ScopedLanguage spanish(QStringLiteral("es"));
-    QCoreApplication::processEvents();
-    QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-es")).isEmpty());
+    {
+        test::ScopedLanguage spanish(QStringLiteral("es"));
+        QVERIFY(spanish.loaded());
+        QCoreApplication::processEvents();  // LanguageChange reaches every widget
+        QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-es")).isEmpty());
+    }
+    QCoreApplication::processEvents();  // back to English before the test reads the screen
 }
 
 void type(QLineEdit* edit, const QString& text) {
