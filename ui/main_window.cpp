@@ -41,6 +41,7 @@
 #include <QIcon>
 #include <QKeySequence>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -104,8 +105,16 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     m_game->setObjectName(QStringLiteral("gameView"));
     top->addWidget(m_game);
     live->addWidget(top);
+    // The three charts side by side under the 3D view and the game (the panel
+    // keeps refreshing them wherever they are).
     m_plots = new LivePlotsPanel(live);
-    live->addWidget(m_plots);
+    m_plots->hide();
+    auto* charts = new QSplitter(Qt::Horizontal, live);
+    charts->setObjectName(QStringLiteral("liveCharts"));
+    charts->addWidget(m_plots->anglesChart());
+    charts->addWidget(m_plots->romChart());
+    charts->addWidget(m_plots->displacementChart());
+    live->addWidget(charts);
     live->setStretchFactor(0, 3);
     live->setStretchFactor(1, 2);
     liveLayout->addWidget(live, 1);
@@ -418,19 +427,26 @@ void MainWindow::showFrame(const ArmFrame& frame) {
 }
 
 void MainWindow::createActions() {
+    // Every menu title and action text is set again on a language change
+    // (retranslate()); each entry keeps its English source.
+    const auto remember = [this](QObject* o, const char* source) { m_translatable.push_back({o, source}); };
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    remember(file, QT_TR_NOOP("&File"));
     file->addAction(m_accounts->lockAction());
     file->addAction(m_accounts->logOutAction());
     file->addSeparator();
     QAction* settings = file->addAction(tr("&Settings…"), this, &MainWindow::openSettings);
+    remember(settings, QT_TR_NOOP("&Settings…"));
     settings->setObjectName(QStringLiteral("actionSettings"));
     settings->setShortcut(QKeySequence::Preferences);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    remember(quit, QT_TR_NOOP("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
     quit->setObjectName(QStringLiteral("actionQuit"));
 
     QMenu* session = menuBar()->addMenu(tr("&Session"));
+    remember(session, QT_TR_NOOP("&Session"));
     session->setObjectName(QStringLiteral("menuSession"));
     session->addAction(m_sessionPage->startTrialAction());
     session->addAction(m_sessionPage->pauseAction());
@@ -440,24 +456,30 @@ void MainWindow::createActions() {
     session->addAction(m_sessionPage->abortAction());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    remember(view, QT_TR_NOOP("&View"));
     QAction* reset = view->addAction(tr("&Reset 3D View"), m_view3d, &View3DPanel::resetCamera);
+    remember(reset, QT_TR_NOOP("&Reset 3D View"));
     reset->setShortcut(QKeySequence(Qt::Key_Home));
     reset->setObjectName(QStringLiteral("actionResetView"));
     reset->setEnabled(m_view3d->hasLiveView());
     view->addActions(m_view3d->cameraActions());
     view->addSeparator();
     QAction* fullScreen = view->addAction(tr("&Full Screen"));
+    remember(fullScreen, QT_TR_NOOP("&Full Screen"));
     fullScreen->setShortcut(QKeySequence::FullScreen);
     fullScreen->setCheckable(true);
     connect(fullScreen, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
 
     QMenu* admin = menuBar()->addMenu(tr("&Administration"));
+    remember(admin, QT_TR_NOOP("&Administration"));
     admin->addAction(m_accounts->manageUsersAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    remember(help, QT_TR_NOOP("&Help"));
     QAction* about = help->addAction(tr("&About ArmRehab"), this, &MainWindow::showAbout);
+    remember(about, QT_TR_NOOP("&About ArmRehab"));
     about->setObjectName(QStringLiteral("actionAbout"));
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    remember(help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt), QT_TR_NOOP("About &Qt"));
 }
 
 void MainWindow::restoreWindowState() {
@@ -483,6 +505,13 @@ void MainWindow::changeEvent(QEvent* event) {
 
 void MainWindow::retranslate() {
     setWindowTitle(tr("ArmRehab"));
+    for (const auto& [object, source] : m_translatable) {
+        if (auto* menu = qobject_cast<QMenu*>(object)) menu->setTitle(tr(source));
+        else if (auto* action = qobject_cast<QAction*>(object)) action->setText(tr(source));
+    }
+    const AccountSession& session = m_accounts->session();
+    m_statusUser->setText(session.isLoggedIn() ? tr("Logged in: %1").arg(session.displayName())
+                                               : tr("Nobody logged in"));
     m_lockedNotice->setText(tr("ArmRehab is locked.\nLog in to see patients and run sessions."));
     m_tabs->setTabText(m_tabs->indexOf(m_patientsTab), tr("&Patients"));
     m_tabs->setTabText(m_tabs->indexOf(m_sessionPage), tr("&Session"));

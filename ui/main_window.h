@@ -15,6 +15,8 @@
 #include <QMainWindow>
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 class QLabel;
 class QPushButton;
@@ -140,6 +142,7 @@ private:
     SimulatedPatientPlayer* m_player = nullptr;
     DeviceSessionPlayer* m_live = nullptr;  // set: frames come from real devices
     bool m_demoWanted = true;
+    std::vector<std::pair<QObject*, const char*>> m_translatable;  ///< menus and actions, English source
 };
 
 }  // namespace armrehab::ui

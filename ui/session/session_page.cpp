@@ -74,6 +74,8 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
         const SessionPhase phase = m_runner.phase();
         if (phase == SessionPhase::Finished || phase == SessionPhase::Aborted) {
             m_stack->setCurrentWidget(m_setup);  // a new session starts from the form
+            m_setup->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+            m_session->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
             emit sessionClosed();
             return;
         }
@@ -332,6 +334,10 @@ void SessionPage::startFromForm() {
 void SessionPage::onPhase(SessionPhase phase) {
     const bool setup = phase == SessionPhase::Idle || phase == SessionPhase::Failed;
     m_stack->setCurrentWidget(setup ? m_setup : m_session);
+    // The stack takes the height of the page shown, not of the taller one.
+    m_setup->setSizePolicy(QSizePolicy::Preferred, setup ? QSizePolicy::Maximum : QSizePolicy::Ignored);
+    m_session->setSizePolicy(QSizePolicy::Preferred, setup ? QSizePolicy::Ignored : QSizePolicy::Maximum);
+    m_stack->updateGeometry();
     if (phase == SessionPhase::Failed) {
         m_setupProblem->setText(tr("The session could not go on: %1").arg(m_runner.lastProblem()));
     }
