@@ -83,6 +83,12 @@ void seed(const Database& db, int version) {
     } else if (version == 4) {
         db.exec("INSERT INTO fugl_meyer_ue (patient_id, assessed_on, motor_score, assessor_id) "
                 "VALUES (1, '2026-01-04', 31, 1)");
+    } else if (version == 5) {
+        // From version 5 on the application writes each patient's search key
+        // (record number, family and given name, normalised) with the row; the
+        // rows seeded above by raw SQL get it as the application would have.
+        db.exec("UPDATE patients SET search_key = ? WHERE id = 1", {normaliseForSearch(QString::fromUtf8("MRN-1 O'Brien José"))});
+        db.exec("UPDATE patients SET search_key = ? WHERE id = 2", {normaliseForSearch(QString::fromUtf8("MRN-2 李 小龙"))});
     }
 }
 

@@ -5,7 +5,10 @@
 #include "qtest_main.h"
 
 #include "db/database.h"
+#include "db/schema.h"
 #include "ui/main_window.h"
+#include "ui/session/session_page.h"
+#include <QTabWidget>
 #include "ui/view3d/arm_scene.h"
 #include "ui/view3d/gl_support.h"
 #include "ui/view3d/view3d_panel.h"
@@ -175,12 +178,18 @@ private slots:
 
     void main_window_hosts_the_live_arm_view_and_frees_it_on_close() {
         QTemporaryDir dir;
-        db::Database database = db::Database::openSqlite(dir.filePath(QStringLiteral("t.sqlite")));
+        db::Database database =
+            db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
         vtkWeakPointer<vtkRenderWindow> window;
         vtkWeakPointer<vtkRenderer> renderer;
         {
             ui::MainWindow main(database);
-            main.resize(900, 600);
+            // The 3D view is on the session tab, shown once someone is logged in.
+            db::Actor actor;
+            actor.name = QStringLiteral("therapist");
+            main.logInAs(actor, QStringLiteral("Test Therapist"));
+            main.workspace()->setCurrentWidget(main.sessionPage());
+            main.resize(1100, 800);
             main.show();
             QVERIFY(QTest::qWaitForWindowExposed(&main));
             QVERIFY(main.view3d()->hasLiveView());

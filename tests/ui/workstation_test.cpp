@@ -77,7 +77,6 @@ private slots:
         QVERIFY(dir.isValid());
         db::Database database =
             db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
-        QSettings().setValue(QStringLiteral("simulation/enabled"), false);  // no demo: the session is the test
         ui::MainWindow window(database);
         window.resize(1366, 900);
         window.show();
