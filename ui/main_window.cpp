@@ -114,6 +114,10 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     charts->addWidget(m_plots->anglesChart());
     charts->addWidget(m_plots->romChart());
     charts->addWidget(m_plots->displacementChart());
+    // The angles chart's legend names five joints: it gets the most width.
+    charts->setStretchFactor(0, 3);
+    charts->setStretchFactor(1, 2);
+    charts->setStretchFactor(2, 2);
     live->addWidget(charts);
     live->setStretchFactor(0, 3);
     live->setStretchFactor(1, 2);
@@ -157,6 +161,7 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     connect(m_runner, &SessionRunner::phaseChanged, this, [this](SessionPhase phase) {
         if (phase == SessionPhase::Preparing) {
             m_player->stop();  // the session's own frames replace the demo
+            m_statusLive->clear();
             m_plots->model().clear();
             m_monitor->reset();
             // ROM so far against the patient's previous session.

@@ -48,16 +48,18 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// The same screen in both languages: `<name>-en.png` and `<name>-es.png`.
+/// The language the day runs in (installed before the window exists, as the
+/// application does at start-up), for the screenshots' names.
+QString g_language = QStringLiteral("en");
+
+/// The screen as it is now: `<name>-<language>.png`.
 void shoot(QWidget* widget, const QString& name) {
-    QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-en")).isEmpty());
-    {
-        test::ScopedLanguage spanish(QStringLiteral("es"));
-        QVERIFY(spanish.loaded());
-        QCoreApplication::processEvents();  // LanguageChange reaches every widget
-        QVERIFY(!test::saveScreenshot(widget, name + QStringLiteral("-es")).isEmpty());
-    }
-    QCoreApplication::processEvents();  // back to English before the test reads the screen
+    QCoreApplication::processEvents();
+    QVERIFY(!test::saveScreenshot(widget, name + QLatin1Char('-') + g_language).isEmpty());
+}
+
+QString trSummary(const char* source) {
+    return QCoreApplication::translate("armrehab::ui::TrialSummaryWidget", source);
 }
 
 void type(QLineEdit* edit, const QString& text) {
@@ -72,7 +74,17 @@ class WorkstationTest : public QObject {
     Q_OBJECT
 
 private slots:
+    void a_therapists_day_from_first_run_to_stored_results_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("es") << QStringLiteral("es");
+    }
+
     void a_therapists_day_from_first_run_to_stored_results() {
+        QFETCH(QString, language);
+        g_language = language;
+        const test::ScopedLanguage scopedLanguage(language);
+        QVERIFY(scopedLanguage.loaded());
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         db::Database database =
@@ -215,7 +227,8 @@ private slots:
             for (const db::JointRange& j : stored.rom) {
                 QCOMPARE(summary->romText(j.joint), QLocale().toString(j.rangeRad * 180.0 / M_PI, 'f', 1));
             }
-            QVERIFY(summary->headline().startsWith(QStringLiteral("%1 of 24").arg(stored.movementsDetected)));
+            QVERIFY(summary->headline().startsWith(
+                trSummary("%1 of %2 movements").arg(stored.movementsDetected).arg(24)));
             QCOMPARE(summary->compensationEventsShown(), static_cast<int>(stored.compensationEvents.size()));
             shoot(&window, QStringLiteral("session-summary-trial%1").arg(trial));
             page->nextTrialAction()->trigger();
