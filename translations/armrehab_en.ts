@@ -533,6 +533,50 @@ Log in to see patients and run sessions.</source>
         <source>&amp;Patients</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>battery %1 V</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loss %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>last sample %1 s ago</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::PatientChoices</name>

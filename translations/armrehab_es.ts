@@ -534,6 +534,50 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <source>&amp;Patients</source>
             <translation>&amp;Pacientes</translation>
         </message>
+        <message>
+            <source>Upper arm</source>
+            <translation>Brazo</translation>
+        </message>
+        <message>
+            <source>Shoulder</source>
+            <translation>Hombro</translation>
+        </message>
+        <message>
+            <source>Robot</source>
+            <translation>Robot</translation>
+        </message>
+        <message>
+            <source>connecting…</source>
+            <translation>conectando…</translation>
+        </message>
+        <message>
+            <source>streaming</source>
+            <translation>transmitiendo</translation>
+        </message>
+        <message>
+            <source>reconnecting…</source>
+            <translation>reconectando…</translation>
+        </message>
+        <message>
+            <source>failed: %1</source>
+            <translation>error: %1</translation>
+        </message>
+        <message>
+            <source>stopped</source>
+            <translation>detenido</translation>
+        </message>
+        <message>
+            <source>battery %1 V</source>
+            <translation>batería %1 V</translation>
+        </message>
+        <message>
+            <source>loss %1 %</source>
+            <translation>pérdida %1 %</translation>
+        </message>
+        <message>
+            <source>last sample %1 s ago</source>
+            <translation>última muestra hace %1 s</translation>
+        </message>
     </context>
     <context>
         <name>armrehab::ui::PatientChoices</name>

@@ -4,6 +4,7 @@
 #include "core/version.h"
 #include "db/database.h"
 #include "db/repository.h"
+#include "devices/live_session.h"
 #include "ui/accounts/accounts_controller.h"
 #include "ui/alerts/alert_sound.h"
 #include "ui/alerts/compensation_banner.h"
@@ -41,6 +42,7 @@
 #include <QIcon>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -387,6 +389,39 @@ void MainWindow::openSettings() {
     dialog.exec();
 }
 
+namespace {
+
+/// One line per device for the status bar: what a therapist checks at a glance.
+QString linkText(const devices::DeviceLinkSnapshot& link) {
+    using S = devices::DeviceLinkSnapshot::Status;
+    using D = devices::DeviceLinkSnapshot::Device;
+    const QString name = link.device == D::UpperArm ? MainWindow::tr("Upper arm")
+                         : link.device == D::Shoulder ? MainWindow::tr("Shoulder")
+                                                      : MainWindow::tr("Robot");
+    QString status;
+    switch (link.status) {
+        case S::Connecting: status = MainWindow::tr("connecting…"); break;
+        case S::Streaming: status = MainWindow::tr("streaming"); break;
+        case S::Reconnecting: status = MainWindow::tr("reconnecting…"); break;
+        case S::Failed: status = MainWindow::tr("failed: %1").arg(link.lastError); break;
+        case S::Stopped: status = MainWindow::tr("stopped"); break;
+    }
+    QString text = QStringLiteral("%1: %2").arg(name, status);
+    const QLocale locale;
+    if (link.batteryMilliVolt > 0.0) {
+        text += QStringLiteral(" · ") + MainWindow::tr("battery %1 V").arg(locale.toString(link.batteryMilliVolt / 1000.0, 'f', 2));
+    }
+    if (link.status == S::Streaming || link.status == S::Reconnecting) {
+        text += QStringLiteral(" · ") + MainWindow::tr("loss %1 %").arg(locale.toString(link.packetLossPercent, 'f', 1));
+        if (link.lastSampleAgeS >= 0.0) {
+            text += QStringLiteral(" · ") + MainWindow::tr("last sample %1 s ago").arg(locale.toString(link.lastSampleAgeS, 'f', 1));
+        }
+    }
+    return text;
+}
+
+}  // namespace
+
 void MainWindow::startLiveSession(const DeviceSetup& setup) {
     m_demoWanted = false;
     m_player->stop();
@@ -400,6 +435,23 @@ void MainWindow::startLiveSession(const DeviceSetup& setup) {
     connect(m_live, &DeviceSessionPlayer::problem, this, [this](const QString& message) {
         qWarning("live session: %s", qPrintable(message));
         statusBar()->showMessage(message, 10000);
+    });
+    // Link quality per device, from the device thread's queued snapshots.
+    if (m_statusLinks == nullptr) {
+        m_statusLinks = new QLabel(this);
+        m_statusLinks->setObjectName(QStringLiteral("statusLinks"));
+        statusBar()->addPermanentWidget(m_statusLinks);
+    }
+    connect(m_live, &DeviceSessionPlayer::linkSnapshot, this, [this](const devices::LiveSessionSnapshot& snapshot) {
+        QStringList lines;
+        bool trouble = false;
+        for (const devices::DeviceLinkSnapshot& link : snapshot.links) {
+            lines << linkText(link);
+            trouble = trouble || link.status == devices::DeviceLinkSnapshot::Status::Reconnecting ||
+                      link.status == devices::DeviceLinkSnapshot::Status::Failed;
+        }
+        m_statusLinks->setText(lines.join(QStringLiteral("  |  ")));
+        m_statusLinks->setStyleSheet(trouble ? QStringLiteral("color: #b00020; font-weight: bold;") : QString());
     });
     m_live->start();
 }

@@ -139,6 +139,7 @@ private:
     QLabel* m_statusDatabase = nullptr;
     QLabel* m_statusUser = nullptr;
     QLabel* m_statusLive = nullptr;
+    QLabel* m_statusLinks = nullptr;  ///< link quality of a live session's devices
     SimulatedPatientPlayer* m_player = nullptr;
     DeviceSessionPlayer* m_live = nullptr;  // set: frames come from real devices
     bool m_demoWanted = true;

@@ -155,6 +155,12 @@ private slots:
             // Frames start once the reference pose (6.5 s of the session) is over.
             QTRY_VERIFY_WITH_TIMEOUT(live->framesEmitted() > 25, 30000);
             QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("elbow")), 5000);
+            // Link quality per device reaches the status bar from the device thread.
+            auto* links = window.findChild<QLabel*>(QStringLiteral("statusLinks"));
+            QVERIFY(links != nullptr);
+            QTRY_VERIFY_WITH_TIMEOUT(links->text().count(QStringLiteral("streaming")) == 3, 20000);
+            QVERIFY2(links->text().contains(QStringLiteral("Upper arm")) && links->text().contains(QStringLiteral("Robot")),
+                     qPrintable(links->text()));
             QVERIFY2(status->text().contains(QStringLiteral("Live session")), qPrintable(status->text()));
             QTRY_VERIFY_WITH_TIMEOUT(live->lastFrame().valid, 5000);
             const ui::ArmFrame f = live->lastFrame();
