@@ -2,7 +2,6 @@
 #include "core/analysis/event_segmentation.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -11,29 +10,6 @@ namespace armrehab::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::array<JointRange, kArmDof> emptyRanges() {
-    std::array<JointRange, kArmDof> r{};
-    for (auto& j : r) {
-        j.minRad = std::numeric_limits<double>::infinity();
-        j.maxRad = -std::numeric_limits<double>::infinity();
-    }
-    return r;
-}
-
-void include(std::array<JointRange, kArmDof>& ranges, const JointVector& q) {
-    for (int i = 0; i < kArmDof; ++i) {
-        auto& r = ranges[static_cast<std::size_t>(i)];
-        r.minRad = std::min(r.minRad, q[i]);
-        r.maxRad = std::max(r.maxRad, q[i]);
-    }
-}
-
-void finalize(std::array<JointRange, kArmDof>& ranges) {
-    for (auto& r : ranges) {
-        if (!std::isfinite(r.minRad)) r.minRad = r.maxRad = kNaN;
-    }
-}
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -170,66 +146,6 @@ std::vector<Movement> segmentMovementsFromEvents(std::span<const ArmTrackPoint> 
         out.push_back(m);
     }
     return out;
-}
-
-ExerciseResult analyseMovements(std::span<const ArmTrackPoint> track, const Eigen::Vector3d& p_s_ref_r,
-                                const RouletteLayout& layout, std::span<const Movement> movements,
-                                const CompensationParams& compensation) {
-    ExerciseResult result;
-    result.joints = emptyRanges();
-    for (const auto& p : track) {
-        if (layout.startS && p.tS < *layout.startS) continue;
-        ++result.totalSamples;
-        if (!p.valid) continue;
-        ++result.validSamples;
-        include(result.joints, p.qRad);
-        result.maxShoulderDisplacementM = std::max(result.maxShoulderDisplacementM, (p.p_s_r - p_s_ref_r).norm());
-    }
-    finalize(result.joints);
-
-    for (std::size_t m = 0; m < movements.size(); ++m) {
-        const Movement& mv = movements[m];
-        MovementResult mr;
-        mr.movement = mv;
-        mr.joints = emptyRanges();
-        // Durations above each threshold, weighting each sample by the time to the next one.
-        double total = 0.0, aboveAlert = 0.0, aboveCaution = 0.0;
-        double alertStart = 0.0, alertEnd = 0.0, cautionStart = 0.0, cautionEnd = 0.0;
-        bool anyAlert = false, anyCaution = false;
-        for (std::size_t i = mv.firstIndex; i <= mv.lastIndex && i < track.size(); ++i) {
-            const ArmTrackPoint& p = track[i];
-            const double dt = (i + 1 <= mv.lastIndex && i + 1 < track.size()) ? track[i + 1].tS - p.tS : 0.0;
-            if (!p.valid) continue;
-            include(mr.joints, p.qRad);
-            const double disp = (p.p_s_r - p_s_ref_r).norm();
-            mr.maxShoulderDisplacementM = std::max(mr.maxShoulderDisplacementM, disp);
-            total += dt;
-            if (disp > compensation.alertDisplacementM) {
-                aboveAlert += dt;
-                if (!anyAlert) alertStart = p.tS;
-                alertEnd = p.tS;
-                anyAlert = true;
-            }
-            if (disp > compensation.cautionDisplacementM) {
-                aboveCaution += dt;
-                if (!anyCaution) cautionStart = p.tS;
-                cautionEnd = p.tS;
-                anyCaution = true;
-            }
-        }
-        finalize(mr.joints);
-        if (total > 0.0) {
-            if (anyAlert && aboveAlert / total > compensation.alertFraction) {
-                result.compensationEvents.push_back(
-                    {m, alertStart, alertEnd, mr.maxShoulderDisplacementM, aboveAlert / total, CompensationLevel::Alert});
-            } else if (anyCaution && aboveCaution / total > compensation.cautionFraction) {
-                result.compensationEvents.push_back({m, cautionStart, cautionEnd, mr.maxShoulderDisplacementM,
-                                                     aboveCaution / total, CompensationLevel::Caution});
-            }
-        }
-        result.movements.push_back(mr);
-    }
-    return result;
 }
 
 ExerciseResult analyseExerciseWithEvents(std::span<const ArmTrackPoint> track, const Eigen::Vector3d& p_s_ref_r,

@@ -75,14 +75,7 @@ std::vector<Movement> segmentMovementsFromEvents(std::span<const ArmTrackPoint> 
                                                  const EventSegmentationParams& params = {},
                                                  EventSegmentationDiagnostics* diagnostics = nullptr);
 
-/// ROM per movement and compensation events over given movements, by the
-/// rules of analyseExercise (movement_analysis.h): the exercise-wide ranges
-/// and displacement over the valid samples at or after layout.startS, each
-/// movement's over its index range, one compensation event per movement at
-/// most (alert before caution).
-ExerciseResult analyseMovements(std::span<const ArmTrackPoint> track, const Eigen::Vector3d& p_s_ref_r,
-                                const RouletteLayout& layout, std::span<const Movement> movements,
-                                const CompensationParams& compensation = {});
+/// (analyseMovements, the analysis over given movements, is in movement_analysis.h.)
 
 /// analyseExercise with the events' movements when `events` yields at least
 /// one; otherwise exactly analyseExercise (path-based segmentation).

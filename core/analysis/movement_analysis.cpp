@@ -130,15 +130,14 @@ std::vector<Movement> segmentMovements(std::span<const ArmTrackPoint> track, con
     return movements;
 }
 
-ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const Eigen::Vector3d& p_s_ref_r,
-                               const RouletteLayout& layout, const SegmentationParams& segmentation,
-                               const CompensationParams& compensation) {
-    std::size_t first = 0;
-    if (layout.startS) {
-        while (first < fullTrack.size() && fullTrack[first].tS < *layout.startS) ++first;
-    }
-    const std::span<const ArmTrackPoint> track = fullTrack.subspan(first);
+namespace {
 
+/// The analysis of `track` (the exercise part, already trimmed) over
+/// `movements` (indices into `track`): exercise-wide and per-movement ROM from
+/// the robust joint values (romJointValues), shoulder displacement, one
+/// compensation event per movement at most (alert before caution).
+ExerciseResult analyseTrimmed(std::span<const ArmTrackPoint> track, const Eigen::Vector3d& p_s_ref_r,
+                              std::span<const Movement> movements, const CompensationParams& compensation) {
     ExerciseResult result;
     result.joints = emptyRanges();
     result.totalSamples = track.size();
@@ -151,8 +150,6 @@ ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const E
         result.maxShoulderDisplacementM = std::max(result.maxShoulderDisplacementM, (p.p_s_r - p_s_ref_r).norm());
     }
     finalize(result.joints);
-
-    const std::vector<Movement> movements = segmentMovements(track, layout, segmentation);
     for (std::size_t m = 0; m < movements.size(); ++m) {
         const Movement& mv = movements[m];
         MovementResult mr;
@@ -194,6 +191,49 @@ ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const E
             }
         }
         result.movements.push_back(mr);
+    }
+    return result;
+}
+
+
+/// Index of the first sample at or after layout.startS (0 without it).
+std::size_t exerciseStart(std::span<const ArmTrackPoint> track, const RouletteLayout& layout) {
+    std::size_t first = 0;
+    if (layout.startS) {
+        while (first < track.size() && track[first].tS < *layout.startS) ++first;
+    }
+    return first;
+}
+
+}  // namespace
+
+ExerciseResult analyseExercise(std::span<const ArmTrackPoint> fullTrack, const Eigen::Vector3d& p_s_ref_r,
+                               const RouletteLayout& layout, const SegmentationParams& segmentation,
+                               const CompensationParams& compensation) {
+    const std::span<const ArmTrackPoint> track = fullTrack.subspan(exerciseStart(fullTrack, layout));
+    const std::vector<Movement> movements = segmentMovements(track, layout, segmentation);
+    return analyseTrimmed(track, p_s_ref_r, movements, compensation);
+}
+
+ExerciseResult analyseMovements(std::span<const ArmTrackPoint> fullTrack, const Eigen::Vector3d& p_s_ref_r,
+                                const RouletteLayout& layout, std::span<const Movement> movements,
+                                const CompensationParams& compensation) {
+    // The movements index the whole track; the analysis runs on its exercise
+    // part, so their indices move with it (a part before layout.startS is left out).
+    const std::size_t first = exerciseStart(fullTrack, layout);
+    const std::span<const ArmTrackPoint> track = fullTrack.subspan(first);
+    std::vector<Movement> trimmed;
+    for (const Movement& m : movements) {
+        if (m.lastIndex < first || track.empty()) continue;
+        Movement t = m;
+        t.firstIndex = std::max(m.firstIndex, first) - first;
+        t.lastIndex = m.lastIndex - first;
+        trimmed.push_back(t);
+    }
+    ExerciseResult result = analyseTrimmed(track, p_s_ref_r, trimmed, compensation);
+    for (MovementResult& mr : result.movements) {  // report the caller's indices
+        mr.movement.firstIndex += first;
+        mr.movement.lastIndex += first;
     }
     return result;
 }

@@ -118,4 +118,15 @@ ExerciseResult analyseExercise(std::span<const ArmTrackPoint> track, const Eigen
                                const RouletteLayout& layout, const SegmentationParams& segmentation = {},
                                const CompensationParams& compensation = {});
 
+/// The same analysis over given movements (e.g. from the game's events,
+/// event_segmentation.h), indices into `track`: the exercise-wide ranges and
+/// displacement over the valid samples at or after layout.startS, each
+/// movement's over its index range (the part before layout.startS left out),
+/// ROM from romJointValues() everywhere, one compensation event per movement
+/// at most (alert before caution). analyseExercise is this over
+/// segmentMovements().
+ExerciseResult analyseMovements(std::span<const ArmTrackPoint> track, const Eigen::Vector3d& p_s_ref_r,
+                                const RouletteLayout& layout, std::span<const Movement> movements,
+                                const CompensationParams& compensation = {});
+
 }  // namespace armrehab::core
