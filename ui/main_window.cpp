@@ -15,10 +15,7 @@
 #include "ui/live/simulated_patient_player.h"
 #include "ui/plots/live_plots_widget.h"
 #include "ui/plots/previous_rom.h"
-#pragma push_macro("emit")
-#undef emit
 #include "ui/game/roulette_game.h"
-#pragma pop_macro("emit")
 #include "ui/game/roulette_widget.h"
 #include "ui/game/roulette_window.h"
 #include "ui/patients/patient_browser.h"

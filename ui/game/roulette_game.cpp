@@ -121,7 +121,7 @@ double RouletteGame::eventTime(double tS) const {
     return tS;
 }
 
-void RouletteGame::emit(Events& out, double tS, core::SessionEventKind kind, int target) {
+void RouletteGame::emitEvent(Events& out, double tS, core::SessionEventKind kind, int target) {
     const core::SessionEvent e{eventTime(tS), kind, target, m_params.trial};
     m_events.push_back(e);
     out.push_back(e);
@@ -178,7 +178,7 @@ GameFeedback RouletteGame::feedback() const noexcept {
 RouletteGame::Events RouletteGame::start(double tS) {
     Events out;
     if (m_phase != GamePhase::NotStarted) return out;
-    emit(out, tS, core::SessionEventKind::TrialStart, -1);
+    emitEvent(out, tS, core::SessionEventKind::TrialStart, -1);
     m_phase = GamePhase::WaitingForCentre;
     // The wrench may already be at the centre: light the first box now.
     if (m_hasCursor && distanceToCentreM(m_cursor_r) < m_centreZoneM) showNext(out, tS);
@@ -187,7 +187,7 @@ RouletteGame::Events RouletteGame::start(double tS) {
 
 void RouletteGame::showNext(Events& out, double tS) {
     const int target = m_order[static_cast<std::size_t>(m_completed)];
-    emit(out, tS, core::SessionEventKind::TargetShown, target);
+    emitEvent(out, tS, core::SessionEventKind::TargetShown, target);
     GameMovement m;
     m.target = target;
     m.shownS = out.back().tS;
@@ -198,7 +198,7 @@ void RouletteGame::showNext(Events& out, double tS) {
 
 void RouletteGame::deliver(Events& out, double tS) {
     GameMovement& m = m_movements.back();
-    emit(out, tS, core::SessionEventKind::TargetDelivered, m.target);
+    emitEvent(out, tS, core::SessionEventKind::TargetDelivered, m.target);
     m.deliveredS = out.back().tS;
     const double d = m.durationS();
     const double speed = std::clamp((m_params.slowMovementS - d) / (m_params.slowMovementS - m_params.fastMovementS), 0.0, 1.0);
@@ -208,7 +208,7 @@ void RouletteGame::deliver(Events& out, double tS) {
     ++m_completed;
     const int left = m_exercise.movements - m_completed;
     if (left == 0) {
-        emit(out, tS, core::SessionEventKind::TrialEnd, -1);
+        emitEvent(out, tS, core::SessionEventKind::TrialEnd, -1);
         m_phase = GamePhase::Complete;
         return;
     }
@@ -244,13 +244,13 @@ RouletteGame::Events RouletteGame::update(double tS, const Eigen::Vector3d& p_r_
         GameMovement& m = m_movements.back();
         if (distanceToTargetM(p_r_ee, m.target) < m_targetZoneM) {
             if (std::isnan(m.reachedS)) {
-                emit(out, tS, core::SessionEventKind::TargetReached, m.target);
+                emitEvent(out, tS, core::SessionEventKind::TargetReached, m.target);
                 m.reachedS = out.back().tS;
             }
             m_phase = GamePhase::Holding;
             m_dwellStartS = tS;
             if (m_params.pickDwellS <= 0.0) {
-                emit(out, tS, core::SessionEventKind::TargetPicked, m.target);
+                emitEvent(out, tS, core::SessionEventKind::TargetPicked, m.target);
                 m.pickedS = out.back().tS;
                 m_phase = GamePhase::Carrying;
             }
@@ -262,7 +262,7 @@ RouletteGame::Events RouletteGame::update(double tS, const Eigen::Vector3d& p_r_
         if (distanceToTargetM(p_r_ee, m.target) > m_targetZoneM * m_params.exitHysteresis) {
             m_phase = GamePhase::Reaching;  // left before the dwell: it starts again on re-entry
         } else if (tS - m_dwellStartS >= m_params.pickDwellS - kTimeEpsilonS) {
-            emit(out, tS, core::SessionEventKind::TargetPicked, m.target);
+            emitEvent(out, tS, core::SessionEventKind::TargetPicked, m.target);
             m.pickedS = out.back().tS;
             m_phase = GamePhase::Carrying;
         }
@@ -283,7 +283,7 @@ RouletteGame::Events RouletteGame::update(double tS, const Eigen::Vector3d& p_r_
 RouletteGame::Events RouletteGame::pause(double tS) {
     Events out;
     if (!running()) return out;
-    emit(out, tS, core::SessionEventKind::TrialPause, -1);
+    emitEvent(out, tS, core::SessionEventKind::TrialPause, -1);
     m_pausedAtS = out.back().tS;
     m_phaseBeforePause = m_phase;
     m_phase = GamePhase::Paused;
@@ -293,7 +293,7 @@ RouletteGame::Events RouletteGame::pause(double tS) {
 RouletteGame::Events RouletteGame::resume(double tS) {
     Events out;
     if (m_phase != GamePhase::Paused) return out;
-    emit(out, tS, core::SessionEventKind::TrialResume, -1);
+    emitEvent(out, tS, core::SessionEventKind::TrialResume, -1);
     const double resumedS = out.back().tS;
     GamePhase p = m_phaseBeforePause;
     if (p == GamePhase::Reaching || p == GamePhase::Holding || p == GamePhase::Carrying) {
@@ -309,7 +309,7 @@ RouletteGame::Events RouletteGame::resume(double tS) {
 RouletteGame::Events RouletteGame::abort(double tS) {
     Events out;
     if (m_phase == GamePhase::NotStarted || over()) return out;
-    emit(out, tS, core::SessionEventKind::TrialAbort, -1);
+    emitEvent(out, tS, core::SessionEventKind::TrialAbort, -1);
     m_phase = GamePhase::Aborted;
     return out;
 }

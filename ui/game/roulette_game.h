@@ -187,7 +187,7 @@ public:
     [[nodiscard]] double lastSampleS() const noexcept { return m_lastSampleS; }
 
 private:
-    void emit(Events& out, double tS, core::SessionEventKind kind, int target);
+    void emitEvent(Events& out, double tS, core::SessionEventKind kind, int target);
     void showNext(Events& out, double tS);
     void deliver(Events& out, double tS);
     [[nodiscard]] double distanceToCentreM(const Eigen::Vector3d& p) const;

@@ -6,11 +6,7 @@
 #include "db/repository.h"
 #include "devices/recording/session_recording.h"
 #include "devices/sources/session_replay_source.h"
-// The game's logic is Qt-free and may use the word `emit`, a Qt macro.
-#pragma push_macro("emit")
-#undef emit
 #include "ui/game/roulette_game.h"
-#pragma pop_macro("emit")
 #include "ui/live/live_feed.h"
 #include "ui/session/virtual_session.h"
 
