@@ -8,6 +8,7 @@
 #include "core/reconstruction/session_reconstructor.h"
 #include "core/session/session_io.h"
 #include "core/simulation/virtual_patient.h"
+#include "devices/clock/clock_aligner.h"
 #include "devices/device_manager.h"
 #include "devices/recording/session_recording.h"
 #include "devices/robot/replay_path.h"
@@ -21,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -133,14 +135,29 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     EXPECT_EQ(rec.shoulderMarg.size(), source.stats().shoulderMarg);
 
     // Every stream covers the session at its rate, nothing lost on a clean link.
-    auto expectCovers = [&](const char* name, double first, double last, std::size_t count, double rateHz) {
-        EXPECT_LT(first, 0.5) << name;  // the links are up within half a second
-        EXPECT_GT(last, endOriginalS - shift) << name;
-        EXPECT_NEAR(static_cast<double>(count), rateHz * (last - first) + 1, 2.0) << name;
+    // Counts, not latencies: until the clock aligner has its first drift fit
+    // (ClockAlignerParams::minFitSpanS of device time) a stream is mapped with the
+    // least delay seen so far, so the first samples of a busy start can be stamped
+    // up to that start-up delay late. Nothing lost means at least rate × span + 1
+    // samples over the whole stream; the rate itself is checked from the fit on.
+    auto expectCovers = [&](const char* name, const std::vector<double>& t, double rateHz) {
+        ASSERT_GT(t.size(), 100u) << name;
+        EXPECT_LT(t.front(), 1.0) << name;  // the links are up within a second
+        EXPECT_GT(t.back(), endOriginalS - shift) << name;
+        EXPECT_GE(static_cast<double>(t.size()), rateHz * (t.back() - t.front()) + 1 - 2.0) << name;
+        const double fitFromS = t.front() + ClockAlignerParams{}.minFitSpanS + 1.0;
+        const auto from = std::lower_bound(t.begin(), t.end(), fitFromS);
+        ASSERT_GT(std::distance(from, t.end()), 100) << name;
+        EXPECT_NEAR(static_cast<double>(std::distance(from, t.end())), rateHz * (t.back() - *from) + 1, 2.0) << name;
     };
-    expectCovers("robot", rec.robot.front().t, rec.robot.back().t, rec.robot.size(), 100.0);
-    expectCovers("arm", rec.armAcc.front().t, rec.armAcc.back().t, rec.armAcc.size(), 102.4);
-    expectCovers("shoulder", rec.shoulderMarg.front().t, rec.shoulderMarg.back().t, rec.shoulderMarg.size(), 102.4);
+    auto times = [](const auto& v) {
+        std::vector<double> t;
+        for (const auto& s : v) t.push_back(s.t);
+        return t;
+    };
+    expectCovers("robot", times(rec.robot), 100.0);
+    expectCovers("arm", times(rec.armAcc), 102.4);
+    expectCovers("shoulder", times(rec.shoulderMarg), 102.4);
     EXPECT_EQ(manager.quality(ShimmerRole::UpperArm).packetLossPercent, 0.0);
     EXPECT_EQ(manager.quality(ShimmerRole::Shoulder).packetLossPercent, 0.0);
     EXPECT_TRUE(manager.robotQuality().assigned);
@@ -161,9 +178,28 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
         std::cout << "  worst " << w << " at " << wt << " s, rms " << std::sqrt(sum / static_cast<double>(v.size())) << "\n";
         return w;
     };
+    // The robot's mapped time carries the link's least latency, which grows when
+    // every device of this test shares one busy event loop: estimate that constant
+    // lag (least squares over a grid), bound it, and compare the values without it.
+    auto robotRms = [&](double lagS) {
+        double sum = 0;
+        for (const auto& s : rec.robot) {
+            const auto p = interpolate(original.robot, s.t + shift - lagS, [](const core::RobotSample& o) -> Eigen::VectorXd { return o.p_r_ee; });
+            sum += (s.p_r_ee - p.head<3>()).squaredNorm();
+        }
+        return sum;
+    };
+    double robotLagS = 0, bestSum = robotRms(0);
+    for (double lag = -0.05; lag <= 0.05; lag += 0.0005) {
+        const double sum = robotRms(lag);
+        if (sum < bestSum) bestSum = sum, robotLagS = lag;
+    }
+    std::cout << "robot link lag " << robotLagS * 1e3 << " ms\n";
+    EXPECT_LT(std::abs(robotLagS), 0.03);  // a local UDP link: a few ms idle, tens under load
     const double robotErrM = worst(
         [&](const core::RobotSample& s) {
-            const auto p = interpolate(original.robot, s.t + shift, [](const core::RobotSample& o) -> Eigen::VectorXd { return o.p_r_ee; });
+            const auto p = interpolate(original.robot, s.t + shift - robotLagS,
+                                       [](const core::RobotSample& o) -> Eigen::VectorXd { return o.p_r_ee; });
             return (s.p_r_ee - p.head<3>()).norm();
         },
         rec.robot);
@@ -183,10 +219,9 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     std::cout << "live session: " << rec.robot.size() << " robot, " << rec.armAcc.size() << " arm, " << rec.shoulderMarg.size()
               << " shoulder samples; worst robot " << robotErrM * 1e3 << " mm, acc " << accErr << " m/s^2, gyro " << gyrErr
               << " rad/s\n";
-    // Measured: 0.87 mm, 0.010 m/s², 0.0006 rad/s on an idle machine; 2.0 mm for the
-    // robot under ctest -j2 (the link's minimum latency is part of the mapped time and
-    // grows when every device of this test shares one busy event loop).
-    EXPECT_LT(robotErrM, 0.005);  // the handle moves ≤ 0.35 m/s: ≤ 15 ms of clock error
+    // Measured: 0.87 mm with the lag in; without it 0.008 mm (lag 7.5 ms, both cores
+    // busy): what is left is the change of the mapping along the session.
+    EXPECT_LT(robotErrM, 0.002);  // the handle moves ≤ 0.35 m/s: ≤ 6 ms of mapping drift
     EXPECT_LT(accErr, 0.05);       // 12-bit ±2 g quantisation ≈ 0.01 m/s² plus the noise between two sampling grids
     EXPECT_LT(gyrErr, 0.005);
 
