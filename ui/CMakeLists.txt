@@ -17,9 +17,11 @@ add_library(armrehab_cli_lib STATIC
   cli/command.h
   cli/commands_db.cpp
   cli/commands_devices.cpp
+  cli/commands_export.cpp
   cli/commands_info.cpp
   cli/commands_orient.cpp
   cli/commands_reconstruct.cpp
+  cli/commands_report.cpp
   cli/commands_simulate.cpp
 )
 target_link_libraries(armrehab_cli_lib
@@ -53,6 +55,7 @@ qt_add_translations(armrehab_ui_resources
 # its tests build without the rest of the window. armrehab_ui is the window that
 # puts them together.
 set(ARMREHAB_UI_FEATURES view3d live accounts patients settings game plots alerts session
+    calibration report history export
   CACHE INTERNAL "ui feature folders, each a library armrehab_ui_<feature>")
 foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")

@@ -16,7 +16,7 @@ namespace {
 std::vector<Command> allCommands() {
     std::vector<Command> commands;
     for (auto group : {infoCommands, orientCommands, simulateCommands, reconstructCommands,
-                       deviceCommands, dbCommands}) {
+                       deviceCommands, exportCommands, reportCommands, dbCommands}) {
         auto some = group();
         commands.insert(commands.end(), some.begin(), some.end());
     }

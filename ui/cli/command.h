@@ -56,6 +56,8 @@ std::vector<Command> orientCommands();       ///< orient
 std::vector<Command> simulateCommands();     ///< simulate
 std::vector<Command> reconstructCommands();  ///< reconstruct, rom
 std::vector<Command> deviceCommands();       ///< shimmer-decode, ...
+std::vector<Command> exportCommands();       ///< export (research formats)
+std::vector<Command> reportCommands();       ///< report (printed progress report, PDF)
 std::vector<Command> dbCommands();           ///< db init|migrate|backup|check|import-session|export-patient
 
 }  // namespace armrehab::cli
