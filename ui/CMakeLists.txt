@@ -25,7 +25,7 @@ add_library(armrehab_cli_lib STATIC
   cli/commands_simulate.cpp
 )
 target_link_libraries(armrehab_cli_lib
-  PUBLIC armrehab_appenv armrehab_core armrehab_devices armrehab_db Qt6::Core)
+  PUBLIC armrehab_appenv armrehab_core armrehab_devices armrehab_db Qt6::Core Qt6::Gui)
 armrehab_set_warnings(armrehab_cli_lib)
 
 # Icons and translations, linked by the window and by every feature's tests

@@ -6,9 +6,11 @@
 #include "ui/cli/command.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 
 namespace armrehab::cli {
 namespace {
@@ -80,11 +82,25 @@ void parseOrThrow(QCommandLineParser& parser, const QString& commandName, const 
 
 int runCli(int argc, char** argv) {
     ui::setApplicationIdentity("armrehab");
-    QCoreApplication app(argc, argv);
+    const std::vector<Command> commands = allCommands();
+    // The application object depends on the command: look it up in argv first.
+    bool gui = false;
+    {
+        QStringList raw;
+        for (int i = 1; i < argc; ++i) raw << QString::fromLocal8Bit(argv[i]);
+        qsizetype words = 0;
+        if (const Command* c = findCommand(commands, raw, words)) gui = c->needsGui;
+    }
+    std::unique_ptr<QCoreApplication> app;
+    if (gui) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QTextStream out(stdout);
     QTextStream err(stderr);
     CliIo io{out, err};
-    const std::vector<Command> commands = allCommands();
 
     const QStringList args = QCoreApplication::arguments().mid(1);
     if (args.isEmpty()) {

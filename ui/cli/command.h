@@ -42,6 +42,10 @@ struct Command {
     /// Runs the command on its own arguments (without the command words).
     /// Throws UsageError or RunError; returns the exit code otherwise.
     std::function<int(const QStringList& args, CliIo& io)> run;
+    /// The command paints (fonts, QPdfWriter): it runs under a QGuiApplication on
+    /// the offscreen platform unless QT_QPA_PLATFORM says otherwise. Other
+    /// commands run under a QCoreApplication and never open a display.
+    bool needsGui = false;
 };
 
 /// Parses `args` with `parser` (which must already hold the command's options
