@@ -16,11 +16,19 @@ BUILD_PACKAGES=(
 )
 TEST_PACKAGES=(
   xvfb xauth clang libclang-rt-14-dev postgresql
+  poppler-utils
+  lintian desktop-file-utils appstream groff-base man-db
 )
 
 want=("${BUILD_PACKAGES[@]}")
 if [[ "${1:-}" == "--with-test-tools" ]]; then
   want+=("${TEST_PACKAGES[@]}")
+  # The FHIR schema validator runs on Node.js with npm. A machine may already
+  # have both from elsewhere (a nodejs that bundles npm conflicts with Debian's
+  # npm): ask Debian only when either is missing.
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    want+=(nodejs npm)
+  fi
 fi
 
 missing=()
