@@ -9,7 +9,7 @@ target_compile_definitions(core_tests PRIVATE
   ARMREHAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 armrehab_set_warnings(core_tests)
 
-foreach(module io kinematics orientation session simulation reconstruction analysis)
+foreach(module io kinematics orientation session simulation reconstruction analysis export)
   include("${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake")
 endforeach()
 
