@@ -26,6 +26,8 @@ add_library(armrehab_cli_lib STATIC
 )
 target_link_libraries(armrehab_cli_lib
   PUBLIC armrehab_appenv armrehab_core armrehab_devices armrehab_db Qt6::Core Qt6::Gui)
+# The progress report (ui/report; Qt Gui only, no Widgets).
+target_link_libraries(armrehab_cli_lib PRIVATE armrehab_ui_report_render)
 armrehab_set_warnings(armrehab_cli_lib)
 
 # Icons and translations, linked by the window and by every feature's tests
@@ -36,7 +38,9 @@ armrehab_set_warnings(armrehab_ui_resources)
 qt_add_resources(armrehab_ui_resources armrehab_resources
   PREFIX "/"
   BASE "${PROJECT_SOURCE_DIR}/resources"
-  FILES "${PROJECT_SOURCE_DIR}/resources/icons/armrehab.svg")
+  FILES "${PROJECT_SOURCE_DIR}/resources/icons/armrehab.svg"
+        "${PROJECT_SOURCE_DIR}/resources/placement/shoulder_sensor.svg"
+        "${PROJECT_SOURCE_DIR}/resources/placement/upper_arm_sensor.svg")
 file(GLOB_RECURSE ARMREHAB_UI_TR_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
 qt_add_translations(armrehab_ui_resources

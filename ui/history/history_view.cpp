@@ -1,0 +1,443 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/history/history_view.h"
+
+#include "ui/alerts/compensation_map.h"
+
+#include <QAction>
+#include <QAreaSeries>
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QCursor>
+#include <QDateEdit>
+#include <QDateTimeAxis>
+#include <QEvent>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStackedBarSeries>
+#include <QTableView>
+#include <QToolTip>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace armrehab::ui {
+namespace {
+
+// The report's colours (ui/report/report_renderer.h): one look on screen and paper.
+const QColor kFree(0x1F, 0x5F, 0xBF);
+const QColor kRestrained(0xD9, 0x6A, 0x00);
+const QColor kUnaffected(0x55, 0x55, 0x55);
+const QColor kBand(0xCF, 0xE8, 0xCF);
+const QColor kMdc(0xE6, 0xE0, 0xF5);
+const QColor kFma(0x2E, 0x7D, 0x32);
+
+QChartView* makeView(QWidget* parent) {
+    auto* chart = new QChart;
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    auto* view = new QChartView(chart, parent);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumSize(view->fontMetrics().height() * 22, view->fontMetrics().height() * 14);
+    return view;
+}
+
+QLineSeries* lineFor(const std::vector<RomSessionPoint>& pts, const QColor& colour, Qt::PenStyle style) {
+    auto* s = new QLineSeries;
+    for (const auto& p : pts) s->append(static_cast<qreal>(p.startedAt.toMSecsSinceEpoch()), p.rangeDeg);
+    QPen pen(colour, 2.0, style);
+    s->setPen(pen);
+    s->setPointsVisible(true);
+    return s;
+}
+
+QAreaSeries* bandFor(qint64 x0, qint64 x1, double lo, double hi, const QColor& colour, QObject* owner) {
+    auto* upper = new QLineSeries(owner);
+    auto* lower = new QLineSeries(owner);
+    upper->append(static_cast<qreal>(x0), hi);
+    upper->append(static_cast<qreal>(x1), hi);
+    lower->append(static_cast<qreal>(x0), lo);
+    lower->append(static_cast<qreal>(x1), lo);
+    auto* area = new QAreaSeries(upper, lower);
+    upper->setParent(area);
+    lower->setParent(area);
+    area->setBrush(colour);
+    area->setPen(Qt::NoPen);
+    return area;
+}
+
+/// Index of the point of `series` at x (ms since epoch) — the nearest one.
+int nearestIndex(const QLineSeries* series, const QPointF& at) {
+    int best = -1;
+    double bestD = 0.0;
+    for (int i = 0; i < series->count(); ++i) {
+        const double d = std::abs(series->at(i).x() - at.x());
+        if (best < 0 || d < bestD) {
+            best = i;
+            bestD = d;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent), m_logic(logic) {
+    m_title = new QLabel(this);
+    QFont tf = m_title->font();
+    tf.setBold(true);
+    tf.setPointSizeF(tf.pointSizeF() * 1.2);
+    m_title->setFont(tf);
+    m_jointLabel = new QLabel(this);
+    m_jointBox = new QComboBox(this);
+    for (int j = 0; j < kJointCount; ++j) m_jointBox->addItem(historyJointName(j), j);
+    m_jointBox->setCurrentIndex(m_joint);
+    m_jointLabel->setBuddy(m_jointBox);
+    connect(m_jointBox, &QComboBox::currentIndexChanged, this, [this](int i) { setJoint(i); });
+
+    m_undo = m_logic.undoStack()->createUndoAction(this);
+    m_undo->setShortcut(QKeySequence::Undo);
+    m_redo = m_logic.undoStack()->createRedoAction(this);
+    m_redo->setShortcut(QKeySequence::Redo);
+    addAction(m_undo);
+    addAction(m_redo);
+
+    m_romView = makeView(this);
+    m_compView = makeView(this);
+    m_fmaView = makeView(this);
+    m_change = new QLabel(this);
+    m_change->setWordWrap(true);
+    m_change->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_map = new CompensationMapWidget(this);
+    m_fmaLabel = new QLabel(this);
+    m_fmaLabel->setWordWrap(true);
+
+    m_fmaTable = new QTableView(this);
+    m_fmaTable->setModel(m_logic.fuglMeyerModel());
+    m_fmaTable->horizontalHeader()->setStretchLastSection(true);
+    m_fmaTable->verticalHeader()->hide();
+    m_fmaTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_fmaTable->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_fmaTable->setMinimumHeight(m_fmaTable->fontMetrics().height() * 6);
+    m_fmaDate = new QDateEdit(QDate::currentDate(), this);
+    m_fmaDate->setCalendarPopup(true);
+    m_fmaScore = new QSpinBox(this);
+    m_fmaScore->setRange(0, 66);
+    m_fmaAdd = new QPushButton(this);
+    m_fmaRemove = new QPushButton(this);
+    connect(m_fmaAdd, &QPushButton::clicked, this, &HistoryView::addScore);
+    connect(m_fmaRemove, &QPushButton::clicked, this, &HistoryView::removeScore);
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_title, 1);
+    top->addWidget(m_jointLabel);
+    top->addWidget(m_jointBox);
+
+    auto* romBox = new QVBoxLayout;
+    romBox->addWidget(m_romView, 1);
+    romBox->addWidget(m_change);
+
+    auto* fmaEdit = new QHBoxLayout;
+    fmaEdit->addWidget(m_fmaDate);
+    fmaEdit->addWidget(m_fmaScore);
+    fmaEdit->addWidget(m_fmaAdd);
+    fmaEdit->addWidget(m_fmaRemove);
+    fmaEdit->addStretch(1);
+    auto* fmaBox = new QVBoxLayout;
+    fmaBox->addWidget(m_fmaView, 1);
+    fmaBox->addWidget(m_fmaLabel);
+    fmaBox->addWidget(m_fmaTable);
+    fmaBox->addLayout(fmaEdit);
+
+    auto* grid = new QGridLayout;
+    grid->addLayout(romBox, 0, 0);
+    grid->addWidget(m_map, 0, 1);
+    grid->addWidget(m_compView, 1, 0);
+    grid->addLayout(fmaBox, 1, 1);
+    grid->setColumnStretch(0, 3);
+    grid->setColumnStretch(1, 2);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addLayout(grid, 1);
+
+    connect(&m_logic, &HistoryLogic::dataChanged, this, &HistoryView::refresh);
+    retranslate();
+    refresh();
+}
+
+QChart* HistoryView::romChart() const { return m_romView->chart(); }
+QChart* HistoryView::compensationChart() const { return m_compView->chart(); }
+QChart* HistoryView::fuglMeyerChart() const { return m_fmaView->chart(); }
+
+QLineSeries* HistoryView::romLine(RomSeries series) const {
+    switch (series) {
+        case RomSeries::Free: return m_free;
+        case RomSeries::Restrained: return m_restrained;
+        case RomSeries::Unaffected: return m_unaffected;
+    }
+    return nullptr;
+}
+
+void HistoryView::setJoint(int jointIndex) {
+    if (jointIndex < 0 || jointIndex >= kJointCount) return;
+    m_joint = jointIndex;
+    if (m_jointBox->currentIndex() != jointIndex) m_jointBox->setCurrentIndex(jointIndex);
+    buildRomChart();
+}
+
+void HistoryView::refresh() {
+    const ProgressData& d = m_logic.data();
+    if (m_logic.hasPatient()) {
+        m_title->setText(tr("Progress of %1, %2").arg(d.patient.familyName, d.patient.givenName));
+    } else {
+        m_title->setText(tr("Progress history: no patient selected"));
+    }
+    buildRomChart();
+    buildCompensationChart();
+    buildFuglMeyerChart();
+    CompensationMap map(std::max(1, d.directions.directions()));
+    for (int k = 0; k < d.directions.directions(); ++k) {
+        for (int n = 0; n < d.directions.caution[static_cast<std::size_t>(k)]; ++n) map.addEvent(k, AlertLevel::Caution);
+        for (int n = 0; n < d.directions.alert[static_cast<std::size_t>(k)]; ++n) map.addEvent(k, AlertLevel::Alert);
+    }
+    for (int n = 0; n < d.directions.unassigned; ++n) map.addEvent(std::nullopt, AlertLevel::Caution);
+    m_map->setMap(map);
+    m_fmaRemove->setEnabled(!d.fuglMeyer.empty());
+    m_fmaAdd->setEnabled(m_logic.hasPatient());
+}
+
+void HistoryView::showHover(const QString& text, bool state) {
+    m_hoverText = state ? text : QString();
+    if (state) QToolTip::showText(QCursor::pos(), text, this);
+    else QToolTip::hideText();
+}
+
+void HistoryView::buildRomChart() {
+    QChart* chart = m_romView->chart();
+    chart->removeAllSeries();
+    for (QAbstractAxis* a : chart->axes()) {
+        chart->removeAxis(a);
+        delete a;
+    }
+    m_free = m_restrained = m_unaffected = nullptr;
+    const ProgressData& d = m_logic.data();
+    const JointProgress& jp = d.joints[static_cast<std::size_t>(m_joint)];
+    chart->setTitle(tr("%1: range of motion per session").arg(historyJointName(m_joint)));
+    qint64 x0 = d.from.isValid() ? QDateTime(d.from, QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 0;
+    qint64 x1 = d.to.isValid() ? QDateTime(d.to.addDays(1), QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 86400000;
+    auto* axisX = new QDateTimeAxis;
+    axisX->setFormat(QStringLiteral("d MMM"));
+    axisX->setRange(QDateTime::fromMSecsSinceEpoch(x0), QDateTime::fromMSecsSinceEpoch(x1));
+    axisX->setTickCount(5);
+    auto* axisY = new QValueAxis;
+    axisY->setTitleText(tr("Range (°)"));
+    axisY->setLabelFormat(QStringLiteral("%.0f"));
+    chart->addAxis(axisX, Qt::AlignBottom);
+    chart->addAxis(axisY, Qt::AlignLeft);
+
+    double lo = jp.band.lowDeg, hi = jp.band.highDeg;
+    auto* band = bandFor(x0, x1, jp.band.lowDeg - 0.5, jp.band.highDeg + 0.5, kBand, chart);
+    band->setName(tr("Normative range (%1)").arg(QString::fromUtf8(jp.band.sources)));
+    chart->addSeries(band);
+    const auto& base = !jp.free.empty() ? jp.free : jp.restrained;
+    if (!base.empty()) {
+        auto* mdc = bandFor(x0, x1, base.front().rangeDeg - jp.mdcDeg, base.front().rangeDeg + jp.mdcDeg, kMdc, chart);
+        mdc->setName(tr("Baseline ± MDC"));
+        chart->addSeries(mdc);
+        lo = std::min(lo, base.front().rangeDeg - jp.mdcDeg);
+    }
+    struct Spec {
+        RomSeries kind;
+        QLineSeries** slot;
+        QColor colour;
+        Qt::PenStyle style;
+        QString name;
+    };
+    const Spec specs[] = {{RomSeries::Unaffected, &m_unaffected, kUnaffected, Qt::DotLine, tr("Unaffected side")},
+                          {RomSeries::Restrained, &m_restrained, kRestrained, Qt::DashLine, tr("With trunk restraint")},
+                          {RomSeries::Free, &m_free, kFree, Qt::SolidLine, tr("Without trunk restraint")}};
+    for (const Spec& s : specs) {
+        const auto& pts = m_logic.romSeries(m_joint, s.kind);
+        for (const auto& p : pts) {
+            lo = std::min(lo, p.rangeDeg);
+            hi = std::max(hi, p.rangeDeg);
+        }
+        QLineSeries* line = lineFor(pts, s.colour, s.style);
+        line->setName(s.name);
+        chart->addSeries(line);
+        *s.slot = line;
+        const RomSeries kind = s.kind;
+        connect(line, &QLineSeries::hovered, this, [this, line, kind](const QPointF& at, bool state) {
+            showHover(m_logic.romPointText(m_joint, kind, nearestIndex(line, at)), state);
+        });
+        connect(line, &QLineSeries::clicked, this, [this, kind](const QPointF& at) {
+            const auto& pts2 = m_logic.romSeries(m_joint, kind);
+            if (pts2.empty()) return;
+            auto best = std::min_element(pts2.begin(), pts2.end(), [&at](const auto& a, const auto& b) {
+                return std::abs(static_cast<double>(a.startedAt.toMSecsSinceEpoch()) - at.x()) <
+                       std::abs(static_cast<double>(b.startedAt.toMSecsSinceEpoch()) - at.x());
+            });
+            m_logic.openSession(best->sessionId);
+        });
+    }
+    for (QAbstractSeries* s : chart->series()) {
+        s->attachAxis(axisX);
+        s->attachAxis(axisY);
+    }
+    axisY->setRange(std::max(0.0, std::floor((lo - 10.0) / 10.0) * 10.0), std::ceil((hi + 10.0) / 10.0) * 10.0);
+    QString text = m_logic.changeSummary(m_joint) + QLatin1Char('\n') + m_logic.mdcStatement(m_joint);
+    if (d.sessions.empty()) text = tr("No session in this period.");
+    m_change->setText(text);
+}
+
+void HistoryView::buildCompensationChart() {
+    QChart* chart = m_compView->chart();
+    chart->removeAllSeries();
+    for (QAbstractAxis* a : chart->axes()) {
+        chart->removeAxis(a);
+        delete a;
+    }
+    const ProgressData& d = m_logic.data();
+    chart->setTitle(tr("Compensation events per session"));
+    auto* cautions = new QBarSet(tr("Cautions"));
+    auto* alerts = new QBarSet(tr("Alerts (≥ %1 cm)").arg(QLocale().toString(d.params.alertM * 100.0, 'f', 0)));
+    cautions->setColor(QColor(0xFF, 0xE0, 0x82));
+    alerts->setColor(QColor(0xB0, 0x00, 0x20));
+    QStringList categories;
+    int maxN = 1;
+    for (const SessionProgress& s : d.sessions) {
+        *cautions << (s.compensationEvents - s.compensationAlerts);
+        *alerts << s.compensationAlerts;
+        maxN = std::max(maxN, s.compensationEvents);
+        categories << QLocale().toString(s.startedAt.toLocalTime().date(), QStringLiteral("d MMM"));
+    }
+    auto* series = new QStackedBarSeries;
+    series->append(cautions);
+    series->append(alerts);
+    chart->addSeries(series);
+    auto* axisX = new QBarCategoryAxis;
+    axisX->append(categories);
+    auto* axisY = new QValueAxis;
+    axisY->setRange(0, maxN);
+    axisY->setLabelFormat(QStringLiteral("%d"));
+    axisY->setTitleText(tr("Events"));
+    chart->addAxis(axisX, Qt::AlignBottom);
+    chart->addAxis(axisY, Qt::AlignLeft);
+    series->attachAxis(axisX);
+    series->attachAxis(axisY);
+    for (QBarSet* set : {cautions, alerts}) {
+        connect(set, &QBarSet::hovered, this, [this](bool state, int index) {
+            showHover(m_logic.compensationPointText(index), state);
+        });
+        connect(set, &QBarSet::clicked, this, [this](int index) {
+            const auto& sessions = m_logic.data().sessions;
+            if (index >= 0 && index < static_cast<int>(sessions.size()))
+                m_logic.openSession(sessions[static_cast<std::size_t>(index)].id);
+        });
+    }
+}
+
+void HistoryView::buildFuglMeyerChart() {
+    QChart* chart = m_fmaView->chart();
+    chart->removeAllSeries();
+    for (QAbstractAxis* a : chart->axes()) {
+        chart->removeAxis(a);
+        delete a;
+    }
+    m_fmaLine = nullptr;
+    const ProgressData& d = m_logic.data();
+    chart->setTitle(tr("Fugl-Meyer (FMA-UE motor)"));
+    auto* line = new QLineSeries;
+    line->setName(tr("FMA-UE motor score"));
+    line->setPen(QPen(kFma, 2.0));
+    line->setPointsVisible(true);
+    for (const auto& f : d.fuglMeyer)
+        line->append(static_cast<qreal>(QDateTime(f.assessedOn, QTime(12, 0), Qt::UTC).toMSecsSinceEpoch()), f.motorScore);
+    qint64 x0 = d.from.isValid() ? QDateTime(d.from, QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 0;
+    qint64 x1 = d.to.isValid() ? QDateTime(d.to.addDays(1), QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 86400000;
+    for (const auto& f : d.fuglMeyer) {
+        const qint64 t = QDateTime(f.assessedOn, QTime(12, 0), Qt::UTC).toMSecsSinceEpoch();
+        x0 = std::min(x0, t - 86400000);
+        x1 = std::max(x1, t + 86400000);
+    }
+    if (!d.fuglMeyer.empty()) {
+        const double b = d.fuglMeyer.front().motorScore;
+        auto* mdc = bandFor(x0, x1, b - d.params.fuglMeyerMdcPoints, b + d.params.fuglMeyerMdcPoints, kMdc, chart);
+        mdc->setName(tr("Baseline ± MDC"));
+        chart->addSeries(mdc);
+    }
+    chart->addSeries(line);
+    m_fmaLine = line;
+    auto* axisX = new QDateTimeAxis;
+    axisX->setFormat(QStringLiteral("d MMM"));
+    axisX->setRange(QDateTime::fromMSecsSinceEpoch(x0), QDateTime::fromMSecsSinceEpoch(x1));
+    axisX->setTickCount(4);
+    auto* axisY = new QValueAxis;
+    axisY->setRange(0, 66);
+    axisY->setTickCount(4);
+    axisY->setLabelFormat(QStringLiteral("%d"));
+    chart->addAxis(axisX, Qt::AlignBottom);
+    chart->addAxis(axisY, Qt::AlignLeft);
+    for (QAbstractSeries* s : chart->series()) {
+        s->attachAxis(axisX);
+        s->attachAxis(axisY);
+    }
+    connect(line, &QLineSeries::hovered, this, [this, line](const QPointF& at, bool state) {
+        showHover(m_logic.fuglMeyerPointText(nearestIndex(line, at)), state);
+    });
+    if (d.fuglMeyerChange) {
+        const bool real = std::abs(*d.fuglMeyerChange) >= d.params.fuglMeyerMdcPoints;
+        m_fmaLabel->setText(tr("Change %1 points since %2 — %3")
+                                .arg((*d.fuglMeyerChange > 0 ? QStringLiteral("+") : QString()) + QLocale().toString(*d.fuglMeyerChange),
+                                     QLocale().toString(d.fuglMeyer.front().assessedOn, QLocale::ShortFormat),
+                                     real ? tr("beyond the MDC of %1 points").arg(QLocale().toString(d.params.fuglMeyerMdcPoints, 'f', 2))
+                                          : tr("within the MDC of %1 points").arg(QLocale().toString(d.params.fuglMeyerMdcPoints, 'f', 2))));
+    } else {
+        m_fmaLabel->setText(d.fuglMeyer.empty() ? tr("No Fugl-Meyer score yet: add one below.")
+                                                : tr("One score: add another to see the change."));
+    }
+}
+
+void HistoryView::addScore() {
+    m_logic.addFuglMeyer(m_fmaDate->date(), m_fmaScore->value());
+}
+
+void HistoryView::removeScore() {
+    const QModelIndex current = m_fmaTable->currentIndex();
+    const auto& scores = m_logic.data().fuglMeyer;
+    if (scores.empty()) return;
+    const int row = current.isValid() ? current.row() : static_cast<int>(scores.size()) - 1;
+    m_logic.removeFuglMeyer(scores.at(static_cast<std::size_t>(row)).assessedOn);
+}
+
+void HistoryView::retranslate() {
+    m_jointLabel->setText(tr("&Joint:"));
+    for (int j = 0; j < kJointCount; ++j) m_jointBox->setItemText(j, historyJointName(j));
+    m_fmaAdd->setText(tr("&Add score"));
+    m_fmaAdd->setToolTip(tr("Store the Fugl-Meyer score for the chosen date (undo with Ctrl+Z)"));
+    m_fmaRemove->setText(tr("&Delete score"));
+    m_fmaScore->setToolTip(tr("FMA-UE motor score, 0–66"));
+    m_fmaDate->setToolTip(tr("Date of the assessment"));
+    m_undo->setStatusTip(tr("Undo the last Fugl-Meyer change"));
+    m_redo->setStatusTip(tr("Redo the last undone Fugl-Meyer change"));
+}
+
+void HistoryView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        refresh();
+    }
+    QWidget::changeEvent(event);
+}
+
+}  // namespace armrehab::ui
