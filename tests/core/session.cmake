@@ -3,3 +3,4 @@ target_sources(core_tests PRIVATE
   session/session_io_test.cpp
 )
 target_sources(core_tests PRIVATE session/session_events_test.cpp)
+target_sources(core_tests PRIVATE session/meta_conventions_test.cpp)

@@ -156,3 +156,52 @@ TEST(RangeOfMotion, a_single_bad_sample_cannot_move_it_but_a_held_extreme_does) 
     const ExerciseResult withHeld = analyseExercise(held, Eigen::Vector3d(0.2, 0.05, 0.42), layout);
     EXPECT_NEAR(withHeld.joints[0].maxRad, r.qMax[0] + 0.3, 1e-12);
 }
+
+// The 20 %-of-the-movement rule (clinical-reference.md, Passon et al. 2020):
+// a shoulder excursion above 10 cm is an alert only when it lasts more than
+// 20 % of the movement. A plateau of 12 cm over 18 % of one movement's
+// duration must not raise anything (nor a caution: above 5 cm also only 18 %),
+// one over 22 % must raise an alert — both measured in time over the
+// movement's own samples as segmented from the hand's path.
+TEST(ExerciseAnalysis, an_excursion_over_10cm_for_18_percent_is_no_alert_and_for_22_percent_is_one) {
+    const Roulette base = makeRoulette(noBump);
+    RouletteLayout layout;
+    layout.center_r = base.center;
+    layout.radiusM = base.radius;
+    const Eigen::Vector3d p_ref(0.2, 0.05, 0.42);
+    const auto movements = segmentMovements(base.track, layout);
+    ASSERT_EQ(movements.size(), 24U);
+    for (const double fraction : {0.18, 0.22}) {
+        SCOPED_TRACE("plateau over " + std::to_string(fraction) + " of movement 5");
+        std::vector<ArmTrackPoint> track = base.track;
+        const Movement& mv = movements[5];
+        // The movement's duration as the analysis weighs it: each sample stands
+        // for the time to the next one inside the movement.
+        const double duration = track[mv.lastIndex].tS - track[mv.firstIndex].tS;
+        const std::size_t first = mv.firstIndex + 10;
+        std::size_t last = first;
+        while (track[last + 1].tS - track[first].tS < fraction * duration) ++last;
+        // Samples first..last stand for [t_first, t_last+1): fraction of the duration.
+        for (std::size_t k = first; k <= last; ++k) track[k].p_s_r = p_ref + Eigen::Vector3d(0.0, 0.12, 0.0);
+        const double expected = (track[last + 1].tS - track[first].tS) / duration;
+        ASSERT_NEAR(expected, fraction, 0.01);
+        const ExerciseResult res = analyseExercise(track, p_ref, layout);
+        ASSERT_EQ(res.movements.size(), 24U);
+        EXPECT_NEAR(res.movements[5].maxShoulderDisplacementM, 0.12, 1e-12);
+        if (fraction < 0.2) {
+            EXPECT_TRUE(res.compensationEvents.empty())
+                << "expected no event for 12 cm over " << expected * 100 << " % of the movement, got "
+                << res.compensationEvents.size() << " (first: movement " << res.compensationEvents[0].movement
+                << ", fraction " << res.compensationEvents[0].fractionAbove << ")";
+        } else {
+            ASSERT_EQ(res.compensationEvents.size(), 1U);
+            const CompensationEvent& e = res.compensationEvents[0];
+            EXPECT_EQ(e.movement, 5U);
+            EXPECT_EQ(e.level, CompensationLevel::Alert);
+            EXPECT_NEAR(e.fractionAbove, expected, 1e-9);
+            EXPECT_DOUBLE_EQ(e.startS, track[first].tS);
+            EXPECT_DOUBLE_EQ(e.endS, track[last].tS);
+            EXPECT_NEAR(e.peakDisplacementM, 0.12, 1e-12);
+        }
+    }
+}

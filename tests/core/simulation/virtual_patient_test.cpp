@@ -118,8 +118,20 @@ TEST(VirtualPatient, robot_pose_is_forward_kinematics_of_the_truth_joints) {
         maxRot = std::max(maxRot, angleBetween(T_r_ee.linear(), s.robot[i].q_r_ee.toRotationMatrix()));
         EXPECT_NEAR(s.robot[i].p_r_ee.z(), 0.10, 1e-12);  // planar robot: constant height
         EXPECT_LT((t.p_elbow_r - (t.T_r_s0 * fk(s.meta, t.qRad, 3)).translation()).norm(), 1e-12);
-        EXPECT_TRUE(s.meta.T_ee_w.isApprox(s.meta.T_ee_w));
+        // The contract's wrist formula T_r_w = T_r_ee · T_ee_w (session-format.md)
+        // with meta.json's T_ee_w and the noise-free handle pose gives the true
+        // wrist of the FK chain (p_wrist_r), and the robot stream's handle pose
+        // — written from the same world — carries the same handle position.
+        EXPECT_LT((t.p_wrist_r - (t.T_r_ee * s.meta.T_ee_w).translation()).norm(), 1e-12) << "t = " << t.t;
+        EXPECT_LT((t.p_wrist_r - (t.T_r_s0 * fk(s.meta, t.qRad, 5)).translation()).norm(), 1e-12) << "t = " << t.t;
     }
+    // T_ee_w is the scenario's wrist offset in the handle (p_ee_w, default
+    // (0, −0.07, 0.03) m in ee, scenario.h) and a proper rotation.
+    EXPECT_LT((s.meta.T_ee_w.translation() - shortScenario().p_ee_w).norm(), 1e-15)
+        << "expected T_ee_w's translation " << shortScenario().p_ee_w.transpose() << ", got "
+        << s.meta.T_ee_w.translation().transpose();
+    EXPECT_NEAR(s.meta.T_ee_w.linear().determinant(), 1.0, 1e-12);
+    EXPECT_TRUE((s.meta.T_ee_w.linear() * s.meta.T_ee_w.linear().transpose()).isIdentity(1e-12));
     EXPECT_LT(maxPos, 1e-12);
     EXPECT_LT(maxRot, 1e-9);
     // Joints stay in the paper's limits and q = 0 holds through the reference pose.
