@@ -24,6 +24,7 @@ LiveFeed::~LiveFeed() = default;
 
 void LiveFeed::begin(const core::SessionMeta& meta) {
     m_online = std::make_unique<core::OnlineReconstructor>(meta);
+    m_inputFlags = 0;
     m_timer.start();
 }
 
@@ -39,6 +40,12 @@ QString LiveFeed::calibrationStatus() const {
 void LiveFeed::tick() {
     if (!m_online) return;
     const auto samples = m_online->update();
+    // The checks run inside the reconstructor on every sample; polling after
+    // update() is constant time and never blocks the stream.
+    if (const quint32 flags = m_online->inputFlags(); flags != m_inputFlags) {
+        m_inputFlags = flags;
+        emit inputFlagsChanged(flags);
+    }
     if (samples.empty()) return;
     const core::ReconstructedSample& r = samples.back();
     ArmFrame f;

@@ -45,9 +45,15 @@ public:
     [[nodiscard]] QString calibrationStatus() const;
     [[nodiscard]] quint64 framesEmitted() const { return m_frames; }
     [[nodiscard]] const ArmFrame& lastFrame() const { return m_last; }
+    /// The input checks' flags so far (core::InputFlags: a wrong unit or an
+    /// implausible reading on a stream), 0 while every stream looks right.
+    [[nodiscard]] quint32 inputFlags() const { return m_inputFlags; }
 
 signals:
     void frameReady(const armrehab::ui::ArmFrame& frame);
+    /// The input checks found a new problem (or the flags changed): a device
+    /// problem to show, e.g. a sensor that streams in g instead of m/s².
+    void inputFlagsChanged(quint32 flags);
 
 private:
     void tick();
@@ -55,6 +61,7 @@ private:
     QTimer m_timer;
     std::unique_ptr<core::OnlineReconstructor> m_online;
     quint64 m_frames = 0;
+    quint32 m_inputFlags = 0;
     ArmFrame m_last;
 };
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/session/session_runner.h"
 
+#include "core/reconstruction/input_check.h"
 #include "core/session/session_io.h"
 #include "core/simulation/scenario.h"
 #include "db/repository.h"
@@ -131,6 +132,7 @@ void SessionRunner::start(const SessionPlan& plan) {
     m_replay = nullptr;
     m_plan = plan;
     m_trials.clear();
+    m_inputFlagsShown = 0;
     m_virtualTrials.clear();
     m_current = 0;
     m_problem.clear();
@@ -249,6 +251,12 @@ void SessionRunner::beginPlayback() {
         m_lastFrame = frame;
         emit frameReady(frame);
     });
+    connect(m_feed, &LiveFeed::inputFlagsChanged, this, [this](quint32 flags) {
+        // Shown as a device problem: only what is new since the last report.
+        const quint32 fresh = flags & ~m_inputFlagsShown;
+        m_inputFlagsShown |= flags;
+        for (const QString& text : describeInputFlags(fresh)) emit problem(text);
+    });
     connect(m_replay, &devices::SampleSource::robotSample, this, &SessionRunner::onRobotSample);
     connect(m_replay, &devices::SampleSource::armAccSample, this, &SessionRunner::onAccSample);
     connect(m_replay, &devices::SampleSource::shoulderMargSample, this, &SessionRunner::onMargSample);
@@ -264,6 +272,26 @@ void SessionRunner::beginPlayback() {
 }
 
 double SessionRunner::sourceTimeS() const { return m_lastSampleS; }
+
+QStringList SessionRunner::describeInputFlags(quint32 flags) {
+    QStringList out;
+    const QString fix = tr("Check the unit's configuration, then start a new session: this recording cannot be analysed as it is.");
+    if (flags & core::kInputArmAccUnit)
+        out << tr("Upper-arm sensor: the accelerometer reads about 1 at rest instead of 9.81 m/s² — it streams in g, not m/s².") + QLatin1Char(' ') + fix;
+    if (flags & core::kInputMargAccUnit)
+        out << tr("Shoulder sensor: the accelerometer reads about 1 at rest instead of 9.81 m/s² — it streams in g, not m/s².") + QLatin1Char(' ') + fix;
+    if (flags & core::kInputGyroUnit)
+        out << tr("Shoulder sensor: the gyroscope reads rates no arm can reach — it streams in degrees per second, not rad/s.") + QLatin1Char(' ') + fix;
+    if (flags & core::kInputMagUnit)
+        out << tr("Shoulder sensor: the magnetometer does not read an Earth field of 20–70 µT — it streams in gauss or nT, not µT.") + QLatin1Char(' ') + fix;
+    if (flags & core::kInputArmAccImplausible)
+        out << tr("Upper-arm sensor: the accelerometer at rest does not read gravity. Check that the unit is strapped firmly and working.");
+    if (flags & core::kInputMargAccImplausible)
+        out << tr("Shoulder sensor: the accelerometer at rest does not read gravity. Check that the unit is strapped firmly and working.");
+    if (flags & core::kInputMagImplausible)
+        out << tr("Shoulder sensor: the magnetic field is outside the Earth's range (20–70 µT). Move magnets, phones and metal away from the sensor.");
+    return out;
+}
 
 void SessionRunner::onRobotSample(const core::RobotSample& sample) {
     onSample(sample.t);

@@ -32,6 +32,7 @@
 #include <QDateTime>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 
 #include <cstdint>
@@ -170,6 +171,10 @@ public slots:
     /// Shows or hides the game's trunk-compensation cue for the patient.
     void setCompensationCue(bool on);
 
+    /// What a therapist reads for the live input checks' flags (core::InputFlags):
+    /// one sentence per problem, naming the sensor and what to do; empty for 0.
+    [[nodiscard]] static QStringList describeInputFlags(quint32 flags);
+
 signals:
     /// A new trial's game exists (the window shows it); nullptr never.
     void gameChanged(armrehab::ui::RouletteGame* game);
@@ -211,6 +216,7 @@ private:
     QString m_problem;
     QString m_folder;
     qint64 m_sessionId = 0;
+    quint32 m_inputFlagsShown = 0;  // input-check flags already reported this session
     std::optional<core::SessionMeta> m_meta;
     std::vector<TrialRecord> m_trials;
     std::vector<core::TimeInterval> m_virtualTrials;  ///< virtual patient: where each trial's motion is

@@ -5,6 +5,7 @@
 // numbers), pause/resume loses nothing, abort is never stored as complete.
 
 #include "core/session/session_io.h"
+#include "core/simulation/scenario.h"
 #include "db/database.h"
 #include "db/repository.h"
 #include "db/schema.h"
@@ -190,6 +191,39 @@ private slots:
         for (const auto& r : v->session.robot) expected += r.t <= end ? 1 : 0;
         QVERIFY(s.robot.size() >= expected);
         for (std::size_t i = 0; i < expected; ++i) QCOMPARE(s.robot[i].t, v->session.robot[i].t);
+    }
+
+    void aGyroscopeInDegreesPerSecondIsShownAsADeviceProblem() {
+        // A recording whose shoulder gyroscope streams in °/s (a unit set up
+        // wrongly): the live checks must say so, naming the sensor and the unit.
+        Clinic clinic;
+        core::sim::Scenario base;
+        base.exercise.movements = 3;
+        const ui::VirtualSession v = ui::simulateVirtualSession(base, {ui::VirtualTrialSpec{}}, 3.0);
+        core::SessionData wrong = v.session;
+        for (auto& m : wrong.shoulderMarg) m.gyrRadPerS *= 180.0 / M_PI;
+        const QString folder = clinic.dir.filePath(QStringLiteral("deg-per-s"));
+        core::writeSession(std::filesystem::path(folder.toStdString()), wrong);
+        ui::SessionRunner runner(&*clinic.repo);
+        QSignalSpy problems(&runner, &ui::SessionRunner::problem);
+        ui::SessionPlan plan = shortPlan(clinic, 3);
+        plan.source = ui::SessionSourceKind::Replay;
+        plan.replayFolder = folder;
+        runner.start(plan);
+        auto said = [&] {
+            for (const auto& args : problems)
+                if (args.at(0).toString().contains(QStringLiteral("degrees per second"))) return true;
+            return false;
+        };
+        QVERIFY(waitFor(said, 120000));
+        for (const auto& args : problems) {
+            const QString text = args.at(0).toString();
+            // Only the gyroscope is wrong: no false alarm on the other streams.
+            QVERIFY2(!text.contains(QStringLiteral("streams in g")) && !text.contains(QStringLiteral("gauss")), qPrintable(text));
+            if (text.contains(QStringLiteral("degrees per second")))
+                QVERIFY2(text.startsWith(QStringLiteral("Shoulder sensor")), qPrintable(text));
+        }
+        runner.abort();
     }
 
     void aPlanWithoutPatientFailsWithAReason() {
