@@ -117,7 +117,6 @@ ArmScene::Rgb ArmScene::trunkColour() { return rgb255(166, 176, 191); }
 ArmScene::Rgb ArmScene::tableColour() { return rgb255(184, 158, 128); }
 ArmScene::Rgb ArmScene::backgroundBottomColour() { return {0.93, 0.95, 0.97}; }
 ArmScene::Rgb ArmScene::backgroundTopColour() { return {0.78, 0.84, 0.90}; }
-double ArmScene::ghostOpacity() { return 0.35; }
 
 ArmScene::ArmScene() {
     const Rgb bottom = backgroundBottomColour();
@@ -125,25 +124,38 @@ ArmScene::ArmScene() {
     m_renderer->SetBackground(bottom[0], bottom[1], bottom[2]);
     m_renderer->SetBackground2(top[0], top[1], top[2]);
     m_renderer->GradientBackgroundOn();
-    // One translucent object (the ghost, back faces culled): without depth
-    // peeling VTK 9.1 composes it in one order-independent pass, which for a
-    // single layer is exactly α·colour + (1 − α)·behind.
+    m_renderer->SetBackgroundAlpha(1.0);  // every pixel opaque (VtkViewWidget::setSceneOpaque)
+    // Everything is opaque (the ghost is a wire cage): no translucent pass.
+    // VTK 9.1 composes translucent geometry with its order-independent pass
+    // (extra float targets and a full-screen composite), which cost about a
+    // quarter of a frame on a software renderer.
     m_renderer->UseDepthPeelingOff();
 
     vtkNew<vtkCylinderSource> cylinder;
     cylinder->SetRadius(1.0);
     cylinder->SetHeight(1.0);
-    cylinder->SetResolution(32);
+    // Tessellation: the parts are a few centimetres on screen; 24 facets keep
+    // the silhouettes round at the view's sizes (a software renderer pays
+    // per pixel, not per triangle, so this is about looks, not speed).
+    cylinder->SetResolution(24);
     cylinder->CappingOn();
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(1.0);
-    sphere->SetThetaResolution(32);
-    sphere->SetPhiResolution(24);
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(16);
+    // The reference shoulder's ghost: a cage of 8 meridians and 5 parallels
+    // (quadrilaterals along latitude and longitude, drawn as wires): sparse
+    // enough that the shoulder and trunk behind it stay visible.
+    vtkNew<vtkSphereSource> cage;
+    cage->SetRadius(1.0);
+    cage->SetThetaResolution(8);
+    cage->SetPhiResolution(6);
+    cage->LatLongTessellationOn();
     vtkNew<vtkCubeSource> cube;  // 1 × 1 × 1, centred
     vtkNew<vtkConeSource> cone;
     cone->SetHeight(1.0);
     cone->SetRadius(1.0);
-    cone->SetResolution(24);
+    cone->SetResolution(16);
     cone->SetDirection(0.0, 1.0, 0.0);  // apex at y = +0.5, base at y = −0.5
     cone->SetCenter(0.0, 0.0, 0.0);
     const auto mapperOf = [](vtkAlgorithm* source) {
@@ -154,6 +166,7 @@ ArmScene::ArmScene() {
     };
     m_cylinderMapper = mapperOf(cylinder);
     m_sphereMapper = mapperOf(sphere);
+    m_cageMapper = mapperOf(cage);
     m_cubeMapper = mapperOf(cube);
     m_coneMapper = mapperOf(cone);
 
@@ -182,10 +195,11 @@ ArmScene::ArmScene() {
     part(m_cylinderMapper, handleColour(), m_handle, m_handleM);
     part(m_cylinderMapper, ghostColour(), m_arrowShaft, m_arrowShaftM);
     part(m_coneMapper, ghostColour(), m_arrowHead, m_arrowHeadM);
-    part(m_sphereMapper, ghostColour(), m_ghost, m_ghostM);
-    m_ghost->GetProperty()->SetOpacity(ghostOpacity());
-    // One translucent layer (no back faces), so the ghost blends exactly once.
-    m_ghost->GetProperty()->BackfaceCullingOn();
+    part(m_cageMapper, ghostColour(), m_ghost, m_ghostM);
+    // A see-through ghost without translucency: opaque wires (one VTK pixel:
+    // two screen pixels when a software renderer draws at half scale).
+    m_ghost->GetProperty()->SetRepresentationToWireframe();
+    m_ghost->GetProperty()->SetLineWidth(kGhostLineWidthPx);
 
     vtkNew<vtkAxesActor> axes;  // robot frame origin: x red, y green, z blue
     axes->SetTotalLength(0.1, 0.1, 0.1);
@@ -284,6 +298,36 @@ void ArmScene::placeBody(const Eigen::Vector3d& shoulder_r, const Eigen::Vector3
     placeSphere(m_headM, middle_r + (kNeckLengthM + 0.8 * kHeadRadiusM) * y_s0, kHeadRadiusM);
 
     placeDisplacement();
+    m_headTop_r = middle_r + (kNeckLengthM + 1.8 * kHeadRadiusM) * y_s0;
+    m_otherShoulder_r = other_r;
+    m_elbow_r = elbow_r;
+    m_wrist_r = wrist_r;
+    fitClippingRange();
+}
+
+void ArmScene::fitClippingRange() {
+    // The camera's near and far planes around every part, from a handful of
+    // points instead of VTK's traversal of every actor's bounds (which costs
+    // about half a millisecond per frame). The margin covers the parts'
+    // radii, the trunk below the shoulders and the target boxes.
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& p : {m_shoulder_r, m_reference_r, m_otherShoulder_r, m_headTop_r, m_elbow_r,
+                                     m_wrist_r, m_handle_r}) {
+        box.extend(p);
+    }
+    box.extend(Eigen::Vector3d(m_handle_r.x(), m_handle_r.y(), m_handle_r.z() + kHandleTopAboveM));
+    const double tableHalf = m_exerciseRadiusM + 0.30;
+    box.extend(Eigen::Vector3d(m_exerciseCentre_r.x() - tableHalf, m_exerciseCentre_r.y() - m_exerciseRadiusM - 0.15,
+                               m_tableTopZ - 0.03));
+    box.extend(Eigen::Vector3d(m_exerciseCentre_r.x() + tableHalf, m_exerciseCentre_r.y() + m_exerciseRadiusM + 0.15,
+                               m_tableTopZ + kTargetHeightM));
+    box.extend(Eigen::Vector3d::Zero());  // the robot frame's axes at the origin
+    const Eigen::Vector3d below = box.min() - Eigen::Vector3d(0.0, 0.0, kTrunkHeightM);
+    box.extend(below);
+    const double margin = 0.12;
+    double bounds[6] = {box.min().x() - margin, box.max().x() + margin, box.min().y() - margin,
+                        box.max().y() + margin, box.min().z() - margin, box.max().z() + margin};
+    m_renderer->ResetCameraClippingRange(bounds);
 }
 
 void ArmScene::placeHandle() {
@@ -386,6 +430,7 @@ void ArmScene::setExercise(const core::ExerciseInfo& exercise) {
     if (m_highlighted >= targetCount()) m_highlighted = -1;
     applyTargetColours();
     placeHandle();  // the grip starts at the (new) table top
+    fitClippingRange();
 }
 
 Eigen::Vector3d ArmScene::targetTopCentre(int index) const {
@@ -459,7 +504,7 @@ void ArmScene::setCameraPreset(CameraPreset preset) {
     camera->SetFocalPoint(focal.data());
     camera->SetPosition(position.data());
     camera->SetViewUp(viewUp.data());
-    m_renderer->ResetCameraClippingRange();
+    fitClippingRange();
 }
 
 void ArmScene::resetCamera() { setCameraPreset(CameraPreset::Therapist); }

@@ -3,7 +3,7 @@
 // The VTK scene of the live 3D view, for the therapist: the trunk with both
 // shoulders and the head, the reconstructed arm (upper arm, forearm, hand),
 // the robot handle, the table with the roulette's targets, and the reference
-// shoulder as a translucent ghost with the displacement vector from it to the
+// shoulder as a ghost (a see-through wire cage) with the displacement vector from it to the
 // current shoulder. Coordinates are in the robot frame `r` (metres, z up;
 // docs/conventions.md).
 //
@@ -22,7 +22,8 @@
 //   arm, no compensation      blue        (  0, 114, 178)
 //   arm, caution              yellow      (240, 228,  66)
 //   arm, alert                vermillion  (213,  94,   0)
-//   reference shoulder ghost, reddish purple (204, 121, 167), 35 % opaque;
+//   reference shoulder ghost, reddish purple (204, 121, 167), a wire cage
+//                             (8 meridians, 5 parallels; opaque wires);
 //   displacement vector       the same purple, opaque
 //   roulette target           light grey  (230, 230, 230)
 //   highlighted target        bluish green(  0, 158, 115)
@@ -76,8 +77,8 @@ public:
     /// The gradient background: bottom and top colours.
     static Rgb backgroundBottomColour();
     static Rgb backgroundTopColour();
-    /// Opacity of the reference-shoulder ghost, in (0, 1).
-    static double ghostOpacity();
+    /// Width of the ghost cage's wires, in pixels of the VTK window.
+    static constexpr double kGhostLineWidthPx = 1.0;
 
     /// Radii of the drawn parts, m (tests place pixels with them).
     static constexpr double kShoulderRadiusM = 0.035;
@@ -152,7 +153,8 @@ public:
     /// Puts the camera at a preset around the patient and the exercise: framed
     /// on the reference shoulder (if known, else the current one) and the
     /// roulette, oriented by the direction the patient faces (−z of s0,
-    /// horizontal, from the last frame).
+    /// horizontal, from the last frame). Every new frame refits the near and
+    /// far planes around the parts (from their joint points, no traversal).
     void setCameraPreset(CameraPreset preset);
     /// The therapist's view.
     void resetCamera();
@@ -174,6 +176,7 @@ private:
     void applyTargetColours();
     void rebuildTable(const Eigen::Vector3d& centre_r, double radiusM);
     void clearTargets();
+    void fitClippingRange();
 
     vtkNew<vtkRenderer> m_renderer;
     // Unit sources and their mappers, shared by every part of that shape.
@@ -181,6 +184,7 @@ private:
     vtkSmartPointer<vtkPolyDataMapper> m_sphereMapper;
     vtkSmartPointer<vtkPolyDataMapper> m_cubeMapper;
     vtkSmartPointer<vtkPolyDataMapper> m_coneMapper;
+    vtkSmartPointer<vtkPolyDataMapper> m_cageMapper;  ///< the ghost's wire sphere
 
     // One actor and its placement matrix per part.
     vtkSmartPointer<vtkActor> m_table, m_trunk, m_head, m_neck, m_otherShoulder;
@@ -204,6 +208,10 @@ private:
     Eigen::Vector3d m_shoulder_r = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_reference_r = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_handle_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_otherShoulder_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_headTop_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_elbow_r = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_wrist_r = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_facing_r = Eigen::Vector3d::UnitY();  ///< patient's forward, horizontal unit
 };
 

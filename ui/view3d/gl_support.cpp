@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/view3d/gl_support.h"
 
+#include <algorithm>
+
 #include <QCoreApplication>
 #include <QGuiApplication>
 #include <QOffscreenSurface>
@@ -8,6 +10,7 @@
 #include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace armrehab::ui {
@@ -68,6 +71,7 @@ OpenGlSupport probe() {
     const auto* renderer = context.functions()->glGetString(GL_RENDERER);
     if (renderer != nullptr) result.renderer = QString::fromLatin1(reinterpret_cast<const char*>(renderer));
     context.doneCurrent();
+    result.software = isSoftwareRenderer(result.renderer);
     if (version < qMakePair(3, 2)) {
         result.reason = QCoreApplication::translate("armrehab::ui",
                                                     "OpenGL %1.%2 found; the 3D view needs 3.2 or later.")
@@ -80,6 +84,22 @@ OpenGlSupport probe() {
 }
 
 }  // namespace
+
+bool isSoftwareRenderer(const QString& glRenderer) {
+    // Mesa's CPU rasterisers (llvmpipe, softpipe, the classic swrast, the
+    // "Software Rasterizer" of older Mesa) and Microsoft's GDI fallback.
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "software rasterizer", "gdi generic"}) {
+        if (glRenderer.contains(QLatin1String(name), Qt::CaseInsensitive)) return true;
+    }
+    return false;
+}
+
+double defaultViewRenderScale(const OpenGlSupport& support) {
+    bool ok = false;
+    const double fromEnv = qEnvironmentVariable("ARMREHAB_VIEW3D_RENDER_SCALE").toDouble(&ok);
+    if (ok && fromEnv > 0.0) return std::clamp(fromEnv, 0.25, 1.0);
+    return support.software ? 0.5 : 1.0;
+}
 
 const OpenGlSupport& openGlSupport() {
     static const OpenGlSupport support = probe();

@@ -22,7 +22,18 @@ struct OpenGlSupport {
     QString renderer;        ///< GL_RENDERER (e.g. "llvmpipe ...") when known
     int majorVersion = 0;
     int minorVersion = 0;
+    bool software = false;   ///< the renderer rasterises on the CPU (isSoftwareRenderer)
 };
+
+/// True for CPU rasterisers (Mesa llvmpipe/softpipe/swrast, "Software
+/// Rasterizer", Windows "GDI Generic"), from the GL_RENDERER string.
+bool isSoftwareRenderer(const QString& glRenderer);
+
+/// The 3D view's render scale (VtkViewWidget::setRenderScale): 0.5 on a
+/// software renderer — its cost is per pixel, and the view reaches 60 frames
+/// per second only with a quarter of the pixels — 1 on a GPU. The
+/// environment variable ARMREHAB_VIEW3D_RENDER_SCALE (0.25–1) overrides it.
+double defaultViewRenderScale(const OpenGlSupport& support);
 
 /// Probes, after the QApplication exists, whether a VTK view can be hosted.
 /// Platforms without OpenGL (offscreen, minimal, vnc) report unavailable

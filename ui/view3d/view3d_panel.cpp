@@ -67,6 +67,8 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
         m_view = new VtkViewWidget(this);
         m_view->setObjectName(QStringLiteral("view3dLive"));
         m_view->setMinimumSize(320, 240);
+        m_view->setRenderScale(defaultViewRenderScale(gl));
+        m_view->setSceneOpaque(true);  // ArmScene: background alpha 1, no translucent part
         m_view->renderWindow()->AddRenderer(m_scene->renderer());
         layout->addWidget(m_view, 1);
     } else {
@@ -155,9 +157,7 @@ void View3DPanel::setArmSide(core::ArmSide side) {
 
 void View3DPanel::requestRender() {
     if (!m_view) return;
-    // The arm may leave the depth range the camera had: refit the clipping
-    // planes to the scene (bounds of ~30 actors, no allocation).
-    m_scene->renderer()->ResetCameraClippingRange();
+    // The clipping planes follow the arm in ArmScene::setFrame() already.
     m_view->requestRender();
 }
 

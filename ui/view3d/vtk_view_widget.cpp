@@ -14,6 +14,7 @@
 #include <vtkOpenGLState.h>
 #include <vtkRendererCollection.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace armrehab::ui {
@@ -89,6 +90,14 @@ void VtkViewWidget::requestRender() {
     update();
 }
 
+void VtkViewWidget::setRenderScale(double scale) {
+    const double clamped = std::clamp(scale, 0.25, 1.0);
+    if (clamped == m_renderScale) return;
+    m_renderScale = clamped;
+    updateSize();
+    update();
+}
+
 void VtkViewWidget::initializeGL() {
     if (m_glInitialized) cleanupGl();  // a new context after reparenting
 
@@ -116,14 +125,15 @@ void VtkViewWidget::initializeGL() {
 
 void VtkViewWidget::updateSize() {
     const double dpr = devicePixelRatioF();
-    const int widthPx = static_cast<int>(std::lround(width() * dpr));
-    const int heightPx = static_cast<int>(std::lround(height() * dpr));
+    const double scale = dpr * m_renderScale;
+    const int widthPx = std::max(1, static_cast<int>(std::lround(width() * scale)));
+    const int heightPx = std::max(1, static_cast<int>(std::lround(height() * scale)));
     m_interactor->UpdateSize(widthPx, heightPx);  // also resizes the window
     if (const QScreen* s = screen()) {
         const QSize screenPx = s->size() * dpr;
         m_renderWindow->SetScreenSize(screenPx.width(), screenPx.height());
     }
-    m_renderWindow->SetDPI(static_cast<int>(std::lround(72.0 * dpr)));
+    m_renderWindow->SetDPI(std::max(1, static_cast<int>(std::lround(72.0 * scale))));
     m_renderPending = true;
 }
 
@@ -159,11 +169,14 @@ void VtkViewWidget::paintGL() {
         0, 0, 0, sourceSize[0], sourceSize[1], 0, 0, static_cast<int>(std::lround(width() * dpr)),
         static_cast<int>(std::lround(height() * dpr)), GL_COLOR_BUFFER_BIT, GL_LINEAR);
 
-    // Opaque alpha: otherwise Mesa composes the view see-through over the window.
-    gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    gl->glClear(GL_COLOR_BUFFER_BIT);
-    gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    // Opaque alpha: otherwise Mesa composes the view see-through over the
+    // window. A scene that is opaque already needs no extra full-size pass.
+    if (!m_sceneOpaque) {
+        gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+        gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        gl->glClear(GL_COLOR_BUFFER_BIT);
+        gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
     if (scissorWasOn == GL_TRUE) gl->glEnable(GL_SCISSOR_TEST);
     state->Pop();
 }
@@ -207,7 +220,7 @@ void VtkViewWidget::onFrame(vtkObject*, unsigned long, void*) {
 // --- events: Qt → VTK ------------------------------------------------------
 
 void VtkViewWidget::setMouseInfo(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat) {
-    const double dpr = devicePixelRatioF();
+    const double dpr = devicePixelRatioF() * m_renderScale;  // widget → VTK window pixels
     m_interactor->SetEventInformationFlipY(static_cast<int>(std::lround(position.x() * dpr)),
                                            static_cast<int>(std::lround(position.y() * dpr)),
                                            (modifiers & Qt::ControlModifier) ? 1 : 0,

@@ -38,6 +38,21 @@ public:
     /// so a producer faster than the screen never queues stale frames.
     void requestRender();
 
+    /// Renders at `scale` × the widget's device pixels and stretches the
+    /// picture to the widget (bilinear) when painting: a software renderer
+    /// (llvmpipe) spends its time per pixel, so 0.5 costs about a quarter.
+    /// Mouse positions are mapped to the smaller VTK window. In [0.25, 1];
+    /// default 1. Values outside are clamped.
+    void setRenderScale(double scale);
+    double renderScale() const { return m_renderScale; }
+
+    /// Declares that every pixel VTK renders is opaque (the renderers'
+    /// background alpha is 1 and no actor is translucent): paintGL() then
+    /// skips the full-widget alpha clear that otherwise keeps the view from
+    /// being composed see-through. Default false.
+    void setSceneOpaque(bool opaque) { m_sceneOpaque = opaque; }
+    bool sceneOpaque() const { return m_sceneOpaque; }
+
     /// Number of VTK frames rendered since construction (diagnostics, tests).
     quint64 framesRendered() const { return m_framesRendered; }
     /// Number of paintGL() calls (frames handed to the window) since construction.
@@ -75,6 +90,8 @@ private:
     bool m_renderPending = true;
     bool m_inPaint = false;
     int m_wheelAccumulator = 0;
+    double m_renderScale = 1.0;
+    bool m_sceneOpaque = false;
     quint64 m_framesRendered = 0;
     quint64 m_framesPainted = 0;
 };

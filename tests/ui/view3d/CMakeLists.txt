@@ -14,7 +14,7 @@ set_tests_properties(ui.view3d PROPERTIES ENVIRONMENT "${ARMREHAB_TEST_ENV_GL}" 
 #   xvfb-run -a -s "-screen 0 1280x1024x24" env LIBGL_ALWAYS_SOFTWARE=1 bin/view3d_bench
 if(ARMREHAB_BUILD_BENCHMARKS)
   add_executable(view3d_bench view3d_bench.cpp)
-  target_link_libraries(view3d_bench PRIVATE armrehab_ui_view3d Qt6::Widgets VTK::RenderingCore)
+  target_link_libraries(view3d_bench PRIVATE armrehab_ui_view3d Qt6::Widgets VTK::RenderingCore VTK::RenderingAnnotation)
   armrehab_set_warnings(view3d_bench)
   vtk_module_autoinit(TARGETS view3d_bench MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 endif()

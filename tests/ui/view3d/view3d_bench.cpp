@@ -30,6 +30,10 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <vtkAxesActor.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
+
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -46,6 +50,8 @@ struct Options {
     int width = 1024;
     int height = 640;
     bool ghost = true;  ///< --ghost 0 hides the translucent reference shoulder
+    double scale = -1.0;  ///< --scale S: render scale (default: the panel's, 0.5 in software)
+    bool probe = false;  ///< --probe 1: VTK render cost of scene variants, then exit
 };
 
 Options parse(const QStringList& args) {
@@ -64,6 +70,10 @@ Options parse(const QStringList& args) {
                 o.width = wh[0].toInt();
                 o.height = wh[1].toInt();
             }
+        } else if (key == QLatin1String("--scale")) {
+            o.scale = value.toDouble();
+        } else if (key == QLatin1String("--probe")) {
+            o.probe = value.toInt() != 0;
         } else if (key == QLatin1String("--ghost")) {
             o.ghost = value.toInt() != 0;
         } else {
@@ -197,6 +207,49 @@ Result run(ui::View3DPanel& panel, double rateHz, bool maxMode, double seconds) 
     return r;
 }
 
+
+/// VTK render cost (process CPU per renderNow(), 40 frames) of scene variants:
+/// what each part of a frame costs on this renderer.
+void probe(ui::View3DPanel& panel) {
+    vtkRenderer* renderer = panel.scene()->renderer();
+    const auto cost = [&](const char* what) {
+        for (int i = 0; i < 5; ++i) panel.view()->renderNow();  // warm-up (shaders)
+        const double cpu0 = processCpuS();
+        QElapsedTimer t;
+        t.start();
+        for (int i = 0; i < 40; ++i) {
+            panel.scene()->setFrame(frameAt(i * 0.02));
+            panel.view()->renderNow();
+        }
+        std::printf("probe %-36s CPU %6.2f ms/frame, wall %6.2f ms/frame\n", what,
+                    (processCpuS() - cpu0) * 1e3 / 40.0, t.nsecsElapsed() / 1e6 / 40.0);
+        std::fflush(stdout);
+    };
+    cost("as shown");
+    vtkPropCollection* props = renderer->GetViewProps();
+    std::vector<vtkProp*> all;
+    std::vector<int> visible;
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp()) {
+        all.push_back(p);
+        visible.push_back(p->GetVisibility());
+    }
+    for (vtkProp* p : all) p->VisibilityOff();
+    cost("background only");
+    renderer->GradientBackgroundOff();
+    cost("background only, no gradient");
+    renderer->GradientBackgroundOn();
+    for (std::size_t i = 0; i < all.size(); ++i) all[i]->SetVisibility(visible[i]);
+    panel.scene()->ghostActor()->VisibilityOff();
+    cost("ghost hidden");
+    panel.scene()->ghostActor()->VisibilityOn();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        if (vtkAxesActor::SafeDownCast(all[i]) != nullptr) all[i]->VisibilityOff();
+    }
+    cost("axes hidden");
+    for (std::size_t i = 0; i < all.size(); ++i) all[i]->SetVisibility(visible[i]);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -213,13 +266,16 @@ int main(int argc, char** argv) {
     panel.show();
     panel.scene()->setCompensationLevel(ui::ArmScene::Compensation::Caution);
     panel.scene()->setReferenceVisible(options.ghost);
+    if (options.scale > 0.0) panel.view()->setRenderScale(options.scale);
     for (int i = 0; i < 20 && panel.view()->framesRendered() == 0; ++i) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     }
     const int* size = panel.view()->renderWindow()->GetSize();
-    std::printf("view3d_bench: GL renderer %s (OpenGL %d.%d), view %d x %d px, MSAA %d, ghost %s, %.0f s per run\n",
+    std::printf("view3d_bench: GL renderer %s (OpenGL %d.%d), widget %d x %d px, VTK window %d x %d px (scale %.2f),"
+                " MSAA %d, ghost %s, %.0f s per run\n",
                 qPrintable(ui::openGlSupport().renderer), ui::openGlSupport().majorVersion,
-                ui::openGlSupport().minorVersion, size[0], size[1], panel.view()->renderWindow()->GetMultiSamples(),
+                ui::openGlSupport().minorVersion, panel.view()->width(), panel.view()->height(), size[0], size[1],
+                panel.view()->renderScale(), panel.view()->renderWindow()->GetMultiSamples(),
                 options.ghost ? "on" : "off", options.seconds);
     {
         // VTK's render alone (no Qt paint or window composition), 100 frames.
@@ -245,6 +301,10 @@ int main(int argc, char** argv) {
             }
             return line;
         }());
+    }
+    if (options.probe) {
+        probe(panel);
+        return 0;
     }
     std::printf("%-6s %-7s %10s %12s %11s %14s %9s %12s %22s\n", "mode", "rate", "arrived/s", "rendered/s",
                 "swapped/s", "update us/fr", "CPU %", "CPU ms/fr", "arrival->swap ms");

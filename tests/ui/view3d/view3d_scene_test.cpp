@@ -6,7 +6,10 @@
 // model built from the camera's parameters (position, focal point, view-up,
 // view angle), against the documented part colours: every part is matte, so a
 // pixel of a part is that colour scaled by the lighting, k·c with k in
-// [0.3, 1]; the translucent ghost is α·k·c + (1 − α)·(what is behind it).
+// [0.3, 1]; the reference shoulder's ghost is a cage of wires of its colour,
+// seen through. On a software renderer the panel draws at half resolution and
+// stretches the picture (bilinear), so edges are blurred by a pixel or two:
+// checks stay inside parts, and wire pixels may mix with what is behind.
 #include "core/kinematics/arm_model.h"
 #include "ui/live/arm_frame.h"
 #include "ui/view3d/arm_scene.h"
@@ -32,6 +35,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -313,6 +317,7 @@ private slots:
         };
         for (const QPoint p : {QPoint(3, 3), QPoint(image.width() - 4, 3)}) {
             const Eigen::Vector3d got = rgbOf(image.pixel(p));
+            QCOMPARE(qAlpha(image.pixel(p)), 255);  // opaque without the widget's alpha pass
             QVERIFY2((got - gradientAt(p.y())).cwiseAbs().maxCoeff() <= 4.0,
                      qPrintable(QStringLiteral("background at (%1,%2): expected %3, got %4")
                                     .arg(p.x())
@@ -357,7 +362,7 @@ private slots:
         QVERIFY2(!atRest.isEmpty(), "the arm is still drawn where the q = 0 forearm was");
     }
 
-    void ghost_shoulder_blends_at_the_reference_position() {
+    void ghost_shoulder_is_a_see_through_cage_at_the_reference_position() {
         ShownPanel view;
         QVERIFY(QTest::qWaitForWindowExposed(&view.panel));
         view.panel.setExercise(paperRoulette());
@@ -373,37 +378,98 @@ private slots:
         view.scene().setReferenceVisible(true);
         const Projector proj = view.projector(with);
 
-        // Half a radius off the ghost's centre, across the displacement arrow.
+        // Only the ghost and the arrow differ between the two pictures. The
+        // arrow runs from the ghost's centre to the current shoulder: pixels
+        // near that segment, and the current shoulder's disk, are left out.
         const Eigen::Vector3d ref = f.referenceShoulder_r;
-        const Eigen::Vector2d along = proj.screenDirection(ref, f.shoulder_r);
-        const Eigen::Vector2d across(-along.y(), along.x());
+        const Eigen::Vector2d centre = proj.pixel(ref);
+        const Eigen::Vector2d shoulderPx = proj.pixel(f.shoulder_r);
         const double radiusPx = ArmScene::kShoulderRadiusM * proj.pixelsPerMetre(ref);
-        QVERIFY2(radiusPx > 8.0, qPrintable(QStringLiteral("ghost too small on screen: %1 px").arg(radiusPx)));
-        int checked = 0;
-        for (const double side : {-0.5, 0.5}) {
-            const Eigen::Vector2d p = proj.pixel(ref) + side * radiusPx * across;
-            const Eigen::Vector3d a = rgbOf(pixelAt(with, p));
-            const Eigen::Vector3d b = rgbOf(pixelAt(without, p));
-            const double alpha = ArmScene::ghostOpacity();
-            const Eigen::Vector3d g = alpha * to255(ArmScene::ghostColour());
-            const Eigen::Vector3d blended = a - (1.0 - alpha) * b;  // = k · α · ghost colour
-            const double k = blended.dot(g) / g.dot(g);
-            const double residual = (blended - k * g).cwiseAbs().maxCoeff();
-            QVERIFY2(k >= 0.28 && k <= 1.02 && residual <= 8.0,
-                     qPrintable(QStringLiteral("ghost at (%1,%2): with %3, without %4: expected α·k·%5 + (1−α)·without,"
-                                               " k in [0.28, 1.02]; got k = %6, residual %7")
-                                    .arg(p.x(), 0, 'f', 1)
-                                    .arg(p.y(), 0, 'f', 1)
-                                    .arg(text(a), text(b), text(to255(ArmScene::ghostColour())))
-                                    .arg(k, 0, 'f', 2)
-                                    .arg(residual, 0, 'f', 1)));
-            QVERIFY((a - b).norm() > 10.0);  // the ghost is really drawn there
-            ++checked;
+        const double shoulderRadiusPx = ArmScene::kShoulderRadiusM * proj.pixelsPerMetre(f.shoulder_r);
+        QVERIFY2(radiusPx > 10.0, qPrintable(QStringLiteral("ghost too small on screen: %1 px").arg(radiusPx)));
+        const double arrowBandPx = 0.013 * proj.pixelsPerMetre(ref) + 4.0;  // arrow head radius + blur
+        const auto nearArrowOrShoulder = [&](const Eigen::Vector2d& p) {
+            const Eigen::Vector2d d = shoulderPx - centre;
+            const double t = std::clamp((p - centre).dot(d) / d.squaredNorm(), 0.0, 1.0);
+            return (p - (centre + t * d)).norm() < arrowBandPx || (p - shoulderPx).norm() < shoulderRadiusPx + 4.0;
+        };
+        const Eigen::Vector3d g = to255(ArmScene::ghostColour());
+        int inside = 0, changedInside = 0, mixOfGhostAndBehind = 0, ring = 0, changedRing = 0;
+        int seenThrough = 0, solidWire = 0;  // unchanged or mostly what is behind / mostly wire
+        QString firstBad;
+        const double ringInner = std::max(1.25 * radiusPx, radiusPx + 6.0);
+        for (int y = static_cast<int>(centre.y() - 2 * radiusPx); y <= centre.y() + 2 * radiusPx; ++y) {
+            for (int x = static_cast<int>(centre.x() - 2 * radiusPx); x <= centre.x() + 2 * radiusPx; ++x) {
+                const Eigen::Vector2d p(x + 0.5, y + 0.5);
+                const double r = (p - centre).norm();
+                if (nearArrowOrShoulder(p) || x < 0 || y < 0 || x >= with.width() || y >= with.height()) continue;
+                const Eigen::Vector3d a = rgbOf(with.pixel(x, y));
+                const Eigen::Vector3d b = rgbOf(without.pixel(x, y));
+                const bool changed = (a - b).cwiseAbs().maxCoeff() > 12.0;
+                if (r < 0.95 * radiusPx) {
+                    ++inside;
+                    if (!changed) {
+                        ++seenThrough;
+                        continue;
+                    }
+                    ++changedInside;
+                    // a = u·g + (1 − v)·b: a wire pixel (v = 1, u = k) or, at a
+                    // wire's edge, a mix of it with what is behind (0 < v < 1).
+                    Eigen::Matrix<double, 3, 2> A;
+                    A.col(0) = g;
+                    A.col(1) = -b;
+                    const Eigen::Vector2d uv = A.colPivHouseholderQr().solve(a - b);
+                    const double residual = (A * uv - (a - b)).cwiseAbs().maxCoeff();
+                    const double u = uv(0), v = uv(1);
+                    const bool ok = residual <= 10.0 && v > 0.02 && v <= 1.05 && (v < 0.5 || (u / v >= 0.28 && u / v <= 1.02));
+                    if (ok) {
+                        ++mixOfGhostAndBehind;
+                        if (v < 0.6) ++seenThrough;
+                        if (v >= 0.8) ++solidWire;
+                    } else if (firstBad.isEmpty()) {
+                        firstBad = QStringLiteral("(%1,%2): with %3, without %4, u %5, v %6, residual %7")
+                                       .arg(x)
+                                       .arg(y)
+                                       .arg(text(a), text(b))
+                                       .arg(u, 0, 'f', 2)
+                                       .arg(v, 0, 'f', 2)
+                                       .arg(residual, 0, 'f', 1);
+                    }
+                } else if (r > ringInner && r < 2.0 * radiusPx) {
+                    ++ring;
+                    if (changed) ++changedRing;
+                }
+            }
         }
-        QCOMPARE(checked, 2);
+        QVERIFY2(inside > 100, qPrintable(QStringLiteral("only %1 pixels checked in the ghost's disk").arg(inside)));
+        const double through = double(seenThrough) / inside;
+        const double wire = double(solidWire) / inside;
+        QVERIFY2(through > 0.25 && wire > 0.05,
+                 qPrintable(QStringLiteral("ghost's disk (%1 px radius at (%2,%3)): expected wires (> 5 % of its "
+                                           "pixels the ghost's shade) with what is behind seen through (> 25 % "
+                                           "unchanged or less than 60 % wire), got %4 % wire, %5 % seen through")
+                                .arg(radiusPx, 0, 'f', 1)
+                                .arg(centre.x(), 0, 'f', 1)
+                                .arg(centre.y(), 0, 'f', 1)
+                                .arg(100.0 * wire, 0, 'f', 1)
+                                .arg(100.0 * through, 0, 'f', 1)));
+        QVERIFY2(mixOfGhostAndBehind >= 0.9 * changedInside,
+                 qPrintable(QStringLiteral("expected every changed pixel of the ghost's disk to be a shade of %1 "
+                                           "(or its mix with what is behind), got %2 of %3; first: %4")
+                                .arg(text(g))
+                                .arg(mixOfGhostAndBehind)
+                                .arg(changedInside)
+                                .arg(firstBad)));
+        QVERIFY(ring > 100);
+        QVERIFY2(changedRing <= 0.02 * ring,
+                 qPrintable(QStringLiteral("expected nothing drawn between 1.25 and 2 ghost radii, got %1 of %2 pixels")
+                                .arg(changedRing)
+                                .arg(ring)));
         // The current shoulder is drawn where it moved to (a joint: 0.8 × arm colour).
-        VERIFY_SHADE(with, proj.pixel(f.shoulder_r), ArmScene::compensationColour(Compensation::Alert),
-                     "current shoulder");
+        VERIFY_SHADE(with, shoulderPx, ArmScene::compensationColour(Compensation::Alert), "current shoulder");
+        // The arrow's shaft is drawn halfway between the ghost and the shoulder.
+        const Eigen::Vector3d shaftMid = ref + 0.4 * (f.shoulder_r - ref);
+        VERIFY_SHADE(with, proj.pixel(shaftMid), ArmScene::ghostColour(), "displacement arrow");
         saveImage(with, QStringLiteral("view3d-ghost-displacement"));
     }
 
