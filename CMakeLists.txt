@@ -45,6 +45,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 qt_standard_project_setup()
 set(CMAKE_AUTOMOC OFF)   # enabled per Qt target, never for core
+# Every project library is static and the rest comes from /usr/lib: installed
+# binaries carry no RPATH (qt_standard_project_setup would add $ORIGIN/../lib,
+# which Debian's policy and lintian refuse).
+set(CMAKE_SKIP_INSTALL_RPATH ON)
 
 add_subdirectory(core)
 add_subdirectory(devices)
