@@ -35,7 +35,10 @@ const QColor kAlertColour(0xB0, 0x00, 0x20);
 QChart* makeChart() {
     auto* chart = new QChart;
     chart->setAnimationOptions(QChart::NoAnimation);  // animations would redraw every frame
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    // Qt Charts lays its legend out on one row and elides the names that do
+    // not fit (five joint names in a third of a 1366 px window): each chart
+    // shows its own legend below instead, a label that wraps between entries.
+    chart->legend()->hide();
     chart->setMargins(QMargins(4, 4, 4, 4));
     return chart;
 }
@@ -47,6 +50,32 @@ QChartView* makeView(QChart* chart, QWidget* parent) {
     view->setCacheMode(QGraphicsView::CacheBackground);
     return view;
 }
+
+QLabel* makeLegendLabel(QWidget* parent) {
+    auto* label = new QLabel(parent);
+    label->setTextFormat(Qt::RichText);
+    label->setWordWrap(true);
+    label->setAlignment(Qt::AlignCenter);
+    label->setContentsMargins(4, 0, 4, 2);
+    return label;
+}
+
+enum class Swatch { Line, DashedLine, Box };
+
+/// One legend entry: a coloured swatch and the name, kept together (the
+/// label wraps only between entries).
+QString legendEntry(const QColor& colour, Swatch swatch, const QString& name) {
+    const QString glyph = swatch == Swatch::Box          ? QStringLiteral("&#9632;")
+                          : swatch == Swatch::DashedLine ? QStringLiteral("&#9476;&#9476;")
+                                                         : QStringLiteral("&#9473;&#9473;");
+    QString text = name.toHtmlEscaped();
+    text.replace(QLatin1Char(' '), QStringLiteral("&nbsp;"));
+    return QStringLiteral("<span style=\"white-space:nowrap\"><span style=\"color:%1; font-weight:bold\">%2</span>"
+                          "&nbsp;%3</span>")
+        .arg(colour.name(QColor::HexRgb), glyph, text);
+}
+
+QString legendHtml(const QStringList& entries) { return entries.join(QStringLiteral(" &nbsp; ")); }
 
 QLabel* makeEmptyLabel(QWidget* parent) {
     auto* label = new QLabel(parent);
@@ -88,10 +117,13 @@ JointAnglesChart::JointAnglesChart(const LivePlotModel& model, QWidget* parent) 
         m_series[j] = s;
     }
     m_view = makeView(m_chart, this);
+    m_legend = makeLegendLabel(this);
     m_empty = makeEmptyLabel(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
     layout->addWidget(m_view, 1);
+    layout->addWidget(m_legend);
     layout->addWidget(m_empty);
     retranslate();
     refresh();
@@ -101,7 +133,12 @@ void JointAnglesChart::retranslate() {
     m_chart->setTitle(tr("Joint angles, last %1 s").arg(m_model.params().windowS, 0, 'f', 0));
     m_xAxis->setTitleText(tr("Time (s)"));
     m_yAxis->setTitleText(tr("Angle (°)"));
-    for (std::size_t j = 0; j < m_series.size(); ++j) m_series[j]->setName(jointDisplayName(static_cast<int>(j)));
+    QStringList entries;
+    for (std::size_t j = 0; j < m_series.size(); ++j) {
+        m_series[j]->setName(jointDisplayName(static_cast<int>(j)));
+        entries << legendEntry(kJointColours[j], Swatch::Line, m_series[j]->name());
+    }
+    m_legend->setText(legendHtml(entries));
     m_empty->setText(tr("No data yet: the angles appear once the arm is calibrated and the trial runs."));
 }
 
@@ -168,10 +205,13 @@ RomChart::RomChart(const LivePlotModel& model, QWidget* parent) : QWidget(parent
     m_series->attachAxis(m_jointAxis);
     m_series->attachAxis(m_degAxis);
     m_view = makeView(m_chart, this);
+    m_legend = makeLegendLabel(this);
     m_empty = makeEmptyLabel(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
     layout->addWidget(m_view, 1);
+    layout->addWidget(m_legend);
     layout->addWidget(m_empty);
     retranslate();
     refresh();
@@ -193,6 +233,12 @@ void RomChart::retranslate() {
     for (int j = 0; j < core::kArmDof; ++j) names << jointDisplayName(j);
     m_jointAxis->setCategories(names);
     m_degAxis->setTitleText(tr("Range (°)"));
+    QStringList entries;
+    if (m_model.previousSession().has_value()) {
+        entries << legendEntry(m_previous->color(), Swatch::Box, m_previous->label());
+    }
+    entries << legendEntry(m_current->color(), Swatch::Box, m_current->label());
+    m_legend->setText(legendHtml(entries));
     m_empty->setText(tr("No previous session for this patient: nothing to compare with yet."));
 }
 
@@ -269,10 +315,13 @@ DisplacementChart::DisplacementChart(const LivePlotModel& model, QWidget* parent
         s->attachAxis(m_yAxis);
     }
     m_view = makeView(m_chart, this);
+    m_legend = makeLegendLabel(this);
     m_empty = makeEmptyLabel(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
     layout->addWidget(m_view, 1);
+    layout->addWidget(m_legend);
     layout->addWidget(m_empty);
     retranslate();
     refresh();
@@ -285,6 +334,9 @@ void DisplacementChart::retranslate() {
     m_series->setName(tr("Shoulder displacement"));
     m_caution->setName(tr("Caution %1 cm").arg(m_model.cautionLevelM() * 100.0, 0, 'f', 0));
     m_alert->setName(tr("Alert %1 cm").arg(m_model.alertLevelM() * 100.0, 0, 'f', 0));
+    m_legend->setText(legendHtml({legendEntry(m_series->pen().color(), Swatch::Line, m_series->name()),
+                                  legendEntry(kCautionColour, Swatch::DashedLine, m_caution->name()),
+                                  legendEntry(kAlertColour, Swatch::Line, m_alert->name())}));
     m_empty->setText(tr("No data yet: the displacement appears once the arm is calibrated and the trial runs."));
 }
 

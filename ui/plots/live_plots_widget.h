@@ -40,6 +40,9 @@ public:
     [[nodiscard]] QValueAxis* angleAxis() const { return m_yAxis; }
     /// "Waiting for data" message shown while the model has no frame.
     [[nodiscard]] QLabel* emptyMessage() const { return m_empty; }
+    /// The legend under the chart (rich text, wraps between entries; the
+    /// chart's own one-row legend, which elides names, is hidden).
+    [[nodiscard]] QLabel* legend() const { return m_legend; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -53,6 +56,7 @@ private:
     QValueAxis* m_xAxis = nullptr;
     QValueAxis* m_yAxis = nullptr;
     QLabel* m_empty = nullptr;
+    QLabel* m_legend = nullptr;
     QList<QPointF> m_points;
 };
 
@@ -69,6 +73,9 @@ public:
     [[nodiscard]] QHorizontalBarSeries* barSeries() const { return m_series; }
     /// "No previous session" message (visible without one).
     [[nodiscard]] QLabel* emptyMessage() const { return m_empty; }
+    /// The legend under the chart (rich text, wraps between entries; the
+    /// chart's own one-row legend, which elides names, is hidden).
+    [[nodiscard]] QLabel* legend() const { return m_legend; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -86,6 +93,7 @@ private:
     QBarCategoryAxis* m_jointAxis = nullptr;
     QValueAxis* m_degAxis = nullptr;
     QLabel* m_empty = nullptr;
+    QLabel* m_legend = nullptr;
 };
 
 /// Shoulder displacement (cm) over the window, with the caution and alert
@@ -100,6 +108,9 @@ public:
     [[nodiscard]] QLineSeries* alertLine() const { return m_alert; }
     [[nodiscard]] QValueAxis* displacementAxis() const { return m_yAxis; }
     [[nodiscard]] QLabel* emptyMessage() const { return m_empty; }
+    /// The legend under the chart (rich text, wraps between entries; the
+    /// chart's own one-row legend, which elides names, is hidden).
+    [[nodiscard]] QLabel* legend() const { return m_legend; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -115,6 +126,7 @@ private:
     QValueAxis* m_xAxis = nullptr;
     QValueAxis* m_yAxis = nullptr;
     QLabel* m_empty = nullptr;
+    QLabel* m_legend = nullptr;
     QList<QPointF> m_points;
 };
 

@@ -19,7 +19,10 @@
 #include <QHorizontalBarSeries>
 #include <QLabel>
 #include <QLineSeries>
+#include <QSplitter>
 #include <QTemporaryDir>
+#include <QTextDocument>
+#include <QVBoxLayout>
 #include <QTest>
 
 #include <cmath>
@@ -261,6 +264,90 @@ private slots:
             test::ScopedLanguage es("es");
             test::saveScreenshot(&panel, "plots-live-es");
         }
+    }
+
+    // The three charts side by side as in the main window (splitter 3:2:2
+    // under the 3D view and the game): at 1366 and 1920 px every legend entry
+    // is shown in full, in English and Spanish.
+    void legendsShowEveryNameInFullSideBySide_data() {
+        QTest::addColumn<QSize>("window");
+        QTest::addColumn<QString>("language");
+        for (const QSize size : {QSize(1366, 768), QSize(1920, 1080)}) {
+            for (const QString& language : {QStringLiteral("en"), QStringLiteral("es")}) {
+                QTest::newRow(qPrintable(QStringLiteral("%1x%2-%3").arg(size.width()).arg(size.height()).arg(language)))
+                    << size << language;
+            }
+        }
+    }
+    void legendsShowEveryNameInFullSideBySide() {
+        QFETCH(QSize, window);
+        QFETCH(QString, language);
+        const test::ScopedLanguage scoped(language);
+        ui::LivePlotsPanel panel;
+        panel.hide();
+        QWidget host;
+        auto* layout = new QVBoxLayout(&host);
+        auto* live = new QLabel(QStringLiteral("3D view | game"), &host);
+        live->setAlignment(Qt::AlignCenter);
+        layout->addWidget(live, 3);
+        auto* charts = new QSplitter(Qt::Horizontal, &host);
+        charts->addWidget(panel.anglesChart());
+        charts->addWidget(panel.romChart());
+        charts->addWidget(panel.displacementChart());
+        charts->setStretchFactor(0, 3);
+        charts->setStretchFactor(1, 2);
+        charts->setStretchFactor(2, 2);
+        layout->addWidget(charts, 2);
+        host.resize(window);
+        host.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        const Trajectory traj;
+        for (int k = 0; k <= 200; ++k) panel.addFrame(traj.frame(frameTime(k)));
+        ui::PreviousSessionRom previous;
+        previous.startedAt = QDateTime(QDate(2026, 12, 2), QTime(10, 0), Qt::UTC);
+        for (std::size_t j = 0; j < 5; ++j) previous.joints[j] = ui::JointRangeRad{-0.2, 0.2 + 0.1 * double(j)};
+        panel.model().setPreviousSession(previous);
+        panel.refreshNow();
+        QCoreApplication::processEvents();
+
+        QStringList angleNames;
+        for (int j = 0; j < 5; ++j) angleNames << panel.anglesChart()->series(j)->name();
+        const ui::DisplacementChart* d = panel.displacementChart();
+        const QStringList displacementNames = {d->displacementSeries()->name(), d->cautionLine()->name(),
+                                               d->alertLine()->name()};
+        QVERIFY(panel.romChart()->previousSet() != nullptr);
+        const QStringList romNames = {panel.romChart()->previousSet()->label(), panel.romChart()->currentSet()->label()};
+        const auto check = [&](QLabel* legend, const QStringList& names, const char* chart) {
+            QVERIFY(legend != nullptr && legend->isVisibleTo(&host));
+            QTextDocument doc;
+            doc.setHtml(legend->text());
+            const QString shown = doc.toPlainText().replace(QChar(0x00A0), QLatin1Char(' '));
+            for (const QString& name : names) {
+                QVERIFY2(shown.contains(name), qPrintable(QStringLiteral("%1 legend: expected \"%2\" in \"%3\"")
+                                                              .arg(QLatin1String(chart), name, shown)));
+            }
+            // Every wrapped line fits: the label is as tall as its text needs at its width.
+            const int needed = legend->heightForWidth(legend->width());
+            QVERIFY2(needed <= legend->height(),
+                     qPrintable(QStringLiteral("%1 legend at %2 px wide: expected its %3 px of text to fit, got %4 px")
+                                    .arg(QLatin1String(chart))
+                                    .arg(legend->width())
+                                    .arg(needed)
+                                    .arg(legend->height())));
+            // The longest entry fits on a line (entries never break inside).
+            QVERIFY2(legend->minimumSizeHint().width() <= legend->width() + 1,
+                     qPrintable(QStringLiteral("%1 legend: an entry needs %2 px, the label has %3 px")
+                                    .arg(QLatin1String(chart))
+                                    .arg(legend->minimumSizeHint().width())
+                                    .arg(legend->width())));
+        };
+        check(panel.anglesChart()->legend(), angleNames, "joint angles");
+        check(panel.romChart()->legend(), romNames, "ROM");
+        check(panel.displacementChart()->legend(), displacementNames, "displacement");
+        test::saveScreenshot(&host, QStringLiteral("plots-side-by-side-%1x%2-%3")
+                                        .arg(window.width())
+                                        .arg(window.height())
+                                        .arg(language));
     }
 
     void manyFramesCostOneRedrawPerRefreshTick() {
