@@ -21,3 +21,12 @@ target_compile_definitions(devices_tests PRIVATE
   ARMREHAB_DEVICES_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus")
 armrehab_set_warnings(devices_tests)
 gtest_discover_tests(devices_tests DISCOVERY_TIMEOUT 60)
+
+# The recording process session_recorder_test kills, and a recording on a
+# controlled clock (tests/devices/session_recorder_helper.cpp).
+add_executable(session_recorder_helper session_recorder_helper.cpp)
+target_link_libraries(session_recorder_helper PRIVATE armrehab_devices ${CMAKE_DL_LIBS})
+armrehab_set_warnings(session_recorder_helper)
+add_dependencies(devices_tests session_recorder_helper)
+target_compile_definitions(devices_tests PRIVATE
+  ARMREHAB_RECORDER_HELPER="$<TARGET_FILE:session_recorder_helper>")

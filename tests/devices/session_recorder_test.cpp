@@ -7,11 +7,9 @@
 #include <QCoreApplication>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QThread>
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -44,60 +42,74 @@ std::string readText(const std::filesystem::path& file) {
     return text;
 }
 
-double wallS() {
-    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-// Runs only as the child process of KillDashNineThenRecover.
-TEST(SessionRecorderChild, RecordsUntilKilled) {
-    const QByteArray dir = qgetenv("ARMREHAB_RECORDER_CHILD");
-    if (dir.isEmpty()) GTEST_SKIP() << "child of SessionRecorder.KillDashNineThenRecover only";
-    const double base = qgetenv("ARMREHAB_RECORDER_BASE").toDouble();
-    SessionRecorder rec(dir.toStdString(), kMeta);
-    const double p[3] = {0.0, 0.45, 0.1}, q[4] = {1, 0, 0, 0}, a[3] = {0, 0, 9.81}, g[3] = {0, 0, 0}, m[3] = {0, 20, -40};
-    double next = 0.0;
-    for (;;) {  // until SIGKILL
-        const double t = wallS() - base;
-        while (next <= t) {
-            rec.appendRobot(next, p, q);
-            rec.appendArmAcc(next + 0.001, a);
-            rec.appendShoulderMarg(next + 0.002, a, g, m);
-            next += 0.01;
-        }
-        QThread::usleep(1000);
+/// Runs tests/devices/session_recorder_helper.cpp with `args`; returns its
+/// standard output once it has printed `untilLine` (then it keeps running) or
+/// once it has exited.
+QString runHelper(QProcess& helper, const QStringList& args, const QString& untilLine = {}) {
+    helper.setProgram(QStringLiteral(ARMREHAB_RECORDER_HELPER));
+    helper.setArguments(args);
+    helper.start();
+    if (!helper.waitForStarted(30000)) return QStringLiteral("did not start: ") + helper.errorString();
+    QString out;
+    for (;;) {
+        // Blocking reads bounded by the helper's own progress, not by a time
+        // budget: 60 s is a hang detector, far above the few ms the work takes.
+        if (!helper.waitForReadyRead(60000)) break;
+        out += QString::fromLocal8Bit(helper.readAllStandardOutput());
+        if (!untilLine.isEmpty() && out.contains(untilLine)) return out;
     }
+    helper.waitForFinished(60000);
+    out += QString::fromLocal8Bit(helper.readAllStandardOutput());
+    return out;
 }
 
+// kill -9 of a recording process, then recovery: every row appended before the
+// kill is there (rows reach the OS as they are written), the torn last row is
+// dropped, the folder parses with core's strict reader and is "interrupted".
+// The helper writes a known number of rows, says so, and waits for the kill:
+// the count is exact, no clock involved.
 TEST(SessionRecorder, KillDashNineThenRecover) {
     QTemporaryDir tmp;
     const QString dir = tmp.filePath(QStringLiteral("session"));
-    const double base = wallS();
-    QProcess child;
-    auto env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("ARMREHAB_RECORDER_CHILD"), dir);
-    env.insert(QStringLiteral("ARMREHAB_RECORDER_BASE"), QString::number(base, 'f', 6));
-    child.setProcessEnvironment(env);
-    child.start(QCoreApplication::applicationFilePath(), {QStringLiteral("--gtest_filter=SessionRecorderChild.*")});
-    ASSERT_TRUE(child.waitForStarted(5000));
-    QThread::msleep(2500);
-    const double killedAt = wallS() - base;
-    child.kill();  // SIGKILL: no destructor, no flush
-    ASSERT_TRUE(child.waitForFinished(5000));
-    EXPECT_EQ(child.exitStatus(), QProcess::CrashExit);
+    QProcess helper;
+    const QString out = runHelper(helper, {QStringLiteral("record"), dir, QStringLiteral("250")}, QStringLiteral("ready 250\n"));
+    ASSERT_TRUE(out.contains(QStringLiteral("ready 250"))) << "helper output: " << out.toStdString() << " "
+                                                             << helper.readAllStandardError().toStdString();
+    helper.kill();  // SIGKILL: no destructor, no flush
+    ASSERT_TRUE(helper.waitForFinished(60000));
+    EXPECT_EQ(helper.exitStatus(), QProcess::CrashExit);
 
     const std::filesystem::path d = dir.toStdString();
+    EXPECT_THROW(core::readSession(d), std::exception) << "the torn row must make the strict reader fail before recovery";
     ASSERT_EQ(recoverSession(d), RecoveryResult::Recovered);
     const std::string text = readText(d / "meta.json");
-    EXPECT_NE(text.find("\"interrupted\""), std::string::npos);
+    EXPECT_NE(text.find("\"state\": \"interrupted\""), std::string::npos) << text;
     const core::SessionData s = core::readSession(d);  // strict: throws on any malformed row
+    EXPECT_EQ(s.robot.size(), 250U);
+    EXPECT_EQ(s.armAcc.size(), 250U);
+    EXPECT_EQ(s.shoulderMarg.size(), 250U);
     ASSERT_FALSE(s.robot.empty());
-    ASSERT_FALSE(s.armAcc.empty());
-    ASSERT_FALSE(s.shoulderMarg.empty());
-    EXPECT_GT(s.robot.back().t, killedAt - 1.0);
-    EXPECT_GT(s.armAcc.back().t, killedAt - 1.0);
-    EXPECT_GT(s.shoulderMarg.back().t, killedAt - 1.0);
-    EXPECT_LT(s.robot.back().t, killedAt + 0.1);
+    EXPECT_DOUBLE_EQ(s.robot.back().t, 2.49);
+    EXPECT_DOUBLE_EQ(s.armAcc.back().t, 2.491);
     EXPECT_EQ(recoverSession(d), RecoveryResult::Complete);  // idempotent: already marked
+}
+
+// "fdatasync'ed at least once a second (a power loss loses at most the last
+// second)": the helper records 12 s of session time with the monotonic clock
+// replaced by the session clock and notes the size each fdatasync made
+// durable; at no instant may more than 1 s of rows of any file be unsynced.
+TEST(SessionRecorder, PowerLossLosesAtMostTheLastSecond) {
+    QTemporaryDir tmp;
+    QProcess helper;
+    const QString out = runHelper(helper, {QStringLiteral("sync"), tmp.filePath(QStringLiteral("s")), QStringLiteral("12")});
+    ASSERT_EQ(helper.exitStatus(), QProcess::NormalExit);
+    ASSERT_EQ(helper.exitCode(), 0) << out.toStdString() << helper.readAllStandardError().toStdString();
+    double lost = -1.0;
+    unsigned long syncs = 0;
+    ASSERT_EQ(std::sscanf(out.toLocal8Bit().constData(), "lost %lf\nsyncs %lu", &lost, &syncs), 2) << out.toStdString();
+    // 12 s at one sync a second of three files: about 36 syncs (plus the headers').
+    EXPECT_GE(syncs, 33U) << "expected at least one fdatasync per file and second";
+    EXPECT_LE(lost, 1.0 + 1e-9) << "expected at most 1 s of rows unsynced at any instant, got " << lost << " s";
 }
 
 TEST(SessionRecorder, RecoveryDropsATornLastRowAndFinishMarksComplete) {

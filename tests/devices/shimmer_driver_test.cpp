@@ -5,6 +5,7 @@
 #include "devices/shimmer/shimmer_emulator_pty.h"
 #include "wait_for.h"
 
+#include <QBluetoothLocalDevice>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -273,7 +274,9 @@ TEST(ShimmerDriver, MissingSerialDeviceFailsAtOnce) {
     QObject::connect(&driver, &ShimmerDriver::errorOccurred, [&](const QString& e) { error = e; });
     driver.connectSerial(QStringLiteral("/nonexistent/rfcomm9"));
     ASSERT_TRUE(test::waitFor([&] { return driver.state() == ShimmerDriver::State::Failed; }, 2000));
-    EXPECT_TRUE(error.contains(QStringLiteral("/nonexistent/rfcomm9"))) << error.toStdString();
+    // "cannot open <path>: <the system's reason>".
+    EXPECT_TRUE(error.startsWith(QStringLiteral("cannot open /nonexistent/rfcomm9: "))) << error.toStdString();
+    EXPECT_GT(error.size(), QStringLiteral("cannot open /nonexistent/rfcomm9: ").size()) << "the reason is missing";
 }
 
 TEST(ShimmerDriver, BluetoothWithoutAdapterFailsWithClearMessage) {
@@ -282,7 +285,15 @@ TEST(ShimmerDriver, BluetoothWithoutAdapterFailsWithClearMessage) {
     QObject::connect(&driver, &ShimmerDriver::errorOccurred, [&](const QString& e) { error = e; });
     driver.connectBluetooth(QBluetoothAddress(QStringLiteral("00:06:66:AA:BB:CC")));
     ASSERT_TRUE(test::waitFor([&] { return driver.state() == ShimmerDriver::State::Failed; }, 10000));
-    EXPECT_FALSE(error.isEmpty());
+    // docs/devices.md: "Without an adapter the Bluetooth path fails at once with
+    // 'no Bluetooth adapter on this machine'"; with one, BlueZ's own error
+    // (no such unit) — either way naming the unit.
+    if (QBluetoothLocalDevice::allDevices().isEmpty()) {
+        EXPECT_TRUE(error.startsWith(QStringLiteral("no Bluetooth adapter on this machine"))) << error.toStdString();
+    } else {
+        EXPECT_TRUE(error.startsWith(QStringLiteral("Bluetooth 00:06:66:AA:BB:CC"))) << error.toStdString();
+    }
+    EXPECT_TRUE(error.contains(QStringLiteral("00:06:66:AA:BB:CC"))) << error.toStdString();
 }
 
 TEST(ShimmerDriver, CaptureDecodesToTheSameSamples) {
@@ -310,6 +321,107 @@ TEST(ShimmerDriver, CaptureDecodesToTheSameSamples) {
         }
     }
 }
+
+
+// Shimmer3 gen-2 (LSM303AHTR, KXTC9-2050, MPU-9250) packets, built by hand
+// from shimmer3-protocol.md §2.1–§3.3 and §4.3 — not from the project's encoder
+// — and decoded and calibrated with the gen-2 defaults. On that board the
+// magnetometer is little-endian and listed X, Y, Z (gen 1: big-endian, X, Z, Y),
+// which is the classic bug this pins down; its alignment differs from gen 1's.
+namespace gen2 {
+using Bytes = std::vector<std::uint8_t>;
+
+// LN accel + VBatt + gyro + mag at 51.2 Hz (divider 640 = 80 02). Config bytes
+// 50 9B 0D 08: WR accel 100 Hz; gyro divider 0x9B; byte 2 = 0b000'011'01: gyro
+// ±500 °/s (1), mag rate code 3 (100 Hz on the AHTR), mag range 0 (±49.152 Ga,
+// the AHTR's only one). 10 channels, buffer 1; list by §3.3 with the AHTR mag order.
+const Bytes kInquiryLn{0xFF, 0x02, 0x80, 0x02, 0x50, 0x9B, 0x0D, 0x08, 0x0A, 0x01,
+                       0x00, 0x01, 0x02, 0x03, 0x0A, 0x0B, 0x0C, 0x07, 0x08, 0x09};
+// 24 bytes: 00 | ts 0x123456 LE | LN u12 LE (2345, 2253, 1333) | VBatt 2846 LE |
+// gyro i16 BE (131, 0, −655) | mag i16 LE X, Y, Z (667, −1334, 300).
+const Bytes kPacketLn{0x00, 0x56, 0x34, 0x12, 0x29, 0x09, 0xCD, 0x08, 0x35, 0x05, 0x1E, 0x0B,
+                      0x00, 0x83, 0x00, 0x00, 0xFD, 0x71, 0x9B, 0x02, 0xCA, 0xFA, 0x2C, 0x01};
+// WR accel instead of LN (08 60 30 00): byte 0 = 0x4C: WR rate code 4, range
+// code 3 (±8 g on the AHTR, 418 LSB per m/s²). List: VBatt, gyro, WR accel, mag.
+const Bytes kInquiryWr{0xFF, 0x02, 0x80, 0x02, 0x4C, 0x9B, 0x0D, 0x08, 0x0A, 0x01,
+                       0x03, 0x0A, 0x0B, 0x0C, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09};
+// 24 bytes: 00 | ts 0x000100 | VBatt 2846 | gyro as above | WR i16 LE (836, −418,
+// 4180) | mag as above.
+const Bytes kPacketWr{0x00, 0x00, 0x01, 0x00, 0x1E, 0x0B, 0x00, 0x83, 0x00, 0x00, 0xFD, 0x71,
+                      0x44, 0x03, 0x5E, 0xFE, 0x54, 0x10, 0x9B, 0x02, 0xCA, 0xFA, 0x2C, 0x01};
+
+void expectGyroAndMag(const shimmer::CalibratedSample& c) {
+    // Gyro ±500: 131/65.5 = 2 °/s, −655/65.5 = −10 °/s; R = [[0,−1,0],[−1,0,0],[0,0,−1]]
+    // (R⁻¹ = R): (0, −2, 10) °/s.
+    EXPECT_NEAR(c.gyrRadPerS[0], 0.0, 1e-15);
+    EXPECT_NEAR(c.gyrRadPerS[1], -2.0 * kPi / 180.0, 1e-15);
+    EXPECT_NEAR(c.gyrRadPerS[2], 10.0 * kPi / 180.0, 1e-14);
+    // Mag 667 LSB/Ga: (1, −2, 300/667) Ga; R = [[0,−1,0],[1,0,0],[0,0,−1]],
+    // R⁻¹ = Rᵀ = [[0,1,0],[−1,0,0],[0,0,−1]]: (−2, −1, −300/667) Ga = (−200, −100, −44.978) µT.
+    EXPECT_NEAR(c.magUT[0], -200.0, 1e-10) << "mag x: byte order or axis order of the AHTR";
+    EXPECT_NEAR(c.magUT[1], -100.0, 1e-10) << "mag y";
+    EXPECT_NEAR(c.magUT[2], -30000.0 / 667.0, 1e-10) << "mag z";
+    EXPECT_NEAR(c.vbattMilliVolt, 2846.0 * 3000.0 / 4095.0 * 2.0, 1e-9);
+}
+
+TEST(ShimmerGen2Vectors, LnAccelGyroMagPacketDecodesAndCalibrates) {
+    const auto info = shimmer::parseInquiry(std::span(kInquiryLn).subspan(2));
+    EXPECT_EQ(info.inferredMagLayout(), shimmer::MagLayout::Ahtr);
+    EXPECT_EQ(info.magRangeCode(), 0);
+    EXPECT_EQ(shimmer::channelListForSensors(0x0020E0, shimmer::MagLayout::Ahtr), info.channels);
+    const auto layout = shimmer::makeLayout(info, 3, shimmer::MagLayout::Ahtr);
+    ASSERT_EQ(layout.packetBytes, kPacketLn.size());
+    shimmer::RawSample raw;
+    ASSERT_TRUE(shimmer::decodePacket(layout, kPacketLn, raw));
+    EXPECT_EQ(raw.timestamp, 0x123456u);
+    EXPECT_EQ(raw.lnAccel, (std::array<std::int32_t, 3>{2345, 2253, 1333}));
+    EXPECT_EQ(raw.vbatt, 2846);
+    EXPECT_EQ(raw.gyro, (std::array<std::int32_t, 3>{131, 0, -655}));
+    EXPECT_EQ(raw.mag, (std::array<std::int32_t, 3>{667, -1334, 300})) << "AHTR mag is i16 LE in X, Y, Z order";
+    EXPECT_EQ(shimmer::encodePacket(layout, raw), kPacketLn) << "the emulator's encoder must write the same bytes";
+
+    const auto cal = shimmer::defaultDeviceCalibration(shimmer::Generation::Gen2Plus, info.config);
+    shimmer::CalibratedSample c;
+    shimmer::SampleCalibrator(cal).apply(raw, c);
+    // KXTC9-2050: b = 2253, K = 92 per m/s²: (u − b)/K = (1, 0, −10); R as the gyro's: (0, −1, 10) m/s².
+    EXPECT_NEAR(c.accMPerS2[0], 0.0, 1e-12);
+    EXPECT_NEAR(c.accMPerS2[1], -1.0, 1e-12);
+    EXPECT_NEAR(c.accMPerS2[2], 10.0, 1e-12);
+    expectGyroAndMag(c);
+}
+
+TEST(ShimmerGen2Vectors, WideRangeAccelPacketDecodesAndCalibrates) {
+    const auto info = shimmer::parseInquiry(std::span(kInquiryWr).subspan(2));
+    EXPECT_EQ(info.wrAccelRangeCode(), 3);
+    EXPECT_EQ(shimmer::channelListForSensors(0x003060, shimmer::MagLayout::Ahtr), info.channels);
+    const auto layout = shimmer::makeLayout(info, 3, shimmer::MagLayout::Ahtr);
+    ASSERT_EQ(layout.packetBytes, kPacketWr.size());
+    shimmer::RawSample raw;
+    ASSERT_TRUE(shimmer::decodePacket(layout, kPacketWr, raw));
+    EXPECT_EQ(raw.timestamp, 0x000100u);
+    EXPECT_EQ(raw.wrAccel, (std::array<std::int32_t, 3>{836, -418, 4180}));
+    EXPECT_EQ(raw.mag, (std::array<std::int32_t, 3>{667, -1334, 300}));
+    EXPECT_EQ(shimmer::encodePacket(layout, raw), kPacketWr);
+    const auto cal = shimmer::defaultDeviceCalibration(shimmer::Generation::Gen2Plus, info.config);
+    shimmer::CalibratedSample c;
+    shimmer::SampleCalibrator(cal).apply(raw, c);
+    // AHTR code 3 = ±8 g, K = 418: (2, −1, 10); R⁻¹ = Rᵀ = [[0,1,0],[−1,0,0],[0,0,−1]]: (−1, −2, −10) m/s².
+    EXPECT_NEAR(c.accMPerS2[0], -1.0, 1e-12);
+    EXPECT_NEAR(c.accMPerS2[1], -2.0, 1e-12);
+    EXPECT_NEAR(c.accMPerS2[2], -10.0, 1e-12);
+    expectGyroAndMag(c);
+}
+
+TEST(ShimmerGen2Vectors, TheGen1DecoderReadsTheSameBytesDifferently) {
+    // Control: decoding the AHTR bytes as a DLHC (BE, X Z Y) gives other values,
+    // so the vectors above do tell the two layouts apart.
+    const auto info = shimmer::parseInquiry(std::span(kInquiryLn).subspan(2));
+    const auto layout = shimmer::makeLayout(info, 3, shimmer::MagLayout::Dlhc);
+    shimmer::RawSample raw;
+    ASSERT_TRUE(shimmer::decodePacket(layout, kPacketLn, raw));
+    EXPECT_NE(raw.mag, (std::array<std::int32_t, 3>{667, -1334, 300}));
+}
+}  // namespace gen2
 
 }  // namespace
 }  // namespace armrehab::devices
