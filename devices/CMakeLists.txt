@@ -9,6 +9,8 @@ add_library(armrehab_devices STATIC
   live_session.h
   clock/clock_aligner.cpp
   clock/clock_aligner.h
+  clock/emulated_clock.cpp
+  clock/emulated_clock.h
   shimmer/shimmer_protocol.cpp
   shimmer/shimmer_protocol.h
   shimmer/shimmer_capture.cpp

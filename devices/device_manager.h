@@ -23,7 +23,7 @@ namespace armrehab::devices {
 struct LinkQuality {
     ShimmerDriver::State state = ShimmerDriver::State::Disconnected;
     double packetLossPercent = 0.0;
-    double latencyMs = 0.0;         ///< delay above the link minimum (see ClockAligner)
+    double latencyMs = 0.0;         ///< packets' one-way delay once round trips measured it, else the delay above the link minimum (ClockAligner)
     double batteryMilliVolt = 0.0;  ///< 0 until the first reply
     std::uint64_t reconnects = 0;
 };
@@ -33,7 +33,7 @@ struct RobotLinkQuality {
     bool assigned = false;
     bool connected = false;
     double packetLossPercent = 0.0;
-    double latencyMs = 0.0;  ///< delay above the link minimum (see ClockAligner)
+    double latencyMs = 0.0;  ///< one-way delay once heartbeat echoes measured it, else the delay above the link minimum (ClockAligner)
     std::uint64_t linkLosses = 0;
 };
 

@@ -195,6 +195,7 @@ DeviceLinkSnapshot LiveSession::shimmerLink(ShimmerRole role) const {
     case S::Failed: l.status = DeviceLinkSnapshot::Status::Failed; break;
     case S::Disconnected: l.status = DeviceLinkSnapshot::Status::Stopped; break;
     case S::Connecting:
+    case S::Connected:  // not used by a session (it streams on connect)
     case S::Configuring: l.status = DeviceLinkSnapshot::Status::Connecting; break;
     }
     l.batteryMilliVolt = q.batteryMilliVolt;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace armrehab::devices {
@@ -25,8 +26,10 @@ void ClockAligner::observe(double deviceS, double arrivalS) {
     } else if (offset < m_windowMin.offset) {
         m_windowMin = {deviceS, offset};
     }
-    if (!m_haveAny || offset < m_minOffset) m_minOffset = offset;
+    const bool lower = !m_haveAny || offset < m_minOffset;
+    if (lower) m_minOffset = offset;
     m_haveAny = true;
+    if (lower && !m_haveFit) refloor();  // H before the first fit moves with every new minimum
     m_lastExcess = arrivalS - toSession(deviceS);
 }
 
@@ -35,6 +38,43 @@ void ClockAligner::closeWindow() {
     while (m_points.size() > m_params.maxWindows) m_points.pop_front();
     m_windowOpen = false;
     fit();
+    refloor();
+}
+
+void ClockAligner::observeRoundTrip(double hostSendS, double deviceReceiveAtMostS) {
+    if (!std::isfinite(hostSendS) || !std::isfinite(deviceReceiveAtMostS)) return;
+    m_trips.push_back({hostSendS, deviceReceiveAtMostS});
+    while (m_trips.size() > m_params.maxRoundTrips) m_trips.pop_front();
+    ++m_roundTripCount;
+    if (!m_haveAny) return;  // H unknown yet: counted at the next refloor
+    const double g = envelope(deviceReceiveAtMostS) - hostSendS;
+    if (!m_haveFloor || g < m_floorS) m_floorS = g, m_haveFloor = true;
+}
+
+void ClockAligner::observeRoundTripTime(double roundTripS) {
+    if (!std::isfinite(roundTripS) || roundTripS < 0) return;
+    m_trips.push_back({roundTripS, std::numeric_limits<double>::quiet_NaN()});
+    while (m_trips.size() > m_params.maxRoundTrips) m_trips.pop_front();
+    ++m_roundTripCount;
+    if (!m_haveFloor || roundTripS < m_floorS) m_floorS = roundTripS, m_haveFloor = true;
+}
+
+void ClockAligner::refloor() {
+    // H moved (a refit): the bounds g = H(r) − s of the kept trips move with it.
+    // Trips older than the windows H is fitted on would be judged by an
+    // extrapolation of it: they go (bare round-trip times stay).
+    if (m_haveFit && !m_points.empty()) {
+        const double oldest = m_points.front().d - m_params.windowS;
+        std::erase_if(m_trips, [oldest](const Trip& t) { return !std::isnan(t.deviceS) && t.deviceS < oldest; });
+    }
+    bool have = false;
+    double floor = 0.0;
+    for (const Trip& t : m_trips) {
+        const double g = std::isnan(t.deviceS) ? t.sendS : envelope(t.deviceS) - t.sendS;
+        if (!have || g < floor) floor = g, have = true;
+    }
+    m_haveFloor = have;
+    m_floorS = floor;
 }
 
 void ClockAligner::fit() {
@@ -79,10 +119,15 @@ void ClockAligner::fit() {
     }
 }
 
-double ClockAligner::toSession(double deviceS) const {
+double ClockAligner::envelope(double deviceS) const {
     if (!m_haveAny) return deviceS;
     if (!m_haveFit) return deviceS + m_minOffset;
     return deviceS + m_intercept + m_slope * (deviceS - m_ref);
+}
+
+double ClockAligner::toSession(double deviceS) const {
+    if (!m_haveAny) return deviceS;
+    return envelope(deviceS) - oneWayLatencyS();
 }
 
 }  // namespace armrehab::devices

@@ -9,12 +9,30 @@
 // windows of `windowS` of device time, fits a line through the window minima
 // of the last `maxWindows` windows (least squares, one pass of rejection of
 // minima far above the line: windows where every packet was late), and maps
-// t_session = d + line(d). The constant δmin is not observable from one-way
-// timing and is part of the offset: mapped times are "arrival time of a packet
-// with the least delay". Sensors and the robot each get one aligner against the
-// same session clock, so drift between them is corrected through it.
+// H(d) = d + line(d): "arrival time of a packet with the least delay". The
+// constant δmin is not observable from one-way timing, so H alone is late by
+// the link's least latency — 1 ms on a LAN, 20–40 ms over Bluetooth — and two
+// links would be offset by the difference (issue 11).
 //
-// Pure arithmetic (no I/O), O(1) per sample, O(maxWindows) per window.
+// Round trips measure it. The host sends a request at session time s; the
+// device receives it at device time r (or at most r: an upper bound is enough)
+// and the reply comes back. r happened δ_up ≥ δmin_up after s, and H(r) is
+// δmin_down later still, so g = H(r) − s ≥ δmin_up + δmin_down: every round trip
+// bounds the sum of the two least latencies from above and the minimum over
+// many (min-RTT filtering) reaches it. With the least latency the same both
+// ways (the assumption of NTP; an asymmetry a of the least latencies moves the
+// mapping by a/2, which no round-trip method can see), δmin_down = min g / 2
+// and the mapping is t_session = H(d) − min g / 2. A bare round-trip time
+// (request → reply on the host, no device time) is such a bound too. Minima
+// are robust to load: a busy host or device only lengthens delays, and the
+// filter keeps the trips that were not held up. Without any round trip the
+// mapping stays H(d) (the latency absorbed, as before).
+//
+// Sensors and the robot each get one aligner against the same session clock,
+// so drift and latency between them are corrected through it.
+//
+// Pure arithmetic (no I/O), O(1) per sample, O(maxWindows + round trips kept)
+// per window.
 
 #include <cstddef>
 #include <deque>
@@ -25,6 +43,9 @@ struct ClockAlignerParams {
     double windowS = 1.0;          ///< device seconds per minimum window (> 0)
     std::size_t maxWindows = 120;  ///< windows in the fit (sliding); 120 s at the default
     double minFitSpanS = 4.0;      ///< device seconds of windows before the drift is fitted
+    /// Round trips kept for the minimum (the newest, and none older than the
+    /// windows of the fit: maxWindows × windowS of device time).
+    std::size_t maxRoundTrips = 2000;
 };
 
 class ClockAligner {
@@ -33,13 +54,27 @@ public:
     void reset();
     /// Adds one packet: its device time and its arrival on the session clock, seconds.
     void observe(double deviceS, double arrivalS);
-    /// Session time of device time `deviceS`; before the first observation returns deviceS.
+    /// A round trip: the request left the host at `hostSendS` (session clock) and
+    /// reached the device at device time ≤ `deviceReceiveAtMostS`. Seconds.
+    void observeRoundTrip(double hostSendS, double deviceReceiveAtMostS);
+    /// A round trip without device time: request sent → reply read on the host, s
+    /// (an upper bound of the sum of the least latencies, like any round trip).
+    void observeRoundTripTime(double roundTripS);
+    /// Session time of device time `deviceS`: H(d) − (least one-way latency);
+    /// before the first observation returns deviceS.
     [[nodiscard]] double toSession(double deviceS) const;
+    /// The least one-way latency removed from the mapping (min g / 2), s; 0 before
+    /// any round trip.
+    [[nodiscard]] double oneWayLatencyS() const { return m_haveFloor ? 0.5 * m_floorS : 0.0; }
+    /// Least round trip (δmin_up + δmin_down) seen among the kept ones, s; 0 if none.
+    [[nodiscard]] double leastRoundTripS() const { return m_haveFloor ? m_floorS : 0.0; }
+    [[nodiscard]] std::size_t roundTrips() const { return m_roundTripCount; }
     /// Estimated rate error of the device clock relative to the session clock, ppm
     /// (positive: the device clock runs fast). 0 until a fit exists.
     [[nodiscard]] double driftPpm() const { return m_haveFit ? -m_slope / (1.0 + m_slope) * 1e6 : 0.0; }
     [[nodiscard]] bool hasDriftFit() const { return m_haveFit; }
-    /// arrival − mapped time of the last observation (delay above the link minimum), seconds.
+    /// arrival − mapped time of the last observation, seconds: the packet's one-way
+    /// delay once round trips were seen, before that the delay above the link minimum.
     [[nodiscard]] double lastExcessDelayS() const { return m_lastExcess; }
 
 private:
@@ -49,6 +84,12 @@ private:
     };
     void closeWindow();
     void fit();
+    void refloor();
+    [[nodiscard]] double envelope(double deviceS) const;
+    struct Trip {
+        double sendS;
+        double deviceS;  // NaN: a bare round-trip time in sendS
+    };
 
     ClockAlignerParams m_params;
     std::deque<Point> m_points;
@@ -60,6 +101,10 @@ private:
     bool m_haveFit = false;
     double m_ref = 0.0, m_intercept = 0.0, m_slope = 0.0;
     double m_lastExcess = 0.0;
+    std::deque<Trip> m_trips;
+    std::size_t m_roundTripCount = 0;
+    bool m_haveFloor = false;
+    double m_floorS = 0.0;
 };
 
 }  // namespace armrehab::devices

@@ -101,7 +101,7 @@ void RobotLink::onTick() {
     if (now - m_lastHeartbeatS >= m_params.heartbeatMs * 1e-3) {
         m_lastHeartbeatS = now;
         if (m_connected) {
-            send(HeartbeatPayload{static_cast<std::uint64_t>(std::max(0.0, now) * 1e6), 1}, nextSeq());
+            send(HeartbeatPayload{static_cast<std::uint64_t>(std::llround(std::max(0.0, now) * 1e6)), 1}, nextSeq());
         } else {
             send(HelloPayload{m_params.clientName.toUtf8().left(64).toStdString(), m_params.requestedRateHz}, nextSeq());
         }
@@ -169,6 +169,16 @@ void RobotLink::onReadyRead() {
             if (m_sink) m_sink(s);
             emit poseReceived(s);
             emit statsChanged();
+        } else if (const auto* hb = std::get_if<HeartbeatPayload>(&msg->payload)) {
+            // The robot's echo of one of our heartbeats: sent at originTimeUs on the
+            // session clock, received at receiveTimeUs on the robot's (docs/robot-protocol.md).
+            if (hb->echo && hb->echo->originTimeUs > 0) {
+                const double sentS = static_cast<double>(hb->echo->originTimeUs) * 1e-6;
+                if (sentS <= arrival && arrival - sentS < m_params.timeoutMs * 1e-3) {
+                    m_aligner.observeRoundTrip(sentS, static_cast<double>(hb->echo->receiveTimeUs) * 1e-6);
+                    ++m_stats.roundTrips;
+                }
+            }
         } else if (const auto* ack = std::get_if<EventAckPayload>(&msg->payload)) {
             if (m_pending.erase(ack->eventSeq) > 0) emit eventAcknowledged(ack->eventSeq);
         } else if (std::holds_alternative<ByePayload>(msg->payload)) {

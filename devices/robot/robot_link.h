@@ -7,6 +7,11 @@
 // receives POSE samples, counts lost (sequence gaps) and stale (duplicated or
 // reordered, dropped) datagrams, maps robot time onto the session clock with a
 // ClockAligner, and sends exercise events with retransmission until acknowledged.
+// The robot echoes each of our heartbeats with the time it arrived on its clock
+// (docs/robot-protocol.md): those round trips give the aligner the link's
+// latency, so robot samples land on the session clock at their sampling instant
+// (not "sampling instant + least latency"); a robot that does not echo leaves
+// the latency absorbed, as before.
 // Lives in one thread with an event loop.
 
 #include "devices/clock/clock_aligner.h"
@@ -52,6 +57,7 @@ struct RobotLinkStats {
     std::uint64_t stale = 0;        ///< duplicates / late datagrams dropped
     std::uint64_t malformed = 0;    ///< datagrams that did not parse
     std::uint64_t linkLosses = 0;
+    std::uint64_t roundTrips = 0;   ///< heartbeat echoes used for the latency
     [[nodiscard]] double lossPercent() const {
         const double n = static_cast<double>(poses + lost);
         return n > 0 ? 100.0 * static_cast<double>(lost) / n : 0.0;
@@ -87,6 +93,8 @@ public:
     [[nodiscard]] const RobotLinkStats& stats() const { return m_stats; }
     [[nodiscard]] double packetLossPercent() const { return m_stats.lossPercent(); }
     [[nodiscard]] const ClockAligner& clockAligner() const { return m_aligner; }
+    /// Datagrams received by the socket and not read yet (an EmulatedClock holds on it).
+    [[nodiscard]] bool hasPendingInput() const { return m_socket.hasPendingDatagrams(); }
 
 signals:
     void poseReceived(const armrehab::devices::RobotPoseSample& sample);

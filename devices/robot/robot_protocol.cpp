@@ -156,6 +156,10 @@ std::vector<std::uint8_t> serializeMessage(const Message& m) {
                 body.u8(0);
                 body.u8(0);
                 body.u8(0);
+                if (p.echo) {  // appended in a minor revision: version-1 readers ignore it
+                    body.u64(p.echo->originTimeUs);
+                    body.u64(p.echo->receiveTimeUs);
+                }
             } else if constexpr (std::is_same_v<T, EventPayload>) {
                 body.u64(p.sessionTimeUs);
                 body.u16(static_cast<std::uint16_t>(p.kind));
@@ -235,6 +239,15 @@ std::optional<Message> parseMessage(std::span<const std::uint8_t> d, ParseError*
         HeartbeatPayload p;
         p.timeUs = r.u64();
         p.state = r.u8();
+        if (length >= kHeartbeatEchoBytes) {
+            r.u8();
+            r.u8();
+            r.u8();
+            HeartbeatEcho e;
+            e.originTimeUs = r.u64();
+            e.receiveTimeUs = r.u64();
+            p.echo = e;
+        }
         m.payload = p;
         break;
     }

@@ -46,10 +46,20 @@ struct PosePayload {
     std::optional<std::array<float, 3>> forceN;   ///< handle force in r, N
     std::optional<std::uint32_t> buttons;         ///< bit mask, bit 0 = handle button
 };
-struct HeartbeatPayload {
-    std::uint64_t timeUs = 0;  ///< sender's clock, µs
-    std::uint8_t state = 0;    ///< 0 idle, 1 running, 2 fault
+/// Echo of the peer's last HEARTBEAT (NTP-style round trip, docs/robot-protocol.md):
+/// appended to the HEARTBEAT payload (12 → 28 bytes) by a minor revision; a
+/// version-1 reader ignores it, and a heartbeat without it parses as before.
+struct HeartbeatEcho {
+    std::uint64_t originTimeUs = 0;   ///< `timeUs` of the heartbeat answered (the peer's clock), µs
+    std::uint64_t receiveTimeUs = 0;  ///< when it arrived, on this sender's clock, µs
 };
+struct HeartbeatPayload {
+    std::uint64_t timeUs = 0;  ///< sender's clock when sent, µs
+    std::uint8_t state = 0;    ///< 0 idle, 1 running, 2 fault
+    std::optional<HeartbeatEcho> echo = std::nullopt;  ///< the robot answers each HEARTBEAT of the application with one
+};
+/// Payload bytes of a HEARTBEAT that carries an echo.
+inline constexpr std::size_t kHeartbeatEchoBytes = 28;
 /// Exercise event kinds (docs/robot-protocol.md). 7…11 were added with the
 /// game's events (events.csv of session-format.md); a robot ignores kinds it
 /// does not know, so older robots keep working.

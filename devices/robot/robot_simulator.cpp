@@ -28,10 +28,21 @@ RobotPose roulettePath(double t) {
 }
 
 RobotSimulator::RobotSimulator(RobotSimParams params, RobotPath path, QObject* parent)
-    : QObject(parent), m_params(params), m_path(std::move(path)), m_rng(params.seed) {
+    : QObject(parent), m_params(params), m_path(std::move(path)), m_rng(params.seed), m_latency(params.latency) {
+    if (!(m_params.speed > 0)) m_params.speed = 1.0;
     connect(&m_socket, &QUdpSocket::readyRead, this, &RobotSimulator::onReadyRead);
     connect(&m_tick, &QTimer::timeout, this, &RobotSimulator::onTick);
     m_tick.setTimerType(Qt::PreciseTimer);
+}
+
+void RobotSimulator::setClock(EmulatedClock* clock) {
+    m_emulatedClock = clock;
+    if (clock) clock->attach(nullptr, [this](double now) { service(now); });
+}
+
+double RobotSimulator::trueTimeS() const {
+    if (m_emulatedClock) return m_emulatedClock->nowS();
+    return m_clock.isValid() ? static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_params.speed : 0.0;
 }
 
 void RobotSimulator::listen() {
@@ -40,62 +51,97 @@ void RobotSimulator::listen() {
                                  m_socket.errorString().toStdString());
     }
     m_clock.start();
-    m_tick.start(2);
+    if (!m_emulatedClock) m_tick.start(2);
 }
 
 void RobotSimulator::close() {
-    if (m_haveClient) send(ByePayload{}, m_ctrlSeq++);
+    if (m_haveClient) sendNow(serializeMessage(Message{m_ctrlSeq++, ByePayload{}}));
     m_tick.stop();
     m_socket.close();
     m_haveClient = false;
+    m_in.clear();
+    m_out.clear();
 }
+
+void RobotSimulator::pause(bool sayBye) {
+    if (m_haveClient && sayBye) sendNow(serializeMessage(Message{m_ctrlSeq++, ByePayload{}}));
+    m_paused = true;
+    m_haveClient = false;
+    m_in.clear();
+    m_out.clear();
+}
+
+void RobotSimulator::resume() { m_paused = false; }
 
 double RobotSimulator::robotTimeOfSeq(std::uint32_t seq) const {
     const auto it = m_seqTime.find(seq);
     return it == m_seqTime.end() ? -1.0 : it->second;
 }
 
-void RobotSimulator::send(const Payload& payload, std::uint32_t seq) {
+void RobotSimulator::sendNow(const std::vector<std::uint8_t>& bytes) {
+    m_socket.writeDatagram(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()), m_client, m_clientPort);
+}
+
+void RobotSimulator::send(const Payload& payload, std::uint32_t seq, double createdS) {
     if (!m_haveClient) return;
     Message m;
     m.seq = seq;
     m.payload = payload;
-    const auto bytes = serializeMessage(m);
-    m_socket.writeDatagram(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()), m_client, m_clientPort);
+    m_out.emplace(createdS + m_latency.down(), serializeMessage(m));
 }
 
 void RobotSimulator::onReadyRead() {
+    const double now = trueTimeS();
     while (m_socket.hasPendingDatagrams()) {
         const QNetworkDatagram dg = m_socket.receiveDatagram(static_cast<qint64>(kMaxDatagramBytes) * 2);
+        if (m_paused) continue;  // a hung robot: read and forget
         const QByteArray data = dg.data();
         const auto msg = parseMessage(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(data.constData()),
                                                                     static_cast<std::size_t>(data.size())));
         if (!msg) continue;
-        const double now = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
-        if (std::holds_alternative<HelloPayload>(msg->payload)) {
-            const bool fresh = !m_haveClient || dg.senderAddress() != m_client || dg.senderPort() != m_clientPort;
-            m_client = dg.senderAddress();
-            m_clientPort = static_cast<quint16>(dg.senderPort());
-            m_haveClient = true;
-            m_lastClientS = now;
-            if (fresh) emit clientConnected(m_client, m_clientPort);
-        } else if (std::holds_alternative<ByePayload>(msg->payload)) {
-            m_haveClient = false;
-        } else if (const auto* ev = std::get_if<EventPayload>(&msg->payload)) {
-            m_lastClientS = now;
-            if (m_seenEvents.insert(msg->seq).second) {  // retransmissions are acknowledged, not repeated
-                m_events.push_back(*ev);
-                emit eventReceived(*ev);
-            }
-            send(EventAckPayload{msg->seq}, m_ctrlSeq++);
-        } else {
-            m_lastClientS = now;
+        m_in.push_back({now + m_latency.up(), *msg, dg.senderAddress(), static_cast<quint16>(dg.senderPort())});
+    }
+    if (!m_emulatedClock) service(now);
+}
+
+void RobotSimulator::handle(const Message& msg, const QHostAddress& from, quint16 fromPort, double now) {
+    const double skew = 1.0 + m_params.clockSkewPpm * 1e-6;
+    if (std::holds_alternative<HelloPayload>(msg.payload)) {
+        const bool fresh = !m_haveClient || from != m_client || fromPort != m_clientPort;
+        m_client = from;
+        m_clientPort = fromPort;
+        m_haveClient = true;
+        m_lastClientS = now;
+        if (fresh) emit clientConnected(m_client, m_clientPort);
+    } else if (std::holds_alternative<ByePayload>(msg.payload)) {
+        m_haveClient = false;
+    } else if (const auto* ev = std::get_if<EventPayload>(&msg.payload)) {
+        m_lastClientS = now;
+        if (m_seenEvents.insert(msg.seq).second) {  // retransmissions are acknowledged, not repeated
+            m_events.push_back(*ev);
+            emit eventReceived(*ev);
         }
+        send(EventAckPayload{msg.seq}, m_ctrlSeq++, now);
+    } else if (const auto* hb = std::get_if<HeartbeatPayload>(&msg.payload)) {
+        m_lastClientS = now;
+        // The echo: the application's time, and when it arrived here (robot clock).
+        const auto robotUs = static_cast<std::uint64_t>(std::llround(now * skew * 1e6));
+        send(HeartbeatPayload{robotUs, 1, HeartbeatEcho{hb->timeUs, robotUs}}, m_ctrlSeq++, now);
+    } else {
+        m_lastClientS = now;
     }
 }
 
-void RobotSimulator::onTick() {
-    const double now = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
+void RobotSimulator::onTick() { service(trueTimeS()); }
+
+void RobotSimulator::service(double now) {
+    if (m_emulatedClock) onReadyRead();  // what arrived is stamped with the emulated time
+    while (!m_in.empty() && m_in.front().dueS <= now) {
+        const Incoming in = std::move(m_in.front());
+        m_in.pop_front();
+        handle(in.msg, in.from, in.port, in.dueS);
+    }
+    if (m_paused) return;
     if (m_haveClient && now - m_lastClientS > m_params.clientTimeoutMs * 1e-3) m_haveClient = false;
     const double skew = 1.0 + m_params.clockSkewPpm * 1e-6;
     std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -118,12 +164,16 @@ void RobotSimulator::onTick() {
             ++m_dropped;
             continue;
         }
-        send(p, seq);
+        send(p, seq, tTrue);
         ++m_sent;
     }
     if (m_haveClient && now - m_lastHeartbeatS >= 0.5) {
         m_lastHeartbeatS = now;
-        send(HeartbeatPayload{static_cast<std::uint64_t>(std::llround(now * skew * 1e6)), 1}, m_ctrlSeq++);
+        send(HeartbeatPayload{static_cast<std::uint64_t>(std::llround(now * skew * 1e6)), 1}, m_ctrlSeq++, now);
+    }
+    while (!m_out.empty() && m_out.begin()->first <= now) {
+        if (m_haveClient) sendNow(m_out.begin()->second);
+        m_out.erase(m_out.begin());
     }
 }
 

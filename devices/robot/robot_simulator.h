@@ -2,7 +2,16 @@
 #pragma once
 // Robot side of the robot link: serves a hand path over the protocol of
 // docs/robot-protocol.md (`armrehab-robot-sim`, and loopback tests).
+//
+// Each HEARTBEAT of the application is answered at once with a HEARTBEAT that
+// echoes it (its time, and when it arrived on the robot's clock: an NTP-style
+// round trip that lets the application measure the link's latency). Optional
+// latency per direction (RobotSimParams::latency): a datagram from the
+// application is handled an up-link delay after it was read; one to the
+// application leaves a down-link delay after it was made (a POSE: after its
+// sample instant). With an EmulatedClock (setClock) true time is that clock's.
 
+#include "devices/clock/emulated_clock.h"
 #include "devices/robot/robot_protocol.h"
 
 #include <QElapsedTimer>
@@ -11,7 +20,9 @@
 #include <QTimer>
 #include <QUdpSocket>
 
+#include <deque>
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 
@@ -37,6 +48,8 @@ struct RobotSimParams {
     bool withForce = true;
     int clientTimeoutMs = 3000;     ///< stop streaming to a client that went silent
     std::uint64_t seed = 1;
+    double speed = 1.0;             ///< true seconds per wall-clock second (without an EmulatedClock)
+    LinkLatency latency;            ///< one-way delays of the emulated link (default none)
 };
 
 class RobotSimulator : public QObject {
@@ -46,6 +59,15 @@ public:
     /// Binds the UDP port. @throws std::runtime_error when it is taken.
     void listen();
     void close();
+    /// Stops answering without giving the port up (a robot that hangs; says BYE
+    /// first when `sayBye`), and resume() answers again on the same port: no
+    /// other process can take the port in between, unlike close() + listen().
+    void pause(bool sayBye = true);
+    void resume();
+    /// Runs on `clock` (call before listen()); the clock must outlive this object.
+    void setClock(EmulatedClock* clock);
+    /// Robot true time now, s.
+    [[nodiscard]] double trueTimeS() const;
     [[nodiscard]] quint16 port() const { return m_socket.localPort(); }
     [[nodiscard]] bool streaming() const { return m_haveClient; }
     [[nodiscard]] const std::vector<robot::EventPayload>& events() const { return m_events; }
@@ -62,7 +84,16 @@ signals:
 private:
     void onReadyRead();
     void onTick();
-    void send(const robot::Payload& payload, std::uint32_t seq);
+    void service(double now);
+    void handle(const robot::Message& msg, const QHostAddress& from, quint16 fromPort, double now);
+    void send(const robot::Payload& payload, std::uint32_t seq, double createdS);
+    void sendNow(const std::vector<std::uint8_t>& bytes);
+    struct Incoming {
+        double dueS;
+        robot::Message msg;
+        QHostAddress from;
+        quint16 port;
+    };
 
     RobotSimParams m_params;
     RobotPath m_path;
@@ -83,6 +114,11 @@ private:
     std::set<std::uint32_t> m_seenEvents;
     std::vector<robot::EventPayload> m_events;
     std::mt19937_64 m_rng;
+    LatencySampler m_latency;
+    EmulatedClock* m_emulatedClock = nullptr;
+    bool m_paused = false;
+    std::deque<Incoming> m_in;
+    std::multimap<double, std::vector<std::uint8_t>> m_out;  // by due time
 };
 
 }  // namespace armrehab::devices

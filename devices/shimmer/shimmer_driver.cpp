@@ -6,6 +6,9 @@
 #include <QBluetoothUuid>
 #include <QSerialPort>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace armrehab::devices {
@@ -23,6 +26,10 @@ ShimmerDriver::ShimmerDriver(ShimmerConfig config, QObject* parent) : QObject(pa
     connect(&m_commandTimer, &QTimer::timeout, this, &ShimmerDriver::onCommandTimeout);
     m_reconnectTimer.setSingleShot(true);
     connect(&m_reconnectTimer, &QTimer::timeout, this, &ShimmerDriver::openLink);
+    m_pingTimer.setSingleShot(true);
+    connect(&m_pingTimer, &QTimer::timeout, this, &ShimmerDriver::sendPing);
+    m_blinkTimer.setSingleShot(true);
+    connect(&m_blinkTimer, &QTimer::timeout, this, &ShimmerDriver::sendLedToggle);
     m_calibration = defaultDeviceCalibration(Generation::Gen1, m_configBytes);
 }
 
@@ -124,6 +131,8 @@ void ShimmerDriver::onLinkUp() {
     setState(State::Configuring);
     absorbDecoderStats();
     m_rebase = m_haveGlobal;
+    m_packetsThisLink = 0;
+    m_ping = {};
     m_commands.clear();
     m_inFlight = false;
     buildSequence();
@@ -132,6 +141,8 @@ void ShimmerDriver::onLinkUp() {
 
 void ShimmerDriver::closeLink() {
     m_commandTimer.stop();
+    m_pingTimer.stop();
+    m_ping = {};
     m_commands.clear();
     m_inFlight = false;
     if (QIODevice* io = m_io.data()) {
@@ -144,6 +155,7 @@ void ShimmerDriver::closeLink() {
 }
 
 void ShimmerDriver::disconnectDevice() {
+    if (blinking()) endBlink(false, QStringLiteral("the link was closed during the blink"));
     m_wantConnected = false;
     m_reconnectTimer.stop();
     if (m_io && m_state == State::Streaming) {
@@ -165,6 +177,7 @@ void ShimmerDriver::onLinkError(const QString& message) {
     }
     const bool wasStreaming = m_state == State::Streaming;
     m_lastError = message;
+    if (blinking()) endBlink(false, QStringLiteral("the link was lost during the blink: %1").arg(message));
     closeLink();
     if (wasStreaming) emit linkLost();
     if (m_config.autoReconnect && m_wantConnected && m_everStreamed) {
@@ -191,6 +204,7 @@ void ShimmerDriver::scheduleReconnect() {
 
 void ShimmerDriver::fail(const QString& message) {
     m_lastError = message;
+    if (blinking()) endBlink(false, QStringLiteral("the link failed during the blink: %1").arg(message));
     if (m_config.autoReconnect && m_wantConnected && m_everStreamed) {
         closeLink();
         emit errorOccurred(message);
@@ -205,6 +219,8 @@ void ShimmerDriver::fail(const QString& message) {
 void ShimmerDriver::writeBytes(const std::vector<std::uint8_t>& bytes) {
     if (!m_io) return;
     m_io->write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
+    // Out now, not at the next turn of the event loop: a round trip is timed from here.
+    if (auto* port = qobject_cast<QSerialPort*>(m_io.data())) port->flush();
     if (m_capture) m_capture->write(CaptureRecord::Direction::HostToDevice, static_cast<std::uint64_t>(m_captureClock.nsecsElapsed()), bytes);
 }
 
@@ -214,10 +230,12 @@ void ShimmerDriver::sendNext() {
     if (m_inFlight || m_commands.empty() || !m_io) return;
     Command& c = m_commands.front();
     m_decoder.setAckHint(c.reply == 0 ? StreamDecoder::AckHint::BareAck : StreamDecoder::AckHint::Reply);
+    m_decoder.setExpectedReply(c.reply == op::kInstream ? 0 : c.reply);
     if (!c.bytes.empty() && c.bytes[0] == op::kSetCrc) m_decoder.setCrcBytes(c.bytes[1]);  // its own ACK carries the CRC
     m_inFlight = true;
     ++c.attempts;
     writeBytes(c.bytes);
+    c.sentAtS = nowS();
     m_commandTimer.start(m_config.commandTimeoutMs);
 }
 
@@ -225,7 +243,15 @@ void ShimmerDriver::onCommandTimeout() {
     if (!m_inFlight || m_commands.empty()) return;
     Command& c = m_commands.front();
     m_inFlight = false;
-    if (c.attempts < 2) {
+    if (c.attempts < c.maxAttempts) {
+        sendNext();
+        return;
+    }
+    if (c.failed) {
+        Command done = std::move(c);
+        m_commands.pop_front();
+        m_decoder.setAckHint(StreamDecoder::AckHint::BareAck);
+        done.failed(QStringLiteral("the Shimmer did not acknowledge %1 within %2 ms").arg(done.name).arg(m_config.commandTimeoutMs));
         sendNext();
         return;
     }
@@ -244,6 +270,16 @@ void ShimmerDriver::completeCommand(const StreamEvent& ev) {
     if (!m_inFlight || m_commands.empty()) return;
     Command& c = m_commands.front();
     if (ev.kind == StreamEvent::Kind::Nack) {
+        if (c.failed) {
+            m_commandTimer.stop();
+            Command done = std::move(c);
+            m_commands.pop_front();
+            m_inFlight = false;
+            m_decoder.setAckHint(StreamDecoder::AckHint::BareAck);
+            done.failed(QStringLiteral("the Shimmer refused %1 (NACK)").arg(done.name));
+            sendNext();
+            return;
+        }
         fail(QStringLiteral("Shimmer refused %1 (NACK); is it still streaming?").arg(c.name));
         return;
     }
@@ -255,6 +291,7 @@ void ShimmerDriver::completeCommand(const StreamEvent& ev) {
     Command done = std::move(c);
     m_commands.pop_front();
     m_inFlight = false;
+    m_completedSentS = done.attempts == 1 ? done.sentAtS : std::numeric_limits<double>::quiet_NaN();
     // With nothing in flight an FF is a bare ACK: a stray FF in garbage must not
     // swallow the following packets as a "reply".
     m_decoder.setAckHint(StreamDecoder::AckHint::BareAck);
@@ -334,21 +371,155 @@ void ShimmerDriver::buildSequence() {
                           if (!ok) fail(QStringLiteral("the Shimmer did not enable the sensors this role needs"));
                       },
                       0});
-               queue({{op::kStartStreaming}, 0, QStringLiteral("START_STREAMING"), false,
-                      [this](const StreamEvent&) {
-                          const bool restored = m_everStreamed;
-                          m_everStreamed = true;
-                          m_backoffMs = 0;
-                          m_lostClock.invalidate();
-                          if (restored) ++m_stats.reconnects;
-                          setState(State::Streaming);
-                          emit streamingStarted();
-                          if (restored) emit linkRestored();
-                      },
-                      0});
+               if (m_config.streamOnConnect) {
+                   queueStart();
+               } else {
+                   queue({{op::kTestConnection}, 0, QStringLiteral("TEST_CONNECTION"), false,
+                          [this](const StreamEvent&) { setState(State::Connected); }, 0});
+               }
            },
            0});
     m_decoder.setGeneration(m_generation);
+}
+
+void ShimmerDriver::queueStart() {
+    queue({{op::kStartStreaming}, 0, QStringLiteral("START_STREAMING"), false,
+           [this](const StreamEvent&) {
+               const bool restored = m_everStreamed;
+               m_everStreamed = true;
+               m_backoffMs = 0;
+               m_lostClock.invalidate();
+               if (restored) ++m_stats.reconnects;
+               setState(State::Streaming);
+               emit streamingStarted();
+               if (restored) emit linkRestored();
+               schedulePing();
+           },
+           0});
+}
+
+void ShimmerDriver::schedulePing() {
+    if (m_config.clockPingMs > 0 && m_state == State::Streaming) m_pingTimer.start(m_config.clockPingMs);
+}
+
+void ShimmerDriver::sendPing() {
+    if (m_state != State::Streaming || !m_io) return;
+    if (!m_commands.empty() || m_ping.active) {  // others first; never two pings at once
+        schedulePing();
+        return;
+    }
+    const bool rwc = m_pingWithRwc;
+    // A bare ACK is one byte: without CRC a stray FF could pass for it and make a
+    // round trip look shorter than the link allows (the minimum would take it).
+    if (!rwc && m_decoder.crcBytes() == 0) return;
+    Command c{{rwc ? op::kGetRwc : op::kTestConnection}, static_cast<std::uint8_t>(rwc ? op::kRwcRsp : 0),
+              rwc ? QStringLiteral("GET_RWC") : QStringLiteral("TEST_CONNECTION"), true,
+              [this, rwc](const StreamEvent& ev) {
+                  // The reply follows the packets sampled before the unit read the request;
+                  // the next packet bounds it from above (bracketPing).
+                  if (m_packetsThisLink > 0 && std::isfinite(m_completedSentS)) {
+                      m_ping.active = true;
+                      m_ping.sentS = m_completedSentS;
+                      m_ping.prevTicks = m_lastGlobalTicks;
+                      m_ping.haveRwc = rwc && ev.payload.size() == 8;
+                      m_ping.rwc = 0;
+                      for (std::size_t i = 0; m_ping.haveRwc && i < 8; ++i) m_ping.rwc |= static_cast<std::uint64_t>(ev.payload[i]) << (8 * i);
+                  }
+                  schedulePing();
+              },
+              0};
+    c.maxAttempts = 1;
+    c.failed = [this, rwc](const QString&) {
+        if (rwc) m_pingWithRwc = false;  // a firmware without GET_RWC: the bare ACK still brackets
+        schedulePing();
+    };
+    queue(std::move(c));
+    sendNext();
+}
+
+void ShimmerDriver::bracketPing(std::uint64_t packetTicks) {
+    const PendingPing p = m_ping;
+    m_ping.active = false;
+    if (!m_inquiry || packetTicks <= p.prevTicks || packetTicks - p.prevTicks != m_inquiry->divider) return;  // a loss: too wide
+    // The unit read the request at a tick in [prev, next] of its packet clock.
+    std::uint64_t hi = packetTicks;
+    if (p.haveRwc) {
+        const auto lo = static_cast<std::int64_t>(p.rwc) - static_cast<std::int64_t>(packetTicks);
+        const auto up = static_cast<std::int64_t>(p.rwc) - static_cast<std::int64_t>(p.prevTicks);
+        if (!m_haveRwcOffset) {
+            m_rwcOffsetLo = lo;
+            m_rwcOffsetHi = up;
+            m_haveRwcOffset = true;
+        } else {
+            const std::int64_t nlo = std::max(m_rwcOffsetLo, lo), nhi = std::min(m_rwcOffsetHi, up);
+            if (nlo > nhi + 1) {
+                // Contradiction: this RWC does not count the packet clock (another
+                // firmware), or the unit restarted. Learn again; give up after three.
+                m_haveRwcOffset = false;
+                if (++m_rwcContradictions >= 3) m_pingWithRwc = false;
+            } else {
+                m_rwcOffsetLo = nlo;
+                m_rwcOffsetHi = std::max(nlo, nhi);
+            }
+        }
+        if (m_haveRwcOffset) {
+            const std::int64_t fromRwc = static_cast<std::int64_t>(p.rwc) - m_rwcOffsetLo;
+            if (fromRwc < static_cast<std::int64_t>(p.prevTicks) - 1 || fromRwc > static_cast<std::int64_t>(hi) + 1) return;  // not this unit's answer
+            hi = static_cast<std::uint64_t>(std::clamp<std::int64_t>(fromRwc, static_cast<std::int64_t>(p.prevTicks),
+                                                                     static_cast<std::int64_t>(hi)));
+        }
+        m_stats.rwcClock = m_haveRwcOffset && m_rwcOffsetHi - m_rwcOffsetLo < static_cast<std::int64_t>(m_inquiry->divider) / 4;
+    }
+    m_aligner.observeRoundTrip(p.sentS, static_cast<double>(hi) / kClockHz);
+    ++m_stats.roundTrips;
+    m_stats.oneWayLatencyMs = m_aligner.oneWayLatencyS() * 1e3;
+}
+
+bool ShimmerDriver::startStreaming() {
+    if (m_state != State::Connected || !m_io) return false;
+    queueStart();
+    sendNext();
+    return true;
+}
+
+bool ShimmerDriver::blinkLed(int toggles, int intervalMs) {
+    const bool up = m_io && (m_state == State::Connected || m_state == State::Configuring || m_state == State::Streaming);
+    if (!up || blinking() || toggles <= 0) return false;
+    m_blinkTotal = toggles;
+    m_blinkLeft = toggles;
+    m_blinkIntervalMs = std::max(20, intervalMs);
+    sendLedToggle();
+    return true;
+}
+
+void ShimmerDriver::sendLedToggle() {
+    if (m_blinkLeft <= 0 || !m_io) return;
+    --m_blinkLeft;
+    m_blinkInFlight = true;
+    Command c{{op::kToggleLed}, 0, QStringLiteral("TOGGLE_LED"), true,
+              [this](const StreamEvent&) {
+                  m_blinkInFlight = false;
+                  ++m_ledAcks;
+                  const int done = m_blinkTotal - m_blinkLeft;
+                  emit ledToggled(done, m_blinkTotal);
+                  if (m_blinkLeft > 0) {
+                      m_blinkTimer.start(m_blinkIntervalMs);
+                  } else {
+                      endBlink(true, {});
+                  }
+              },
+              0};
+    c.maxAttempts = 1;
+    c.failed = [this](const QString& why) { endBlink(false, why); };
+    queue(std::move(c));
+    sendNext();
+}
+
+void ShimmerDriver::endBlink(bool ok, const QString& message) {
+    m_blinkTimer.stop();
+    m_blinkLeft = 0;
+    m_blinkInFlight = false;
+    emit ledBlinkFinished(ok, message);
 }
 
 void ShimmerDriver::requestBattery() {
@@ -389,7 +560,7 @@ void ShimmerDriver::handle(const StreamEvent& ev, double arrivalS) {
     case StreamEvent::Kind::Packet: {
         // Packets while START_STREAMING is in flight mean its ACK was lost on the
         // way: the device is streaming, so take the packet as the acknowledgement.
-        if (m_state == State::Configuring && m_inFlight && !m_commands.empty() &&
+        if ((m_state == State::Configuring || m_state == State::Connected) && m_inFlight && !m_commands.empty() &&
             m_commands.front().bytes == std::vector<std::uint8_t>{op::kStartStreaming}) {
             completeCommand(StreamEvent{});
         }
@@ -413,6 +584,8 @@ void ShimmerDriver::handle(const StreamEvent& ev, double arrivalS) {
         const auto global = static_cast<std::uint64_t>(static_cast<std::int64_t>(ev.ticks) + m_tickBase);
         m_lastGlobalTicks = global;
         m_lastRawTs = ev.sample.timestamp;
+        ++m_packetsThisLink;
+        if (m_ping.active) bracketPing(global);
         ShimmerSample s;
         m_calibrator.apply(ev.sample, s.value);
         s.value.ticks = global;

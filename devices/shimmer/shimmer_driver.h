@@ -7,7 +7,9 @@
 // firmware version, board id (generation), ACK prefix off, optional CRC, rate,
 // sensors, ranges (config bytes), all calibration, inquiry, start. Each command
 // waits for its ACK/reply with a timeout (one retry). Samples are calibrated to
-// SI units in the sensor frame and stamped with the session clock (ClockAligner);
+// SI units in the sensor frame and stamped with the session clock (ClockAligner,
+// with the link's latency measured by round trips while streaming: see
+// ShimmerConfig::clockPingMs);
 // loss is counted from timestamp gaps, also across reconnects (the device RTC
 // keeps running). With autoReconnect the driver reopens the link with
 // exponential backoff after a loss and resumes streaming.
@@ -57,6 +59,19 @@ struct ShimmerConfig {
     int sessionRetryForMs = 120000;
     int reconnectInitialMs = 200;    ///< first backoff; doubles up to reconnectMaxMs
     int reconnectMaxMs = 8000;
+    /// false: the connect sequence stops after configuring (state Connected, the
+    /// unit idle: pairing, "which unit is this" blinks); startStreaming() streams.
+    bool streamOnConnect = true;
+    /// Clock alignment by round trips (issue 11): while streaming, one GET_RWC
+    /// (0x91; TEST_CONNECTION 0x96 on a unit that does not answer it) every
+    /// clockPingMs after the previous answer. Its reply sits in the byte stream
+    /// between the packets sampled before and after the unit read the request,
+    /// which bounds when that was on the packets' clock; the RWC value, once its
+    /// offset to the packet clock is pinned down by those bounds (it counts the
+    /// same 32768 Hz RTC; checked, and dropped if the bounds contradict it), gives
+    /// it to a tick. The aligner turns these into the link's least latency and
+    /// removes it from the mapping. 0: no pings (latency absorbed, as before).
+    int clockPingMs = 20;
 };
 
 /// One calibrated sample on the session clock.
@@ -75,7 +90,12 @@ struct ShimmerLinkStats {
     std::uint64_t crcErrors = 0;
     std::uint64_t reconnects = 0;  ///< times the link was lost and came back (streaming again)
     std::uint64_t reconnectAttempts = 0;
-    double excessLatencyMs = 0.0;  ///< smoothed arrival − mapped time (delay above the link minimum)
+    /// Smoothed arrival − mapped time, ms: the packets' one-way delay once round
+    /// trips measured the link (before that: the delay above the link minimum).
+    double excessLatencyMs = 0.0;
+    double oneWayLatencyMs = 0.0;   ///< least one-way latency removed from the mapping (ClockAligner)
+    std::uint64_t roundTrips = 0;   ///< pings whose reply was bracketed by packets
+    bool rwcClock = false;          ///< the RWC pins the pings' device time (else packet bounds only)
     [[nodiscard]] double lossPercent() const {
         const double total = static_cast<double>(packets + lostPackets);
         return total > 0 ? 100.0 * static_cast<double>(lostPackets) / total : 0.0;
@@ -89,7 +109,8 @@ class ShimmerDriver : public QObject {
     Q_PROPERTY(double latencyMs READ latencyMs NOTIFY statsChanged)
     Q_PROPERTY(int state READ stateInt NOTIFY stateChanged)
 public:
-    enum class State : std::uint8_t { Disconnected, Connecting, Configuring, Streaming, Reconnecting, Failed };
+    /// Connected: configured and idle (ShimmerConfig::streamOnConnect false).
+    enum class State : std::uint8_t { Disconnected, Connecting, Configuring, Streaming, Reconnecting, Failed, Connected };
     Q_ENUM(State)
 
     explicit ShimmerDriver(ShimmerConfig config = {}, QObject* parent = nullptr);
@@ -112,6 +133,26 @@ public:
     void disconnectDevice();
     /// Asks for the battery voltage (reply arrives as batteryChanged()).
     void requestBattery();
+    /// Starts streaming a unit left idle by ShimmerConfig::streamOnConnect = false
+    /// (state Connected → Streaming). Returns false, nothing sent, in any other state.
+    bool startStreaming();
+
+    /// Blinks the unit's red LED so the user can see which unit this is: `toggles`
+    /// TOGGLE_LED commands (0x06, §1.2; the firmware answers each with a bare ACK)
+    /// `intervalMs` apart (ms of wall time, ≥ 20), each sent only after the
+    /// previous one was acknowledged. An even count leaves the LED as it was.
+    /// Usable while the link is up: Connected (idle), Configuring (queued behind
+    /// the connect sequence) and Streaming (the ACK interleaves with the data
+    /// packets, §3.4; TOGGLE_LED is not a SET command, so v1.x firmware does not
+    /// block it). A toggle is never resent (it is not idempotent: a resend after a
+    /// lost ACK would undo it); a NACK or a missing ACK ends the blink with
+    /// ledBlinkFinished(false, why) and leaves the link as it was.
+    /// @return false, nothing sent, when no link is up (Disconnected, Connecting,
+    ///         Reconnecting, Failed) or a blink is still running.
+    bool blinkLed(int toggles = 6, int intervalMs = 250);
+    [[nodiscard]] bool blinking() const { return m_blinkLeft > 0 || m_blinkInFlight; }
+    /// TOGGLE_LED commands acknowledged since construction (all blinks).
+    [[nodiscard]] int ledTogglesAcknowledged() const { return m_ledAcks; }
 
     /// Records every byte of the link from now on (docs/devices.md, capture format).
     /// @throws std::runtime_error when the file cannot be created.
@@ -143,6 +184,12 @@ signals:
     void linkLost();
     void linkRestored();
     void errorOccurred(const QString& message);
+    /// One TOGGLE_LED acknowledged; `done` of `total` toggles of the running blink.
+    void ledToggled(int done, int total);
+    /// The blink ended: all toggles acknowledged (ok), or why not ("the Shimmer
+    /// refused TOGGLE_LED (NACK)", "… did not acknowledge TOGGLE_LED within … ms",
+    /// "the link was lost during the blink").
+    void ledBlinkFinished(bool ok, const QString& message);
 
 private:
     struct Command {
@@ -152,6 +199,10 @@ private:
         bool optional = false;   ///< a timeout is not an error
         std::function<void(const shimmer::StreamEvent&)> done;
         int attempts = 0;
+        int maxAttempts = 2;  ///< sends before a timeout counts (1: never resent)
+        /// If set, a NACK or the last timeout calls this instead of failing the link.
+        std::function<void(const QString& why)> failed = {};
+        double sentAtS = 0.0;  ///< session clock when the last send was written
     };
     [[nodiscard]] int stateInt() const { return static_cast<int>(m_state); }
     void setState(State s);
@@ -171,6 +222,12 @@ private:
     void closeLink();
     void writeBytes(const std::vector<std::uint8_t>& bytes);
     void absorbDecoderStats();
+    void sendLedToggle();
+    void sendPing();
+    void schedulePing();
+    void bracketPing(std::uint64_t packetTicks);
+    void queueStart();
+    void endBlink(bool ok, const QString& message);
     [[nodiscard]] double nowS() const { return m_clock ? m_clock() : static_cast<double>(m_elapsed.nsecsElapsed()) * 1e-9; }
 
     ShimmerConfig m_config;
@@ -217,6 +274,30 @@ private:
     shimmer::StreamStats m_decoderBase;  // totals of the decoders of earlier connections
     QString m_lastError;
     std::vector<shimmer::StreamEvent> m_events;
+
+    // Round trips for the clock alignment.
+    QTimer m_pingTimer;
+    bool m_pingWithRwc = true;
+    struct PendingPing {
+        bool active = false;
+        double sentS = 0.0;
+        std::uint64_t prevTicks = 0;  // global ticks of the packet before the reply
+        bool haveRwc = false;
+        std::uint64_t rwc = 0;
+    } m_ping;
+    double m_completedSentS = 0.0;    // sentAtS of the command being completed
+    std::uint64_t m_packetsThisLink = 0;
+    bool m_haveRwcOffset = false;
+    std::int64_t m_rwcOffsetLo = 0, m_rwcOffsetHi = 0;  // RWC − packet ticks ∈ [lo, hi]
+    int m_rwcContradictions = 0;
+
+    // LED blink ("which unit is this").
+    QTimer m_blinkTimer;
+    int m_blinkLeft = 0;      // toggles still to send
+    int m_blinkTotal = 0;
+    int m_blinkIntervalMs = 250;
+    bool m_blinkInFlight = false;
+    int m_ledAcks = 0;
 };
 
 }  // namespace armrehab::devices

@@ -228,8 +228,36 @@ void ShimmerEmulator::handleCommand(std::uint8_t opcode, std::span<const std::ui
             m_nextPacketTicks = ticksAt(m_now) + m_divider;
         }
         break;
+    case op::kGetRwc:
+        if (!m_params.answersRwc) break;
+        {
+            const std::uint64_t rwc = m_rwcOffsetTicks + ticksAt(m_now);
+            std::array<std::uint8_t, 8> p{};
+            for (std::size_t i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(rwc >> (8 * i));
+            withAck(op::kRwcRsp, p);
+        }
+        break;
+    case op::kSetRwc:
+        if (!m_params.answersRwc) break;
+        {
+            std::uint64_t v = 0;
+            for (std::size_t i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(args[i]) << (8 * i);
+            m_rwcOffsetTicks = v - ticksAt(m_now);
+            reply({ack}, out);
+        }
+        break;
+    case op::kToggleLed:
+        if (m_streaming && m_params.nackLedWhileStreaming) {
+            reply({op::kNack}, out);
+            break;
+        }
+        m_ledOn = !m_ledOn;
+        m_ledToggleTimesS.push_back(m_now);
+        reply({ack}, out);
+        break;
     case op::kGetStatus: {
-        const std::uint8_t status = static_cast<std::uint8_t>(m_streaming ? 0x12 : 0x00);  // sensing + BT streaming
+        // bit 1 sensing, bit 4 BT streaming, bit 7 red-LED toggle state (§1.3)
+        const std::uint8_t status = static_cast<std::uint8_t>((m_streaming ? 0x12 : 0x00) | (m_ledOn ? 0x80 : 0x00));
         reply({ack, op::kInstream, op::kInstreamStatus, status}, out);
         break;
     }
@@ -245,7 +273,7 @@ void ShimmerEmulator::handleCommand(std::uint8_t opcode, std::span<const std::ui
     case op::kTestConnection: reply({ack}, out); break;
     default:
         // Unknown opcodes are ignored without reply (§1.1); so are ones this emulator does not model.
-        if (argumentBytes(opcode) > 0 || opcode == 0x06 || opcode == 0x5A || opcode == 0x5B) reply({ack}, out);
+        if (argumentBytes(opcode) > 0 || opcode == 0x5A || opcode == 0x5B) reply({ack}, out);
         break;
     }
 }
@@ -308,7 +336,9 @@ std::vector<std::uint8_t> ShimmerEmulator::advance(double trueTimeS) {
             g.fate = Fate::Garbled;
         }
         if (g.fate != Fate::Dropped) out.insert(out.end(), packet.begin(), packet.end());
+        ++m_fateCounts[static_cast<std::size_t>(g.fate)];
         m_history.push_back(std::move(g));
+        if (m_params.historyLimit > 0 && m_history.size() > m_params.historyLimit) m_history.pop_front();
     }
     return out;
 }

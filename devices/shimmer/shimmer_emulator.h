@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <random>
 #include <span>
 #include <vector>
@@ -45,10 +46,20 @@ struct EmulatorParams {
     std::uint8_t boardMajor = 5;             ///< rev 5 → first generation (DLHC mag)
     std::uint8_t boardMinor = 0;
     bool nackWhileStreaming = false;         ///< v1.x behaviour: SET commands refused while streaming
+    /// A firmware that also blocks TOGGLE_LED while streaming (the protocol notes list
+    /// only SET commands "and more"; this lets a test check the host copes with a NACK).
+    bool nackLedWhileStreaming = false;
+    /// GET_RWC (0x91) answered with the real-world clock: the RTC counter that also
+    /// stamps the packets, plus the offset SET_RWC (0x8F) set. false: ignored, as by
+    /// a firmware without it.
+    bool answersRwc = true;
     double clockSkewPpm = 0.0;               ///< device RTC rate error vs true time, ppm
     std::uint32_t startTicks = 0xFFD000;     ///< RTC value at true time 0 (wraps 24 bits soon)
     double batteryMilliVolt = 3950.0;
     std::uint64_t seed = 1;                  ///< for fault injection and noise
+    /// Packets kept in history() (oldest dropped first); 0 = all (a long soak keeps
+    /// the memory of a test bounded with a limit; fateCount() counts every packet).
+    std::size_t historyLimit = 0;
     /// Stored calibration; empty → a factory calibration that differs from the
     /// datasheet defaults (so a host that ignores it is caught).
     std::optional<DeviceCalibration> calibration;
@@ -88,18 +99,30 @@ public:
 
     void setFaults(const FaultPlan& faults) { m_faults = faults; }
     [[nodiscard]] bool streaming() const { return m_streaming; }
-    [[nodiscard]] const std::vector<Generated>& history() const { return m_history; }
+    [[nodiscard]] const std::deque<Generated>& history() const { return m_history; }
+    /// Packets generated with each fate since construction (history() may hold fewer).
+    [[nodiscard]] std::uint64_t fateCount(Fate f) const { return m_fateCounts[static_cast<std::size_t>(f)]; }
     [[nodiscard]] const DeviceCalibration& calibration() const { return m_calibration; }
     [[nodiscard]] Generation generation() const { return m_generation; }
     [[nodiscard]] std::uint16_t divider() const { return m_divider; }
     [[nodiscard]] std::uint32_t sensors() const { return m_sensors; }
     [[nodiscard]] int crcBytes() const { return m_crcBytes; }
+    /// True time of the next data packet, s (+∞ while not streaming).
+    [[nodiscard]] double nextPacketTrueTimeS() const {
+        return m_streaming ? trueTimeAtTicks(m_nextPacketTicks) : std::numeric_limits<double>::infinity();
+    }
     /// Device RTC (unwrapped ticks) at true time t.
     [[nodiscard]] std::uint64_t ticksAt(double trueTimeS) const;
     /// True time at which the RTC shows `ticks`.
     [[nodiscard]] double trueTimeAtTicks(std::uint64_t ticks) const;
     /// Host commands seen (opcodes), for tests of the driver's sequence.
     [[nodiscard]] const std::vector<std::uint8_t>& commandLog() const { return m_commandLog; }
+    /// Red LED (TOGGLE_LED 0x06): times it was toggled (each acknowledged toggle
+    /// counts once; a refused one does not), its state now (off at power-up; also
+    /// bit 7 of the GET_STATUS byte, §1.3), and the true time of each toggle, s.
+    [[nodiscard]] int ledToggles() const { return static_cast<int>(m_ledToggleTimesS.size()); }
+    [[nodiscard]] bool ledOn() const { return m_ledOn; }
+    [[nodiscard]] const std::vector<double>& ledToggleTimesS() const { return m_ledToggleTimesS; }
 
 private:
     void handleCommand(std::uint8_t opcode, std::span<const std::uint8_t> args, std::vector<std::uint8_t>& out);
@@ -120,11 +143,15 @@ private:
     int m_crcBytes = 0;
     bool m_ackPrefix = true;
     bool m_streaming = false;
+    bool m_ledOn = false;
+    std::uint64_t m_rwcOffsetTicks = 0;
+    std::vector<double> m_ledToggleTimesS;
     std::uint64_t m_nextPacketTicks = 0;
     double m_now = 0.0;
     FaultPlan m_faults;
     std::mt19937_64 m_rng;
-    std::vector<Generated> m_history;
+    std::deque<Generated> m_history;
+    std::array<std::uint64_t, 4> m_fateCounts{};
 };
 
 }  // namespace armrehab::devices::shimmer

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <pty.h>
+#include <sys/ioctl.h>
 #include <stdexcept>
 #include <termios.h>
 #include <unistd.h>
@@ -26,14 +27,26 @@ ShimmerEmulatorPty::~ShimmerEmulatorPty() {
 }
 
 double ShimmerEmulatorPty::trueTimeS() const {
+    if (m_emulatedClock) return m_emulatedClock->nowS();
     return m_clock.isValid() ? static_cast<double>(m_clock.nsecsElapsed()) * 1e-9 * m_speed : 0.0;
+}
+
+void ShimmerEmulatorPty::setClock(EmulatedClock* clock) {
+    m_emulatedClock = clock;
+    if (clock) clock->attach([this] { return hostHasUnread(); }, [this](double now) { service(now); });
+}
+
+bool ShimmerEmulatorPty::hostHasUnread() const {
+    if (m_slave < 0) return false;
+    int n = 0;
+    return ::ioctl(m_slave, FIONREAD, &n) == 0 && n > 0;
 }
 
 void ShimmerEmulatorPty::open(const QString& linkPath) {
     m_linkPath = linkPath;
     m_clock.start();
     openPty();
-    m_tick.start();
+    if (!m_emulatedClock) m_tick.start();
 }
 
 void ShimmerEmulatorPty::openPty() {
@@ -70,6 +83,8 @@ void ShimmerEmulatorPty::closePty() {
     if (m_slave >= 0) ::close(m_slave);
     m_master = m_slave = -1;
     m_out.clear();
+    m_up.clear();
+    m_down.clear();  // bytes in flight are lost with the link, as on RFCOMM
 }
 
 void ShimmerEmulatorPty::disconnectFor(double trueSeconds) {
@@ -82,24 +97,39 @@ void ShimmerEmulatorPty::disconnectFor(double trueSeconds) {
 
 void ShimmerEmulatorPty::stallFor(double trueSeconds) { m_stallUntilS = trueTimeS() + trueSeconds; }
 
-void ShimmerEmulatorPty::onReadable() {
+void ShimmerEmulatorPty::readHost(double now) {
+    if (m_master < 0) return;
     std::uint8_t buf[512];
     for (;;) {
         const ssize_t n = ::read(m_master, buf, sizeof buf);
-        if (n <= 0) {
-            // EIO: no host has the slave open (our own slave fd keeps it alive); EAGAIN: drained.
-            break;
-        }
-        const auto due = m_emulator.advance(trueTimeS());  // packets due before the command go first
-        m_out.insert(m_out.end(), due.begin(), due.end());
-        const auto reply = m_emulator.receive(std::span<const std::uint8_t>(buf, static_cast<std::size_t>(n)));
-        m_out.insert(m_out.end(), reply.begin(), reply.end());
+        // EIO: no host has the slave open (our own slave fd keeps it alive); EAGAIN: drained.
+        if (n <= 0) break;
+        const double due = std::max(m_lastUpDueS, now + m_latency.up());
+        m_lastUpDueS = due;
+        m_up.push_back({due, std::vector<std::uint8_t>(buf, buf + n)});
     }
-    flushOut();
 }
 
-void ShimmerEmulatorPty::onTick() {
-    const double now = trueTimeS();
+void ShimmerEmulatorPty::queueDown(double createdS, const std::vector<std::uint8_t>& bytes) {
+    if (bytes.empty()) return;
+    const double due = std::max(m_lastDownDueS, createdS + m_latency.down());
+    m_lastDownDueS = due;
+    if (!m_down.empty() && m_down.back().dueS == due) {
+        m_down.back().bytes.insert(m_down.back().bytes.end(), bytes.begin(), bytes.end());
+    } else {
+        m_down.push_back({due, bytes});
+    }
+}
+
+void ShimmerEmulatorPty::packetsUntil(double t) {
+    // Packet by packet, so each leaves at its own sampling instant.
+    for (double next = m_emulator.nextPacketTrueTimeS(); next <= t; next = m_emulator.nextPacketTrueTimeS()) {
+        queueDown(next, m_emulator.advance(next));
+    }
+    m_emulator.advance(t);  // the emulator's "now" (LED toggles, START) moves on too
+}
+
+void ShimmerEmulatorPty::service(double now) {
     if (m_master < 0) {
         m_emulator.advance(now);  // time passes while disconnected (nothing is streaming)
         if (m_reconnectAtS >= 0 && now >= m_reconnectAtS) {
@@ -109,10 +139,24 @@ void ShimmerEmulatorPty::onTick() {
         }
         return;
     }
-    const auto bytes = m_emulator.advance(now);
-    m_out.insert(m_out.end(), bytes.begin(), bytes.end());
+    readHost(now);
+    while (!m_up.empty() && m_up.front().dueS <= now) {
+        const Chunk c = std::move(m_up.front());
+        m_up.pop_front();
+        packetsUntil(c.dueS);  // packets due before the command go first
+        queueDown(c.dueS, m_emulator.receive(std::span<const std::uint8_t>(c.bytes)));
+    }
+    packetsUntil(now);
+    while (!m_down.empty() && m_down.front().dueS <= now) {
+        m_out.insert(m_out.end(), m_down.front().bytes.begin(), m_down.front().bytes.end());
+        m_down.pop_front();
+    }
     flushOut();
 }
+
+void ShimmerEmulatorPty::onReadable() { service(trueTimeS()); }
+
+void ShimmerEmulatorPty::onTick() { service(trueTimeS()); }
 
 void ShimmerEmulatorPty::flushOut() {
     if (m_master < 0 || m_out.empty()) {

@@ -8,7 +8,18 @@
 // (`linkPath`) points at the current pty slave; `disconnectFor()` closes the pty
 // (the host sees a hang-up, like an RFCOMM drop), and after the outage a new pty
 // appears behind the same symlink. Lives in the thread that created it.
+//
+// Latency (setLatency): every data packet leaves the device at its sampling
+// instant and reaches the pty a down-link delay later; a command written by the
+// host reaches the emulator an up-link delay after the emulator read it, and
+// is then executed (packets sampled up to that instant are already queued
+// before its reply, as in the firmware's TX buffer); the reply takes a
+// down-link delay. The byte stream stays in order (a message waits behind the
+// one before it). With an EmulatedClock (setClock) true time is that clock's
+// and the clock steps the emulator; the pty counts as unread by the host while
+// the slave side has bytes waiting, so nothing steps until the host has read.
 
+#include "devices/clock/emulated_clock.h"
 #include "devices/shimmer/shimmer_emulator.h"
 
 #include <QElapsedTimer>
@@ -17,6 +28,7 @@
 #include <QString>
 #include <QTimer>
 
+#include <deque>
 #include <memory>
 
 namespace armrehab::devices::shimmer {
@@ -39,6 +51,13 @@ public:
     void disconnectFor(double trueSeconds);
     /// Holds back all output for `trueSeconds` (a Bluetooth stall); it then arrives in a burst.
     void stallFor(double trueSeconds);
+    /// Latency of the emulated link from now on (default: none).
+    void setLatency(const LinkLatency& latency) { m_latency = LatencySampler(latency); }
+    /// Runs on `clock` instead of wall time × speed (call before open()). The clock
+    /// must outlive this object.
+    void setClock(EmulatedClock* clock);
+    /// True while the host has not read every byte already delivered to the pty.
+    [[nodiscard]] bool hostHasUnread() const;
     [[nodiscard]] bool connected() const { return m_master >= 0; }
     [[nodiscard]] ShimmerEmulator& emulator() { return m_emulator; }
 
@@ -52,6 +71,14 @@ private:
     void onReadable();
     void onTick();
     void flushOut();
+    void service(double now);
+    void readHost(double now);
+    void queueDown(double createdS, const std::vector<std::uint8_t>& bytes);
+    void packetsUntil(double t);
+    struct Chunk {
+        double dueS;
+        std::vector<std::uint8_t> bytes;
+    };
 
     ShimmerEmulator& m_emulator;
     double m_speed;
@@ -64,6 +91,10 @@ private:
     std::unique_ptr<QSocketNotifier> m_readNotifier;
     std::unique_ptr<QSocketNotifier> m_writeNotifier;
     std::vector<std::uint8_t> m_out;
+    std::deque<Chunk> m_up, m_down;
+    double m_lastUpDueS = -1e300, m_lastDownDueS = -1e300;
+    LatencySampler m_latency;
+    EmulatedClock* m_emulatedClock = nullptr;
     double m_reconnectAtS = -1.0;
     double m_stallUntilS = -1.0;
 };

@@ -741,6 +741,7 @@ StreamDecoder::Step StreamDecoder::tryAck(std::vector<StreamEvent>& events, bool
         }
     }
     const std::uint8_t opcode = m_buf[m_pos + 1];
+    if (m_ackHint == AckHint::Reply && m_expectedReply != 0 && opcode != m_expectedReply && opcode != op::kInstream) return Step::Skip;
     if (opcode == op::kInstream) {
         const Step s = tryInstream(m_pos, true, events);
         if (s == Step::NeedMore && atEnd) return Step::Skip;

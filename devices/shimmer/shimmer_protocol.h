@@ -30,6 +30,7 @@ inline constexpr std::uint8_t kInquiryRsp = 0x02;
 inline constexpr std::uint8_t kGetSamplingRate = 0x03;
 inline constexpr std::uint8_t kSamplingRateRsp = 0x04;
 inline constexpr std::uint8_t kSetSamplingRate = 0x05;
+inline constexpr std::uint8_t kToggleLed = 0x06;  ///< red LED, bare ACK (§1.2)
 inline constexpr std::uint8_t kStartStreaming = 0x07;
 inline constexpr std::uint8_t kSetSensors = 0x08;
 inline constexpr std::uint8_t kSetConfigBytes = 0x0E;
@@ -55,6 +56,9 @@ inline constexpr std::uint8_t kGetDaughterCardId = 0x66;
 inline constexpr std::uint8_t kGetStatus = 0x72;
 inline constexpr std::uint8_t kInstream = 0x8A;
 inline constexpr std::uint8_t kSetCrc = 0x8B;
+inline constexpr std::uint8_t kSetRwc = 0x8F;  ///< u64 LE ticks of 32768 Hz (§1.3)
+inline constexpr std::uint8_t kRwcRsp = 0x90;
+inline constexpr std::uint8_t kGetRwc = 0x91;
 inline constexpr std::uint8_t kGetVbatt = 0x95;
 inline constexpr std::uint8_t kTestConnection = 0x96;
 inline constexpr std::uint8_t kSetAckPrefix = 0xA3;
@@ -335,6 +339,10 @@ public:
     void setCrcBytes(int crcBytes);
     [[nodiscard]] int crcBytes() const { return m_crcBytes; }
     void setAckHint(AckHint hint) { m_ackHint = hint; }
+    /// With AckHint::Reply: the reply opcode the host waits for (0 = any). An FF
+    /// followed by another opcode (except an 8A push) is then noise, one byte: a
+    /// stray FF in garbage must not swallow the packets after it as a "reply".
+    void setExpectedReply(std::uint8_t opcode) { m_expectedReply = opcode; }
     /// When on (default), an inquiry reply found in the stream sets the layout at
     /// once (so packets in the same chunk decode), a firmware-version reply sets the
     /// timestamp width and a daughter-card reply the generation (mag byte order).
@@ -373,6 +381,7 @@ private:
     std::uint16_t m_divider = 640;
     int m_crcBytes = 0;
     AckHint m_ackHint = AckHint::Auto;
+    std::uint8_t m_expectedReply = 0;
     bool m_autoLayout = true;
     int m_tsBytes = 3;
     Generation m_generation = Generation::Unknown;

@@ -30,6 +30,7 @@ std::int64_t steadyNowNs() {
 
 double LiveDeviceSource::sessionTimeS() const {
     const std::int64_t origin = m_originNs.load();
+    if (m_externalClock) return m_startTimeS.load() + (origin != 0 ? m_externalClock() - m_externalAtStartS : 0.0);
     return m_startTimeS.load() + (origin != 0 ? static_cast<double>(steadyNowNs() - origin) * 1e-9 : 0.0);
 }
 
@@ -41,6 +42,7 @@ void LiveDeviceSource::start() {
     }
     m_stats = {};
     m_lastRobotS = m_lastArmS = m_lastMargS = -1e300;
+    if (m_externalClock) m_externalAtStartS = m_externalClock();
     m_originNs.store(steadyNowNs());
     m_manager.setSessionClock([this] { return sessionTimeS(); });
     m_running = true;

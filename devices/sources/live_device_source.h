@@ -23,6 +23,7 @@
 #include "devices/sources/sample_source.h"
 
 #include <atomic>
+#include <functional>
 
 #include <optional>
 
@@ -57,6 +58,11 @@ public:
     /// Session time at the moment of start(), s (default 0): lets a recording share
     /// its time origin with other tools (e.g. armrehab-cli record --epoch-ms).
     void setStartTimeS(double t) { m_startTimeS.store(t); }
+    /// Replaces the steady clock the session clock counts (seconds, monotonic;
+    /// e.g. an EmulatedClock's in a soak test). Session time = start time +
+    /// clock() − clock() at start(). Call before start(); thread-safe only if
+    /// `nowS` is. Empty: the steady clock again.
+    void setClock(std::function<double()> nowS) { m_externalClock = std::move(nowS); }
     /// Session time now, s (the start time before start()). Thread-safe: the
     /// GUI stamps the game's events with it.
     [[nodiscard]] double sessionTimeS() const;
@@ -76,6 +82,8 @@ private:
     std::atomic<std::int64_t> m_originNs{0};
     std::atomic<double> m_startTimeS{0.0};
     bool m_running = false;
+    std::function<double()> m_externalClock;
+    double m_externalAtStartS = 0.0;
     double m_lastRobotS = -1e300, m_lastArmS = -1e300, m_lastMargS = -1e300;
     LiveSourceStats m_stats;
 };

@@ -49,12 +49,16 @@ int runShimmerEmuApp(int argc, char** argv) {
     const QCommandLineOption disconnectAt(QStringLiteral("disconnect-at"), QStringLiteral("Drop the link at emulated time T."), QStringLiteral("T"), QStringLiteral("-1"));
     const QCommandLineOption disconnectFor(QStringLiteral("disconnect-for"), QStringLiteral("Outage length."), QStringLiteral("S"), QStringLiteral("3"));
     const QCommandLineOption duration(QStringLiteral("duration"), QStringLiteral("Exit after S real seconds (0 = never)."), QStringLiteral("S"), QStringLiteral("0"));
+    const QCommandLineOption latency(QStringLiteral("latency-ms"), QStringLiteral("One-way link latency each way, emulated ms."),
+                                     QStringLiteral("MS"), QStringLiteral("0"));
+    const QCommandLineOption jitter(QStringLiteral("jitter-ms"), QStringLiteral("Latency jitter (uniform ±), ms."), QStringLiteral("MS"),
+                                    QStringLiteral("0"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
     const QCommandLineOption role(QStringLiteral("role"),
                                   QStringLiteral("With --session/--scenario: which sensor of the session to replay, "
                                                  "upper-arm (arm_acc.csv) or shoulder (shoulder_marg.csv)."),
                                   QStringLiteral("ROLE"), QStringLiteral("shoulder"));
-    for (const auto* o : {&link, &speed, &skew, &gen, &garbage, &truncate, &corrupt, &drop, &disconnectAt, &disconnectFor, &duration, &seed, &role}) {
+    for (const auto* o : {&link, &speed, &skew, &gen, &garbage, &truncate, &corrupt, &drop, &disconnectAt, &disconnectFor, &duration, &latency, &jitter, &seed, &role}) {
         parser.addOption(*o);
     }
     const tools::SessionOptions sessionOptions;
@@ -95,6 +99,8 @@ int runShimmerEmuApp(int argc, char** argv) {
     faults.dropProbability = number(parser, drop, 0, 1);
     emulator.setFaults(faults);
     shimmer::ShimmerEmulatorPty pty(emulator, clockSpeed);
+    pty.setLatency(LinkLatency::symmetric(number(parser, latency, 0, 10000) * 1e-3, number(parser, jitter, 0, 10000) * 1e-3,
+                                          static_cast<std::uint64_t>(number(parser, seed, 0, 1e15)) + 1));
     try {
         *offsetS = tools::epochOffsetS(parser, sessionOptions, QDateTime::currentMSecsSinceEpoch(), clockSpeed);
         pty.open(parser.value(link));
