@@ -208,6 +208,87 @@ TEST_P(SchemaTest, a_database_from_a_newer_program_is_refused_and_left_alone) {
     EXPECT_EQ(schemaVersion(db), latestSchemaVersion() + 1);
 }
 
+/// The rows seed(1) and seed(2) wrote, read with version-2 SQL.
+void expectVersion2Rows(const Database& db) {
+    EXPECT_EQ(count(db, "users"), 1);
+    EXPECT_EQ(count(db, "patients"), 2);
+    EXPECT_EQ(count(db, "sessions"), 1);
+    EXPECT_EQ(count(db, "trials"), 1);
+    EXPECT_EQ(count(db, "calibrations"), 1);
+    EXPECT_EQ(db.scalar("SELECT family_name FROM patients WHERE id = 1").toString(), QStringLiteral("O'Brien"));
+}
+
+bool tableExists(const Database& db, const char* table) {
+    const QString sql = db.engine() == Engine::Sqlite
+                            ? QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?")
+                            : QStringLiteral("SELECT COUNT(*) FROM information_schema.tables WHERE table_schema = "
+                                             "current_schema() AND table_name = ?");
+    return db.scalar(sql, {QString::fromLatin1(table)}).toInt() > 0;
+}
+
+// docs/database.md: "a failed backup means no migration". The backup folder
+// cannot be created (its parent is a regular file), so the backup fails:
+// migrate() must throw naming the problem and leave the version-2 database
+// exactly as it was (no table of migration 3, every row kept).
+TEST_P(SchemaTest, a_failed_backup_means_no_migration) {
+    const ConnectionSpec s = extraSpec(QStringLiteral("nobackup"));
+    const Database db = Database::open(s);
+    MigrationOptions to2;
+    to2.targetVersion = 2;
+    migrate(db, to2);
+    seed(db, 1);
+    seed(db, 2);
+    QFile blocker(tempPath(QStringLiteral("not-a-folder")));
+    ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    MigrationOptions latest;
+    latest.backupDir = tempPath(QStringLiteral("not-a-folder/backups"));
+    try {
+        migrate(db, latest);
+        FAIL() << "expected DatabaseError: the backup cannot be written";
+    } catch (const DatabaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("not-a-folder"), std::string::npos) << "the error must name the target: " << e.what();
+    }
+    EXPECT_EQ(schemaVersion(db), 2) << "a failed backup must leave the schema version unchanged";
+    EXPECT_FALSE(tableExists(db, "trial_results")) << "migration 3 ran although its backup failed";
+    expectVersion2Rows(db);
+}
+
+// docs/database.md: "a failed migration leaves the old version". Migration 3
+// creates trial_results, movements, joint_rom, … in one transaction; a
+// pre-existing, foreign `joint_rom` table makes its third statement fail after
+// two tables were already created. Both must be rolled back, the version
+// stays 2 with every row, and once the obstacle is gone the migration succeeds.
+TEST_P(SchemaTest, a_failed_migration_leaves_the_old_version) {
+    const ConnectionSpec s = extraSpec(QStringLiteral("badmigration"));
+    const Database db = Database::open(s);
+    MigrationOptions to2;
+    to2.targetVersion = 2;
+    migrate(db, to2);
+    seed(db, 1);
+    seed(db, 2);
+    db.exec("CREATE TABLE joint_rom (foreign_column INTEGER)");
+    MigrationOptions latest;
+    latest.backupDir = tempPath(QStringLiteral("backups-bad"));
+    try {
+        migrate(db, latest);
+        FAIL() << "expected DatabaseError from migration 3";
+    } catch (const DatabaseError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("migration to schema version 3"), std::string::npos) << what;
+        EXPECT_NE(what.find("rolled back"), std::string::npos) << what;
+    }
+    EXPECT_EQ(schemaVersion(db), 2);
+    EXPECT_FALSE(tableExists(db, "trial_results")) << "the failed migration's first statement was not rolled back";
+    EXPECT_FALSE(tableExists(db, "movements")) << "the failed migration's second statement was not rolled back";
+    expectVersion2Rows(db);
+    db.exec("DROP TABLE joint_rom");
+    const MigrationReport report = migrate(db, latest);
+    EXPECT_EQ(report.fromVersion, 2);
+    EXPECT_EQ(schemaVersion(db), latestSchemaVersion());
+    expectSeededRows(db, 2);
+}
+
 TEST_P(SchemaTest, on_demand_backup_is_a_private_consistent_copy) {
     const Database db = openMigrated();
     Repository repo(db, admin());
