@@ -58,7 +58,12 @@ add_dependencies(app_process_tests armrehab armrehab-cli)
 armrehab_set_warnings(app_process_tests)
 gtest_discover_tests(app_process_tests DISCOVERY_TIMEOUT 60)
 
-# Every source string of the user interface has a Spanish translation.
+# Every source string of the user interface has a Spanish translation: lupdate
+# on the current sources into a copy of the .ts in the build tree (never the
+# committed file), then no unfinished, new or empty translation.
 add_test(NAME ui.translations_complete
-  COMMAND "${CMAKE_COMMAND}" -DTS_FILE=${PROJECT_SOURCE_DIR}/translations/armrehab_es.ts
+  COMMAND "${CMAKE_COMMAND}" "-DLUPDATE=$<TARGET_FILE:Qt6::lupdate>"
+          -DTS_FILE=${PROJECT_SOURCE_DIR}/translations/armrehab_es.ts
+          -DUI_DIR=${PROJECT_SOURCE_DIR}/ui -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations_check
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake")
