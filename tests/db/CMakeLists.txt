@@ -12,6 +12,7 @@ add_executable(db_tests
   repository_test.cpp
   schema_test.cpp
   session_fixture.h
+  sensor_store_test.cpp
   session_import_test.cpp
   test_support.cpp
   test_support.h
