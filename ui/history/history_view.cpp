@@ -47,7 +47,7 @@ QChartView* makeView(QWidget* parent) {
     chart->legend()->setAlignment(Qt::AlignBottom);
     auto* view = new QChartView(chart, parent);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumSize(view->fontMetrics().height() * 22, view->fontMetrics().height() * 14);
+    view->setMinimumSize(view->fontMetrics().height() * 26, view->fontMetrics().height() * 13);
     return view;
 }
 
@@ -117,6 +117,8 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_change = new QLabel(this);
     m_change->setWordWrap(true);
     m_change->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_change->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    m_change->setMinimumWidth(m_change->fontMetrics().height() * 18);
     m_map = new CompensationMapWidget(this);
     m_fmaLabel = new QLabel(this);
     m_fmaLabel->setWordWrap(true);
@@ -132,6 +134,7 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_fmaDate->setCalendarPopup(true);
     m_fmaScore = new QSpinBox(this);
     m_fmaScore->setRange(0, 66);
+    m_fmaScore->setMinimumWidth(m_fmaScore->fontMetrics().horizontalAdvance(QStringLiteral("66")) * 3);
     m_fmaAdd = new QPushButton(this);
     m_fmaRemove = new QPushButton(this);
     connect(m_fmaAdd, &QPushButton::clicked, this, &HistoryView::addScore);
@@ -142,9 +145,6 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     top->addWidget(m_jointLabel);
     top->addWidget(m_jointBox);
 
-    auto* romBox = new QVBoxLayout;
-    romBox->addWidget(m_romView, 1);
-    romBox->addWidget(m_change);
 
     auto* fmaEdit = new QHBoxLayout;
     fmaEdit->addWidget(m_fmaDate);
@@ -153,18 +153,24 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     fmaEdit->addWidget(m_fmaRemove);
     fmaEdit->addStretch(1);
     auto* fmaBox = new QVBoxLayout;
-    fmaBox->addWidget(m_fmaView, 1);
     fmaBox->addWidget(m_fmaLabel);
     fmaBox->addWidget(m_fmaTable);
     fmaBox->addLayout(fmaEdit);
 
+    // Row 0: the joint's ROM and the change text; row 1: compensation per
+    // session and per direction; row 2: Fugl-Meyer chart and editor.
     auto* grid = new QGridLayout;
-    grid->addLayout(romBox, 0, 0);
-    grid->addWidget(m_map, 0, 1);
+    grid->addWidget(m_romView, 0, 0);
+    grid->addWidget(m_change, 0, 1);
     grid->addWidget(m_compView, 1, 0);
-    grid->addLayout(fmaBox, 1, 1);
+    grid->addWidget(m_map, 1, 1);
+    grid->addWidget(m_fmaView, 2, 0);
+    grid->addLayout(fmaBox, 2, 1);
     grid->setColumnStretch(0, 3);
     grid->setColumnStretch(1, 2);
+    grid->setRowStretch(0, 3);
+    grid->setRowStretch(1, 2);
+    grid->setRowStretch(2, 2);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
@@ -213,12 +219,13 @@ void HistoryView::refresh() {
     for (int n = 0; n < d.directions.unassigned; ++n) map.addEvent(std::nullopt, AlertLevel::Caution);
     m_map->setMap(map);
     m_fmaRemove->setEnabled(!d.fuglMeyer.empty());
+    m_fmaTable->resizeColumnsToContents();
     m_fmaAdd->setEnabled(m_logic.hasPatient());
 }
 
 void HistoryView::showHover(const QString& text, bool state) {
     m_hoverText = state ? text : QString();
-    if (state) QToolTip::showText(QCursor::pos(), text, this);
+    if (state && isVisible()) QToolTip::showText(QCursor::pos(), text, this);
     else QToolTip::hideText();
 }
 
@@ -295,6 +302,7 @@ void HistoryView::buildRomChart() {
         s->attachAxis(axisY);
     }
     axisY->setRange(std::max(0.0, std::floor((lo - 10.0) / 10.0) * 10.0), std::ceil((hi + 10.0) / 10.0) * 10.0);
+    axisY->applyNiceNumbers();
     QString text = m_logic.changeSummary(m_joint) + QLatin1Char('\n') + m_logic.mdcStatement(m_joint);
     if (d.sessions.empty()) text = tr("No session in this period.");
     m_change->setText(text);
@@ -329,7 +337,8 @@ void HistoryView::buildCompensationChart() {
     axisX->append(categories);
     auto* axisY = new QValueAxis;
     axisY->setRange(0, maxN);
-    axisY->setLabelFormat(QStringLiteral("%d"));
+    axisY->applyNiceNumbers();
+    axisY->setLabelFormat(QStringLiteral("%.0f"));
     axisY->setTitleText(tr("Events"));
     chart->addAxis(axisX, Qt::AlignBottom);
     chart->addAxis(axisY, Qt::AlignLeft);

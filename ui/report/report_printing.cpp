@@ -19,6 +19,7 @@ void printReport(const ReportRenderer& report, QPrinter& printer) {
 void exportReportPdf(const ReportRenderer& report, const QString& fileName) {
     QPrinter printer(QPrinter::HighResolution);
     printer.setOutputFormat(QPrinter::PdfFormat);
+    printer.setResolution(300);  // as armrehab-cli's QPdfWriter: the same PDF from both
     printer.setOutputFileName(fileName);
     printer.setPdfVersion(QPagedPaintDevice::PdfVersion_A1b);
     printer.setPageLayout(QPageLayout(report.options().pageSize, QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));

@@ -388,7 +388,7 @@ std::vector<ReportRenderer::Block> ReportRenderer::blocks(double W) const {
                                tr("Compensation events (alerts)"), tr("Max. shoulder displacement (cm)")};
         for (int j = 0; j < kJointCount; ++j) headers << tr("%1 (°)").arg(historyJointName(j));
         // Column widths as fractions of the content width.
-        const std::vector<double> frac = {0.125, 0.075, 0.085, 0.085, 0.105, 0.105, 0.084, 0.084, 0.084, 0.084, 0.084};
+        const std::vector<double> frac = {0.115, 0.13, 0.085, 0.09, 0.105, 0.1, 0.075, 0.075, 0.075, 0.075, 0.075};
         auto columnRects = [frac](const QRectF& r) {
             std::vector<QRectF> rects;
             double x = r.left();
@@ -398,19 +398,33 @@ std::vector<ReportRenderer::Block> ReportRenderer::blocks(double W) const {
             }
             return rects;
         };
+        // Each header in the largest size (7, else 6 or 5) whose longest word fits its column.
+        std::vector<int> headerPx;
         double headerH = 0.0;
-        for (qsizetype i = 0; i < headers.size(); ++i)
-            headerH = std::max(headerH, wrappedHeight(headers[i], font(7, true), frac[static_cast<std::size_t>(i)] * W - 4.0));
+        for (qsizetype i = 0; i < headers.size(); ++i) {
+            const double colW = frac[static_cast<std::size_t>(i)] * W - 4.0;
+            int px = 7;
+            while (px > 5) {
+                double widest = 0.0;
+                for (const QString& word : headers[i].split(QLatin1Char(' ')))
+                    widest = std::max(widest, QFontMetricsF(font(px)).horizontalAdvance(word));
+                if (widest <= colW) break;
+                --px;
+            }
+            headerPx.push_back(px);
+            headerH = std::max(headerH, wrappedHeight(headers[i], font(px), colW));
+        }
         auto header = std::make_shared<Block>();
         header->height = headerH + 6.0;
         header->box = ReportBoxKind::SessionTable;
-        header->paint = [headers, columnRects](QPainter& p, const QRectF& r) {
+        header->paint = [headers, headerPx, columnRects](QPainter& p, const QRectF& r) {
             p.fillRect(r, QColor(0xE8, 0xEE, 0xF6));
-            p.setFont(font(7, true));
             p.setPen(QColor(0x11, 0x11, 0x11));
             const auto cols = columnRects(r);
-            for (std::size_t i = 0; i < cols.size(); ++i)
+            for (std::size_t i = 0; i < cols.size(); ++i) {
+                p.setFont(font(headerPx[i]));
                 p.drawText(cols[i].adjusted(2, 2, -2, -2), Qt::AlignCenter | Qt::TextWordWrap, headers[static_cast<int>(i)]);
+            }
         };
         // The header block is owned by the first row's lambda captures; keep it alive via shared_ptr.
         if (d.sessions.empty()) {
@@ -439,9 +453,14 @@ std::vector<ReportRenderer::Block> ReportRenderer::blocks(double W) const {
                 p.setFont(font(8));
                 p.setPen(QColor(0x11, 0x11, 0x11));
                 const auto cols = columnRects(r);
-                for (std::size_t c = 0; c < cols.size(); ++c)
+                for (std::size_t c = 0; c < cols.size(); ++c) {
+                    // A long cell (the other arm) in a smaller size rather than cut.
+                    int px = 8;
+                    while (px > 6 && QFontMetricsF(font(px)).horizontalAdvance(cells[static_cast<int>(c)]) > cols[c].width() - 4.0) --px;
+                    p.setFont(font(px));
                     p.drawText(cols[c].adjusted(2, 0, -2, 0), (c < 2 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter,
                                cells[static_cast<int>(c)]);
+                }
             };
             out.push_back(std::move(b));
         }
@@ -487,8 +506,10 @@ std::vector<ReportRenderer::Block> ReportRenderer::blocks(double W) const {
         };
         changeLine(jp.freeChange, tr("Without restraint"));
         changeLine(jp.restrainedChange, tr("With restraint"));
-        lines << tr("Normative range %1–%2° (%3).").arg(num(jp.band.lowDeg, 0), num(jp.band.highDeg, 0),
-                                                         QString::fromUtf8(jp.band.sources));
+        const QString bandText = jp.band.lowDeg == jp.band.highDeg
+                                     ? num(jp.band.lowDeg, 0)
+                                     : QStringLiteral("%1–%2").arg(num(jp.band.lowDeg, 0), num(jp.band.highDeg, 0));
+        lines << tr("Normative range %1° (%2).").arg(bandText, QString::fromUtf8(jp.band.sources));
         const QString text = lines.join(QLatin1Char('\n'));
         const QString name = historyJointName(j);
         const double titleH = lineH(9) + 2.0;

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The history view (issue 14): its data and logic alone against the seeded
+// patient's formulas, the Fugl-Meyer editor through the audited repository
+// with undo/redo, the view's series, hover and click, screenshots EN/ES.
+#include "report_seed.h"
+#include "widget_test_support.h"
+
+#include "db/audit.h"
+#include "db/database.h"
+#include "ui/alerts/compensation_map.h"
+#include "ui/history/history_logic.h"
+#include "ui/history/history_view.h"
+
+#include <QLineSeries>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <optional>
+
+using namespace armrehab;
+using test::ReportSeed;
+using test::toDeg;
+
+class HistoryTest : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    std::optional<db::Database> m_db;
+    std::optional<db::Repository> m_repo;
+    qint64 m_patient = 0;
+
+    int auditCount(const QString& action, const QString& entity) {
+        int n = 0;
+        for (const db::AuditEntry& e : db::readAudit(*m_db, m_patient))
+            if (e.action == action && e.entity == entity) ++n;
+        return n;
+    }
+
+private slots:
+    void initTestCase() {
+        QVERIFY(m_dir.isValid());
+        m_db.emplace(db::openClinicDatabase(db::ConnectionSpec::sqlite(m_dir.filePath(QStringLiteral("clinic.sqlite")))));
+        m_repo.emplace(*m_db, db::Actor::tool(QStringLiteral("history-test")));
+        m_patient = test::seedReportPatient(*m_repo);
+    }
+
+    void progress_data_follows_the_seeded_sessions() {
+        const ui::ProgressData d = ui::loadProgressData(*m_repo, m_patient, {}, {});
+        QCOMPARE(static_cast<int>(d.sessions.size()), ReportSeed::kAffectedSessions + 1);
+        QCOMPARE(d.from, ReportSeed::sessionDay(0));
+        QCOMPARE(d.to, ReportSeed::sessionDay(ReportSeed::kAffectedSessions - 1));
+        QCOMPARE(d.ageYears.value_or(-1), 68);  // born 14 Mar 1958, period ends 6 Apr 2026
+        QCOMPARE(d.ageGroup, ui::AgeGroup::Older);
+        for (int j = 0; j < ui::kJointCount; ++j) {
+            const ui::JointProgress& jp = d.joints[static_cast<std::size_t>(j)];
+            QCOMPARE(static_cast<int>(jp.free.size()), ReportSeed::kAffectedSessions);
+            QCOMPARE(static_cast<int>(jp.restrained.size()), ReportSeed::kAffectedSessions);
+            QCOMPARE(static_cast<int>(jp.unaffected.size()), 1);
+            for (int i = 0; i < ReportSeed::kAffectedSessions; ++i) {
+                QVERIFY(std::abs(jp.free[static_cast<std::size_t>(i)].rangeDeg - toDeg(ReportSeed::rangeRad(i, j, false))) < 1e-9);
+                QVERIFY(std::abs(jp.restrained[static_cast<std::size_t>(i)].rangeDeg - toDeg(ReportSeed::rangeRad(i, j, true))) < 1e-9);
+            }
+            QVERIFY(std::abs(jp.unaffected[0].rangeDeg - toDeg(ReportSeed::unaffectedRangeRad(j))) < 1e-9);
+            // One trial per kind and session: no repeated pairs, the default MDC.
+            QVERIFY(!jp.mdcMeasured);
+            QCOMPARE(jp.mdcDeg, 10.0);
+            QVERIFY(jp.freeChange && jp.restrainedChange);
+            QVERIFY(std::abs(jp.freeChange->changeDeg - toDeg(5 * 0.035)) < 1e-9);
+            QVERIFY(std::abs(jp.restrainedChange->changeDeg - toDeg(5 * 0.06)) < 1e-9);
+            QCOMPARE(jp.freeChange->beyondMdc, toDeg(5 * 0.035) >= 10.0);
+            QVERIFY(jp.restrainedChange->beyondMdc);
+        }
+        // Older adults' band (Walker; Gill): shoulder flexion 158.5–165°.
+        QCOMPARE(d.joints[1].band.lowDeg, 158.5);
+        QCOMPARE(d.joints[1].band.highDeg, 165.0);
+        // Compensation per direction, from the seed's formulas: movement m → target m % 8.
+        std::vector<int> caution(8, 0), alert(8, 0);
+        for (int i = 0; i < ReportSeed::kAffectedSessions; ++i) {
+            for (bool restrained : {false, true}) {
+                for (int e = 0; e < ReportSeed::eventsIn(i, restrained); ++e) {
+                    const int target = ReportSeed::eventMovement(e) % 8;
+                    (ReportSeed::peakM(e) >= 0.10 ? alert : caution)[static_cast<std::size_t>(target)]++;
+                }
+            }
+        }
+        QCOMPARE(d.directions.caution, caution);
+        QCOMPARE(d.directions.alert, alert);
+        QCOMPARE(d.directions.unassigned, 0);
+        // The unaffected-arm session is marked and carries its own ROM.
+        const auto other = std::find_if(d.sessions.begin(), d.sessions.end(), [](const auto& s) { return !s.affectedSide; });
+        QVERIFY(other != d.sessions.end());
+        QCOMPARE(other->startedAt.date(), ReportSeed::unaffectedDay());
+        QCOMPARE(static_cast<int>(d.fuglMeyer.size()), 3);
+        QCOMPARE(d.fuglMeyerChange.value_or(0), ReportSeed::fmaScore(2) - ReportSeed::fmaScore(0));
+    }
+
+    void the_period_filters_sessions_and_a_reversed_period_is_refused() {
+        const ui::ProgressData d = ui::loadProgressData(*m_repo, m_patient, ReportSeed::sessionDay(2), ReportSeed::sessionDay(3));
+        // Sessions 2 and 3 and the unaffected one on day 17 (between them).
+        QCOMPARE(static_cast<int>(d.sessions.size()), 3);
+        QCOMPARE(static_cast<int>(d.joints[0].free.size()), 2);
+        QVERIFY(std::abs(d.joints[0].freeChange->baselineDeg - toDeg(ReportSeed::rangeRad(2, 0, false))) < 1e-9);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 ui::loadProgressData(*m_repo, m_patient, ReportSeed::sessionDay(3), ReportSeed::sessionDay(2)));
+    }
+
+    void the_mdc_is_measured_from_repeated_trials_of_one_kind() {
+        db::Patient p;
+        p.id = 1;
+        p.affectedSide = QStringLiteral("left");
+        std::vector<db::SessionSummary> sessions;
+        std::array<std::vector<db::RomPoint>, ui::kJointCount> rom;
+        // Four sessions with two free trials each; differences 2, −2, 4, −4 degrees.
+        const double diffs[] = {2.0, -2.0, 4.0, -4.0};
+        for (int i = 0; i < 4; ++i) {
+            db::SessionSummary s;
+            s.id = 10 + i;
+            s.startedAt = QDateTime(QDate(2026, 5, 1 + i), QTime(9, 0), Qt::UTC);
+            s.armSide = QStringLiteral("left");
+            sessions.push_back(s);
+            const double a = 1.0 + 0.01 * i;
+            rom[3].push_back({s.id, 100 + 2 * i, s.startedAt, false, 0.0, a, a});
+            const double b = a + diffs[i] * std::numbers::pi / 180.0;
+            rom[3].push_back({s.id, 101 + 2 * i, s.startedAt, false, 0.0, b, b});
+        }
+        const ui::ProgressData d = ui::buildProgressData(p, {}, {}, sessions, rom, {}, {}, {}, ui::ProgressParams{});
+        const ui::JointProgress& elbow = d.joints[3];
+        QVERIFY(elbow.mdcMeasured);
+        QCOMPARE(elbow.mdcPairs, 4);
+        QVERIFY2(std::abs(elbow.mdcDeg - 1.96 * std::sqrt(10.0)) < 1e-9, qPrintable(QString::number(elbow.mdcDeg)));
+        // Fewer pairs than required: the default; a clinic value wins over both.
+        ui::ProgressParams fixed;
+        fixed.romMdcDeg = 4.5;
+        QCOMPARE(ui::buildProgressData(p, {}, {}, sessions, rom, {}, {}, {}, fixed).joints[3].mdcDeg, 4.5);
+        ui::ProgressParams strict;
+        strict.minRepeatPairs = 5;
+        QCOMPARE(ui::buildProgressData(p, {}, {}, sessions, rom, {}, {}, {}, strict).joints[3].mdcDeg, 10.0);
+    }
+
+    void fugl_meyer_edits_are_audited_and_undone() {
+        ui::HistoryLogic logic(*m_repo);
+        logic.setPatient(m_patient);
+        QSignalSpy errors(&logic, &ui::HistoryLogic::errorOccurred);
+        const int creates = auditCount(QStringLiteral("create"), QStringLiteral("fugl_meyer"));
+        const QDate day(2026, 4, 20);
+        QVERIFY(logic.addFuglMeyer(day, 45, QStringLiteral("after botox")));
+        QCOMPARE(static_cast<int>(logic.data().fuglMeyer.size()), 4);
+        QCOMPARE(auditCount(QStringLiteral("create"), QStringLiteral("fugl_meyer")), creates + 1);
+        // A second score on the same day and an out-of-range score are refused, nothing stored.
+        QVERIFY(!logic.addFuglMeyer(day, 40));
+        QVERIFY(!logic.addFuglMeyer(QDate(2026, 4, 21), 67));
+        QCOMPARE(errors.count(), 2);
+        QCOMPARE(logic.undoStack()->count(), 1);
+        // Edit through the model (the table's editor), then undo it.
+        ui::FuglMeyerModel* model = logic.fuglMeyerModel();
+        QCOMPARE(model->rowCount(), 4);
+        QVERIFY(model->setData(model->index(3, ui::FuglMeyerModel::Score), 47));
+        QCOMPARE(m_repo->fuglMeyerHistory(m_patient).back().motorScore, 47);
+        QCOMPARE(auditCount(QStringLiteral("update"), QStringLiteral("fugl_meyer")), 1);
+        logic.undoStack()->undo();
+        QCOMPARE(m_repo->fuglMeyerHistory(m_patient).back().motorScore, 45);
+        logic.undoStack()->undo();  // the add
+        QCOMPARE(static_cast<int>(m_repo->fuglMeyerHistory(m_patient).size()), 3);
+        QCOMPARE(auditCount(QStringLiteral("delete"), QStringLiteral("fugl_meyer")), 1);
+        logic.undoStack()->redo();
+        logic.undoStack()->redo();
+        QCOMPARE(m_repo->fuglMeyerHistory(m_patient).back().motorScore, 47);
+        // Delete, undo: the score is back with its notes.
+        QVERIFY(logic.removeFuglMeyer(day));
+        QCOMPARE(static_cast<int>(m_repo->fuglMeyerHistory(m_patient).size()), 3);
+        logic.undoStack()->undo();
+        QCOMPARE(m_repo->fuglMeyerHistory(m_patient).back().notes, QStringLiteral("after botox"));
+        QCOMPARE(errors.count(), 2);
+        // Leave the seed as it was for the other tests.
+        QVERIFY(logic.removeFuglMeyer(day));
+    }
+
+    void the_view_shows_the_logic_and_hover_and_click_reach_it() {
+        ui::HistoryLogic logic(*m_repo);
+        ui::HistoryView view(logic);
+        logic.setPatient(m_patient);
+        view.setJoint(3);
+        QCOMPARE(view.romLine(ui::RomSeries::Free)->count(), ReportSeed::kAffectedSessions);
+        QCOMPARE(view.romLine(ui::RomSeries::Restrained)->count(), ReportSeed::kAffectedSessions);
+        QCOMPARE(view.romLine(ui::RomSeries::Unaffected)->count(), 1);
+        QCOMPARE(view.fuglMeyerLine()->count(), 3);
+        QCOMPARE(view.compensationMap()->map().grandTotal(), logic.data().directions.grandTotal());
+        QLineSeries* free = view.romLine(ui::RomSeries::Free);
+        const QPointF p = free->at(2);
+        QVERIFY(std::abs(p.y() - toDeg(ReportSeed::rangeRad(2, 3, false))) < 1e-9);
+        emit free->hovered(p, true);
+        QCOMPARE(view.hoverText(), logic.romPointText(3, ui::RomSeries::Free, 2));
+        QVERIFY2(view.hoverText().contains(QLocale().toString(toDeg(ReportSeed::rangeRad(2, 3, false)), 'f', 1)),
+                 qPrintable(view.hoverText()));
+        emit free->hovered(p, false);
+        QVERIFY(view.hoverText().isEmpty());
+        QSignalSpy opened(&logic, &ui::HistoryLogic::sessionActivated);
+        emit free->clicked(p);
+        QCOMPARE(opened.count(), 1);
+        QCOMPARE(opened.at(0).at(0).toLongLong(), logic.data().joints[3].free[2].sessionId);
+    }
+
+    void screenshots_in_english_and_spanish() {
+        ui::HistoryLogic logic(*m_repo);
+        ui::HistoryView view(logic);
+        logic.setPatient(m_patient);
+        view.resize(1400, 1000);
+        view.show();
+        QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-en")).isEmpty());
+        {
+            const QLocale before;
+            test::ScopedLanguage es(QStringLiteral("es"));
+            QLocale::setDefault(QLocale(QStringLiteral("es")));
+            logic.reload();
+            QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-es")).isEmpty());
+            QLocale::setDefault(before);
+        }
+        ui::HistoryLogic empty(*m_repo);
+        ui::HistoryView none(empty);
+        none.resize(1200, 900);
+        none.show();
+        QVERIFY(!test::saveScreenshot(&none, QStringLiteral("history-empty-en")).isEmpty());
+    }
+};
+
+ARMREHAB_WIDGET_QTEST_MAIN(HistoryTest)
+#include "history_test.moc"
