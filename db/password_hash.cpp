@@ -1,80 +1,73 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "db/password_hash.h"
 
-#include <QCryptographicHash>
-#include <QRandomGenerator>
 #include <QStringList>
 
+#include <sodium.h>
+
+#include <algorithm>
 #include <array>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace armrehab::db {
 namespace {
 
-constexpr qsizetype kBlockBytes = 64;   // SHA-256 block
-constexpr qsizetype kDigestBytes = 32;  // SHA-256 output
-const QString kScheme = QStringLiteral("pbkdf2-sha256");
+const QString kLegacyScheme = QStringLiteral("pbkdf2-sha256");
+const QString kArgonPrefix = QStringLiteral("$argon2id$");
 
-/// HMAC-SHA256 with the key pads computed once (RFC 2104).
-class HmacSha256 {
-public:
-    explicit HmacSha256(const QByteArray& key) {
-        QByteArray k = key;
-        if (k.size() > kBlockBytes) k = QCryptographicHash::hash(k, QCryptographicHash::Sha256);
-        k.resize(kBlockBytes, '\0');
-        m_innerPad = k;
-        m_outerPad = k;
-        for (qsizetype i = 0; i < kBlockBytes; ++i) {
-            m_innerPad[i] = static_cast<char>(k[i] ^ 0x36);
-            m_outerPad[i] = static_cast<char>(k[i] ^ 0x5c);
-        }
-    }
+void ensureSodium() {
+    // sodium_init() is idempotent and thread-safe; it seeds the CSPRNG.
+    static const int status = sodium_init();
+    if (status < 0) throw std::runtime_error("libsodium: initialisation failed");
+}
 
-    /// out = HMAC(key, message); `out` may alias nothing else.
-    void compute(QByteArrayView message, std::array<char, kDigestBytes>& out) {
-        m_inner.reset();
-        m_inner.addData(m_innerPad);
-        m_inner.addData(message);
-        const QByteArrayView innerDigest = m_inner.resultView();
-        m_outer.reset();
-        m_outer.addData(m_outerPad);
-        m_outer.addData(innerDigest);
-        const QByteArrayView digest = m_outer.resultView();
-        std::memcpy(out.data(), digest.data(), kDigestBytes);
-    }
-
-private:
-    QByteArray m_innerPad;
-    QByteArray m_outerPad;
-    QCryptographicHash m_inner{QCryptographicHash::Sha256};
-    QCryptographicHash m_outer{QCryptographicHash::Sha256};
-};
-
-struct Parsed {
+struct Legacy {
     int iterations;
     QByteArray salt;
     QByteArray key;
 };
 
-Parsed parse(const QString& encoded) {
+std::invalid_argument malformed(const QString& encoded, const char* expected) {
+    return std::invalid_argument(std::string("password hash: expected ") + expected + ", got '" +
+                                 encoded.left(40).toStdString() + "'");
+}
+
+Legacy parseLegacy(const QString& encoded) {
     const QStringList parts = encoded.split(QLatin1Char('$'));
-    auto bad = [&](const char* what) {
-        return std::invalid_argument(std::string("password hash: expected ") + what + ", got '" +
-                                     encoded.left(40).toStdString() + "'");
-    };
-    if (parts.size() != 4 || parts[0] != kScheme) throw bad("pbkdf2-sha256$ITERATIONS$SALT$KEY");
+    if (parts.size() != 4 || parts[0] != kLegacyScheme) throw malformed(encoded, "pbkdf2-sha256$ITERATIONS$SALT$KEY");
     bool ok = false;
     const int iterations = parts[1].toInt(&ok);
-    if (!ok || iterations < 1) throw bad("a positive iteration count");
+    if (!ok || iterations < 1) throw malformed(encoded, "a positive iteration count");
     const auto salt = QByteArray::fromBase64Encoding(parts[2].toLatin1(), QByteArray::AbortOnBase64DecodingErrors);
     const auto key = QByteArray::fromBase64Encoding(parts[3].toLatin1(), QByteArray::AbortOnBase64DecodingErrors);
-    if (!salt || !key || salt.decoded.isEmpty() || key.decoded.isEmpty()) throw bad("base64 salt and key");
+    if (!salt || !key || salt.decoded.isEmpty() || key.decoded.isEmpty()) throw malformed(encoded, "base64 salt and key");
     return {iterations, salt.decoded, key.decoded};
 }
 
+bool isArgon2id(const QString& encoded) { return encoded.startsWith(kArgonPrefix); }
+
+/// libsodium's verdict on an Argon2id string against `limits`: 0 current,
+/// 1 other limits. @throws std::invalid_argument when the string is malformed.
+int argonRehashStatus(const QString& encoded, PasswordHashLimits limits) {
+    ensureSodium();
+    const QByteArray s = encoded.toLatin1();
+    const int status = crypto_pwhash_str_needs_rehash(s.constData(), limits.opsLimit, limits.memLimitBytes);
+    if (status < 0) throw malformed(encoded, "$argon2id$v=19$m=KIB,t=PASSES,p=1$SALT$HASH");
+    return status;
+}
+
 }  // namespace
+
+PasswordHashLimits PasswordHashLimits::interactive() {
+    return {crypto_pwhash_OPSLIMIT_INTERACTIVE, crypto_pwhash_MEMLIMIT_INTERACTIVE};
+}
+PasswordHashLimits PasswordHashLimits::moderate() {
+    return {crypto_pwhash_OPSLIMIT_MODERATE, crypto_pwhash_MEMLIMIT_MODERATE};
+}
+PasswordHashLimits PasswordHashLimits::minimum() {
+    return {crypto_pwhash_argon2id_OPSLIMIT_MIN, crypto_pwhash_argon2id_MEMLIMIT_MIN};
+}
 
 QByteArray pbkdf2HmacSha256(const QByteArray& password, const QByteArray& salt, int iterations, int keyBytes) {
     if (iterations < 1) {
@@ -83,50 +76,96 @@ QByteArray pbkdf2HmacSha256(const QByteArray& password, const QByteArray& salt, 
     if (keyBytes < 1 || keyBytes > 1024) {
         throw std::invalid_argument("PBKDF2: expected a key length of 1..1024 bytes, got " + std::to_string(keyBytes));
     }
-    HmacSha256 prf(password);
+    ensureSodium();
+    constexpr std::size_t kDigest = crypto_auth_hmacsha256_BYTES;
+    // The key's inner and outer pads are hashed once; every HMAC below starts
+    // from a copy of that state (RFC 8018 section 5.2, with libsodium's HMAC).
+    crypto_auth_hmacsha256_state keyed;
+    crypto_auth_hmacsha256_init(&keyed, reinterpret_cast<const unsigned char*>(password.constData()),
+                                static_cast<std::size_t>(password.size()));
     QByteArray derived;
     derived.reserve(keyBytes);
-    std::array<char, kDigestBytes> u{};
-    std::array<char, kDigestBytes> t{};
+    std::array<unsigned char, kDigest> u{};
+    std::array<unsigned char, kDigest> t{};
     for (quint32 block = 1; derived.size() < keyBytes; ++block) {
-        // U1 = PRF(P, S || INT(i)), big-endian block index.
-        QByteArray first = salt;
-        first.append(static_cast<char>((block >> 24) & 0xff));
-        first.append(static_cast<char>((block >> 16) & 0xff));
-        first.append(static_cast<char>((block >> 8) & 0xff));
-        first.append(static_cast<char>(block & 0xff));
-        prf.compute(first, u);
+        const std::array<unsigned char, 4> index{static_cast<unsigned char>(block >> 24),
+                                                 static_cast<unsigned char>(block >> 16),
+                                                 static_cast<unsigned char>(block >> 8),
+                                                 static_cast<unsigned char>(block)};
+        crypto_auth_hmacsha256_state st = keyed;
+        crypto_auth_hmacsha256_update(&st, reinterpret_cast<const unsigned char*>(salt.constData()),
+                                      static_cast<unsigned long long>(salt.size()));
+        crypto_auth_hmacsha256_update(&st, index.data(), index.size());
+        crypto_auth_hmacsha256_final(&st, u.data());
         t = u;
         for (int i = 1; i < iterations; ++i) {
-            prf.compute(QByteArrayView(u.data(), kDigestBytes), u);
-            for (qsizetype j = 0; j < kDigestBytes; ++j) t[static_cast<std::size_t>(j)] ^= u[static_cast<std::size_t>(j)];
+            st = keyed;
+            crypto_auth_hmacsha256_update(&st, u.data(), u.size());
+            crypto_auth_hmacsha256_final(&st, u.data());
+            for (std::size_t j = 0; j < kDigest; ++j) t[j] ^= u[j];
         }
-        derived.append(t.data(), std::min<qsizetype>(kDigestBytes, keyBytes - derived.size()));
+        const qsizetype take = std::min<qsizetype>(static_cast<qsizetype>(kDigest), keyBytes - derived.size());
+        derived.append(reinterpret_cast<const char*>(t.data()), take);
     }
+    sodium_memzero(&keyed, sizeof keyed);
+    sodium_memzero(u.data(), u.size());
+    sodium_memzero(t.data(), t.size());
     return derived;
 }
 
-QString hashPassword(const QString& password, int iterations) {
-    QByteArray salt(16, '\0');
-    QRandomGenerator::system()->generate(salt.begin(), salt.end());
-    const QByteArray key = pbkdf2HmacSha256(password.toUtf8(), salt, iterations, static_cast<int>(kDigestBytes));
-    return QStringLiteral("%1$%2$%3$%4")
-        .arg(kScheme)
-        .arg(iterations)
-        .arg(QString::fromLatin1(salt.toBase64()), QString::fromLatin1(key.toBase64()));
+QString hashPassword(const QString& password, PasswordHashLimits limits) {
+    ensureSodium();
+    const PasswordHashLimits lowest = PasswordHashLimits::minimum();
+    if (limits.opsLimit < lowest.opsLimit || limits.memLimitBytes < lowest.memLimitBytes) {
+        throw std::invalid_argument("Argon2id: expected at least " + std::to_string(lowest.opsLimit) + " pass(es) and " +
+                                    std::to_string(lowest.memLimitBytes) + " bytes, got " +
+                                    std::to_string(limits.opsLimit) + " and " + std::to_string(limits.memLimitBytes));
+    }
+    QByteArray utf8 = password.toUtf8();
+    std::array<char, crypto_pwhash_STRBYTES> out{};
+    const int status = crypto_pwhash_str_alg(out.data(), utf8.constData(), static_cast<unsigned long long>(utf8.size()),
+                                             limits.opsLimit, limits.memLimitBytes, crypto_pwhash_ALG_ARGON2ID13);
+    sodium_memzero(utf8.data(), static_cast<std::size_t>(utf8.size()));
+    if (status != 0) {
+        throw std::runtime_error("Argon2id: expected " + std::to_string(limits.memLimitBytes / 1024) +
+                                 " KiB of memory for the password hash, got an allocation failure");
+    }
+    return QString::fromLatin1(out.data());
 }
 
 bool verifyPassword(const QString& password, const QString& encoded) {
-    const Parsed p = parse(encoded);
-    const QByteArray key = pbkdf2HmacSha256(password.toUtf8(), p.salt, p.iterations, static_cast<int>(p.key.size()));
-    // Constant time: no early exit on the first differing byte.
-    unsigned diff = 0;
-    for (qsizetype i = 0; i < key.size(); ++i) {
-        diff |= static_cast<unsigned>(static_cast<unsigned char>(key[i]) ^ static_cast<unsigned char>(p.key[i]));
+    ensureSodium();
+    QByteArray utf8 = password.toUtf8();
+    bool match = false;
+    if (isArgon2id(encoded)) {
+        (void)argonRehashStatus(encoded, PasswordHashLimits::interactive());  // throws when malformed
+        const QByteArray stored = encoded.toLatin1();
+        match = crypto_pwhash_str_verify(stored.constData(), utf8.constData(),
+                                         static_cast<unsigned long long>(utf8.size())) == 0;
+    } else {
+        const Legacy p = parseLegacy(encoded);
+        const QByteArray key = pbkdf2HmacSha256(utf8, p.salt, p.iterations, static_cast<int>(p.key.size()));
+        match = sodium_memcmp(key.constData(), p.key.constData(), static_cast<std::size_t>(key.size())) == 0;
     }
-    return diff == 0;
+    sodium_memzero(utf8.data(), static_cast<std::size_t>(utf8.size()));
+    return match;
 }
 
-int hashIterations(const QString& encoded) { return parse(encoded).iterations; }
+bool needsRehash(const QString& encoded, PasswordHashLimits limits) {
+    if (isArgon2id(encoded)) return argonRehashStatus(encoded, limits) != 0;
+    (void)parseLegacy(encoded);  // throws when malformed
+    return true;
+}
+
+QString hashScheme(const QString& encoded) {
+    if (isArgon2id(encoded)) {
+        (void)argonRehashStatus(encoded, PasswordHashLimits::interactive());
+        return QStringLiteral("argon2id");
+    }
+    (void)parseLegacy(encoded);
+    return kLegacyScheme;
+}
+
+int hashIterations(const QString& encoded) { return parseLegacy(encoded).iterations; }
 
 }  // namespace armrehab::db

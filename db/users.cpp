@@ -33,9 +33,15 @@ std::optional<UserRow> readUser(const Database& db, const QString& where, const 
 
 UserStore::UserStore(const Database& db, UserStoreParams params, std::function<QDateTime()> clock)
     : m_db(db), m_params(params), m_clock(std::move(clock)) {
-    if (m_params.kdfIterations < 1) {
-        throw DatabaseError(
-            QStringLiteral("expected kdfIterations >= 1, got %1").arg(m_params.kdfIterations).toStdString());
+    const PasswordHashLimits lowest = PasswordHashLimits::minimum();
+    if (m_params.passwordLimits.opsLimit < lowest.opsLimit ||
+        m_params.passwordLimits.memLimitBytes < lowest.memLimitBytes) {
+        throw DatabaseError(QStringLiteral("expected Argon2id limits of at least %1 pass(es) and %2 bytes, got %3 and %4")
+                                .arg(lowest.opsLimit)
+                                .arg(lowest.memLimitBytes)
+                                .arg(m_params.passwordLimits.opsLimit)
+                                .arg(m_params.passwordLimits.memLimitBytes)
+                                .toStdString());
     }
 }
 
@@ -64,7 +70,7 @@ qint64 UserStore::createUser(const std::optional<Actor>& by, const QString& user
             QStringLiteral("expected a user name without surrounding spaces, got '%1'").arg(username).toStdString());
     }
     checkPassword(password);
-    const QString hash = hashPassword(password, m_params.kdfIterations);
+    const QString hash = hashPassword(password, m_params.passwordLimits);
     Transaction tx(m_db);
     const bool first = userCount() == 0;
     if (first) {
@@ -96,8 +102,7 @@ Actor UserStore::authenticate(const QString& username, const QString& password) 
     const Actor unknown{std::nullopt, username, Role::Therapist};
     if (!row) {
         // Same cost as a real check, so timing does not reveal which names exist.
-        (void)pbkdf2HmacSha256(password.toUtf8(), QByteArrayLiteral("armrehab-no-such-user"), m_params.kdfIterations,
-                               32);
+        (void)hashPassword(password, m_params.passwordLimits);
         writeAudit(m_db, unknown, QStringLiteral("login_failed"), QStringLiteral("user"), std::nullopt, std::nullopt,
                    QStringLiteral("unknown user"));
         throw AuthenticationError(AuthenticationError::Reason::BadCredentials, "wrong user name or password");
@@ -134,9 +139,20 @@ Actor UserStore::authenticate(const QString& username, const QString& password) 
         tx.commit();
         throw AuthenticationError(AuthenticationError::Reason::BadCredentials, "wrong user name or password");
     }
+    // A hash of an older kind or cost is replaced now, while the password is
+    // known: legacy PBKDF2 accounts move to Argon2id by logging in once.
+    QString rehash;
+    if (needsRehash(row->hash, m_params.passwordLimits)) rehash = hashPassword(password, m_params.passwordLimits);
     Transaction tx(m_db);
     m_db.exec(QStringLiteral("UPDATE users SET failed_logins = 0, locked_until = NULL WHERE id = ?"), {row->user.id});
-    writeAudit(m_db, who, QStringLiteral("login"), QStringLiteral("user"), row->user.id, std::nullopt);
+    QString details;
+    if (!rehash.isEmpty()) {
+        // Only if nobody changed the password meanwhile (another workstation).
+        m_db.exec(QStringLiteral("UPDATE users SET password_hash = ? WHERE id = ? AND password_hash = ?"),
+                  {rehash, row->user.id, row->hash});
+        details = QStringLiteral("password re-hashed (%1 -> argon2id)").arg(hashScheme(row->hash));
+    }
+    writeAudit(m_db, who, QStringLiteral("login"), QStringLiteral("user"), row->user.id, std::nullopt, details);
     tx.commit();
     return who;
 }
@@ -147,7 +163,7 @@ void UserStore::setPassword(const Actor& by, qint64 userId, const QString& newPa
             QStringLiteral("changing another user's password needs an administrator, got %1").arg(by.name).toStdString());
     }
     checkPassword(newPassword);
-    const QString hash = hashPassword(newPassword, m_params.kdfIterations);
+    const QString hash = hashPassword(newPassword, m_params.passwordLimits);
     Transaction tx(m_db);
     m_db.exec(QStringLiteral("UPDATE users SET password_hash = ?, failed_logins = 0 WHERE id = ?"), {hash, userId});
     writeAudit(m_db, by, QStringLiteral("update"), QStringLiteral("user"), userId, std::nullopt,

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Therapist and administrator accounts: PBKDF2-SHA256 password hashes,
-// lockout after repeated failures, roles. Logins are audited.
+// Therapist and administrator accounts: Argon2id password hashes (libsodium;
+// legacy PBKDF2 hashes verify and are re-hashed at the next log-in), lockout
+// after repeated failures, roles. Logins are audited.
 
 #include "db/audit.h"
 #include "db/database.h"
@@ -26,7 +27,12 @@ struct User {
 };
 
 struct UserStoreParams {
-    int kdfIterations = kDefaultPbkdf2Iterations;  ///< PBKDF2 iterations for new hashes (≥ 1; tests use few)
+    /// Argon2id cost of new hashes; a successful log-in re-hashes a stored hash
+    /// with other limits (or a legacy PBKDF2 one). Tests may use minimum().
+    PasswordHashLimits passwordLimits = PasswordHashLimits::interactive();
+    /// Ignored since the move to Argon2id (kept so that older callers compile;
+    /// set passwordLimits instead).
+    int kdfIterations = kDefaultPbkdf2Iterations;
     int maxFailedLogins = 5;                       ///< consecutive failures that lock an account
     int lockoutSeconds = 15 * 60;                  ///< how long a locked account stays locked, s
     int minPasswordLength = 10;                    ///< characters (Unicode code points)

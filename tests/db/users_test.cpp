@@ -15,7 +15,7 @@ class UsersTest : public EngineTest {
 protected:
     UserStoreParams fastParams() const {
         UserStoreParams p;
-        p.kdfIterations = 16;  // the production count is tested in password_test.cpp
+        p.passwordLimits = PasswordHashLimits::minimum();  // production limits: password_test.cpp
         p.maxFailedLogins = 3;
         p.lockoutSeconds = 600;
         return p;
@@ -50,13 +50,57 @@ TEST_P(UsersTest, first_account_must_be_an_administrator_and_later_ones_need_one
     EXPECT_EQ(users.userCount(), 2);
 }
 
-TEST_P(UsersTest, stores_only_a_salted_pbkdf2_hash) {
+TEST_P(UsersTest, stores_only_a_salted_argon2id_hash) {
     const Database db = openMigrated();
     UserStore users(db, fastParams(), clock());
     users.createUser(std::nullopt, "admin", "Admin", Role::Administrator, kAdminPassword);
     const QString stored = db.scalar("SELECT password_hash FROM users WHERE username = ?", {"admin"}).toString();
-    EXPECT_TRUE(stored.startsWith("pbkdf2-sha256$16$")) << stored.toStdString();
+    EXPECT_TRUE(stored.startsWith("$argon2id$v=19$m=8,t=1,p=1$")) << stored.toStdString();
     EXPECT_FALSE(stored.contains(kAdminPassword));
+}
+
+TEST_P(UsersTest, a_legacy_pbkdf2_account_logs_in_and_is_rehashed_with_argon2id_once) {
+    const Database db = openMigrated();
+    UserStore users(db, fastParams(), clock());
+    const qint64 id = users.createUser(std::nullopt, "admin", "Admin", Role::Administrator, kAdminPassword);
+    // The form older versions stored: PBKDF2-HMAC-SHA256, 1000 iterations;
+    // key from Python: hashlib.pbkdf2_hmac('sha256', b'admin password 1', b'legacy-salt-0001', 1000, 32).
+    const QString legacy = QStringLiteral("pbkdf2-sha256$1000$%1$%2")
+                               .arg(QString::fromLatin1(QByteArray("legacy-salt-0001").toBase64()),
+                                    QString::fromLatin1(QByteArray::fromHex("6b8cf26cf4c4dba46ed6e0f85d64fbeef3efa3455a35b4f55a82c2af6d9115fe").toBase64()));
+    db.exec("UPDATE users SET password_hash = ? WHERE id = ?", {legacy, id});
+    auto stored = [&] { return db.scalar("SELECT password_hash FROM users WHERE id = ?", {id}).toString(); };
+
+    EXPECT_THROW(users.authenticate("admin", "wrong password 1"), AuthenticationError);
+    EXPECT_EQ(stored(), legacy) << "a failed log-in must not touch the hash";
+    EXPECT_EQ(users.authenticate("admin", kAdminPassword).userId, id);
+    const QString rehashed = stored();
+    EXPECT_TRUE(rehashed.startsWith("$argon2id$v=19$m=8,t=1,p=1$")) << rehashed.toStdString();
+    EXPECT_TRUE(verifyPassword(kAdminPassword, rehashed));
+    EXPECT_EQ(users.authenticate("admin", kAdminPassword).userId, id);
+    EXPECT_EQ(stored(), rehashed) << "a current hash is not rewritten at every log-in";
+
+    int rehashes = 0;
+    for (const AuditEntry& e : readAudit(db, std::nullopt)) {
+        if (e.action == "login" && e.details.contains("re-hashed")) {
+            ++rehashes;
+            EXPECT_EQ(e.details, "password re-hashed (pbkdf2-sha256 -> argon2id)");
+        }
+    }
+    EXPECT_EQ(rehashes, 1);
+}
+
+TEST_P(UsersTest, raised_limits_rehash_an_argon2id_account_at_its_next_log_in) {
+    const Database db = openMigrated();
+    const qint64 id = UserStore(db, fastParams(), clock())
+                          .createUser(std::nullopt, "admin", "Admin", Role::Administrator, kAdminPassword);
+    UserStoreParams raised = fastParams();
+    raised.passwordLimits = {2, 16 * 1024};
+    UserStore users(db, raised, clock());
+    EXPECT_EQ(users.authenticate("admin", kAdminPassword).userId, id);
+    const QString stored = db.scalar("SELECT password_hash FROM users WHERE id = ?", {id}).toString();
+    EXPECT_TRUE(stored.startsWith("$argon2id$v=19$m=16,t=2,p=1$")) << stored.toStdString();
+    EXPECT_THROW(UserStore(db, UserStoreParams{.passwordLimits = {0, 0}}), DatabaseError);
 }
 
 TEST_P(UsersTest, wrong_password_and_unknown_user_give_the_same_error_and_are_audited) {
