@@ -7,7 +7,10 @@
 // message names the file, line and problem), 2 bad usage (unknown command or
 // option, missing argument).
 
+#include <QCommandLineOption>
 #include <QCommandLineParser>
+#include <QList>
+#include <QPair>
 #include <QStringList>
 #include <QTextStream>
 
@@ -35,6 +38,30 @@ struct CliIo {
     QTextStream& err;
 };
 
+/// One positional argument of a command (its place in the option table).
+struct PositionalArgument {
+    QString name;         ///< e.g. "SESSION_DIR"; "DIR..." for one or more
+    QString description;  ///< one sentence for --help and the man page
+    /// Fixed values offered by shell completion (e.g. {"bash"}); empty: files.
+    QStringList choices = {};
+};
+
+/// The options and positional arguments of one command: the single table that
+/// the command's run() parses with and that --help, `completion bash` and the
+/// man page are generated from (docs/cli.md, /work/notes/h11b-api.md).
+struct OptionTable {
+    QList<QCommandLineOption> options;
+    QList<PositionalArgument> positionals = {};
+    /// Fixed values of an option, by the option's first name (e.g. "filter" ->
+    /// {"default", "madgwick"}): completed by the shell and listed in --help.
+    QList<QPair<QString, QStringList>> choices = {};
+
+    /// Adds every option and positional argument to `parser` (call once per parser).
+    void addTo(QCommandLineParser& parser) const;
+    /// The fixed values of option `name` (empty when free).
+    QStringList choicesOf(const QString& name) const;
+};
+
 struct Command {
     QString name;      ///< e.g. "reconstruct", or "db init" for a two-word command
     QString synopsis;  ///< arguments, e.g. "SESSION_DIR --out FILE.csv"
@@ -46,6 +73,12 @@ struct Command {
     /// the offscreen platform unless QT_QPA_PLATFORM says otherwise. Other
     /// commands run under a QCoreApplication and never open a display.
     bool needsGui = false;
+    /// The command's option table (see OptionTable). Empty function: a command
+    /// not yet converted; its --help shows the synopsis and summary only.
+    std::function<OptionTable()> options = {};
+    /// Optional longer text for --help and the man page, after the summary
+    /// (plain sentences; "\n\n" separates paragraphs; wrapped to 80 columns).
+    QString description = {};
 };
 
 /// Parses `args` with `parser` (which must already hold the command's options

@@ -15,10 +15,14 @@
 namespace armrehab::cli {
 namespace {
 
+const QCommandLineOption kJson(QStringLiteral("json"), QStringLiteral("Print JSON."));
+
+OptionTable jsonTable() { return {{kJson}}; }
+
 int runInfo(const QStringList& args, CliIo& io) {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
-    parser.addOption(json);
+    const QCommandLineOption& json = kJson;
+    jsonTable().addTo(parser);
     parseOrThrow(parser, QStringLiteral("info"), args, 0, 0);
     const QJsonObject info{
         {QStringLiteral("version"), QString::fromLatin1(core::versionString())},
@@ -39,8 +43,8 @@ int runInfo(const QStringList& args, CliIo& io) {
 
 int runDevices(const QStringList& args, CliIo& io) {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
-    parser.addOption(json);
+    const QCommandLineOption& json = kJson;
+    jsonTable().addTo(parser);
     parseOrThrow(parser, QStringLiteral("devices"), args, 0, 0);
     const auto bt = devices::queryBluetoothAdapter();
     const auto ports = devices::listSerialPorts();
@@ -78,9 +82,9 @@ int runDevices(const QStringList& args, CliIo& io) {
 std::vector<Command> infoCommands() {
     return {
         {QStringLiteral("info"), QStringLiteral("[--json]"),
-         QStringLiteral("Version, data folder, database and log locations."), runInfo},
+         QStringLiteral("Version, data folder, database and log locations."), runInfo, false, jsonTable},
         {QStringLiteral("devices"), QStringLiteral("[--json]"),
-         QStringLiteral("Bluetooth adapter and serial ports available for sensors."), runDevices},
+         QStringLiteral("Bluetooth adapter and serial ports available for sensors."), runDevices, false, jsonTable},
     };
 }
 

@@ -37,19 +37,27 @@ void count(Counts& c, core::MargFlags f) {
     if ((f & core::kMargMagRejected) != 0) ++c.magRejected;
 }
 
+struct OrientOptions {
+    QCommandLineOption filterOpt{QStringLiteral("filter"), QStringLiteral("Orientation filter."),
+                                 QStringLiteral("NAME")};
+    QCommandLineOption betaOpt{QStringLiteral("beta"), QStringLiteral("Madgwick gain beta in rad/s (default 0.12)."),
+                               QStringLiteral("B")};
+    QCommandLineOption outOpt{QStringLiteral("out"), QStringLiteral("Output CSV file."), QStringLiteral("FILE.csv")};
+    OptionTable table() const {
+        return {{filterOpt, betaOpt, outOpt},
+                {{QStringLiteral("IMU.csv"), QStringLiteral("Input recording (t,gx,gy,gz,ax,ay,az,mx,my,mz).")}},
+                {{QStringLiteral("filter"), {QStringLiteral("madgwick"), QStringLiteral("default")}}}};
+    }
+};
+
 int runOrient(const QStringList& args, CliIo& io) {
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QCommandLineOption filterOpt(QStringLiteral("filter"),
-                                       QStringLiteral("Orientation filter: madgwick or default."),
-                                       QStringLiteral("NAME"));
-    const QCommandLineOption betaOpt(QStringLiteral("beta"),
-                                     QStringLiteral("Madgwick gain beta in rad/s (default 0.12)."),
-                                     QStringLiteral("B"));
-    const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("Output CSV file."),
-                                    QStringLiteral("FILE.csv"));
-    parser.addOptions({filterOpt, betaOpt, outOpt});
-    parser.addPositionalArgument(QStringLiteral("IMU.csv"), QStringLiteral("Input recording."));
+    const OrientOptions options;
+    const QCommandLineOption& filterOpt = options.filterOpt;
+    const QCommandLineOption& betaOpt = options.betaOpt;
+    const QCommandLineOption& outOpt = options.outOpt;
+    options.table().addTo(parser);
     parseOrThrow(parser, QStringLiteral("orient"), args, 1, 1);
 
     if (!parser.isSet(filterOpt)) throw UsageError("orient: expected --filter madgwick|default");
@@ -131,7 +139,8 @@ int runOrient(const QStringList& args, CliIo& io) {
 std::vector<Command> orientCommands() {
     return {
         {QStringLiteral("orient"), QStringLiteral("IMU.csv --filter madgwick|default [--beta B] --out FILE.csv"),
-         QStringLiteral("Sensor orientation (to East-North-Up) from a MARG recording."), runOrient},
+         QStringLiteral("Sensor orientation (to East-North-Up) from a MARG recording."), runOrient, false,
+         [] { return OrientOptions().table(); }},
     };
 }
 

@@ -19,17 +19,27 @@
 namespace armrehab::cli {
 namespace {
 
+struct SimulateOptions {
+    QCommandLineOption outOpt{QStringLiteral("out"), QStringLiteral("Session folder to write (created)."),
+                              QStringLiteral("SESSION_DIR")};
+    QCommandLineOption truthOpt{QStringLiteral("truth"), QStringLiteral("Ground-truth CSV to write."),
+                                QStringLiteral("TRUTH.csv")};
+    QCommandLineOption seedOpt{QStringLiteral("seed"), QStringLiteral("Override the scenario's seed."),
+                               QStringLiteral("N")};
+    OptionTable table() const {
+        return {{outOpt, truthOpt, seedOpt},
+                {{QStringLiteral("SCENARIO.json"), QStringLiteral("Scenario file (docs/simulation.md).")}}};
+    }
+};
+
 int runSimulate(const QStringList& args, CliIo& io) {
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("Session folder to write (created)."),
-                                    QStringLiteral("SESSION_DIR"));
-    const QCommandLineOption truthOpt(QStringLiteral("truth"), QStringLiteral("Ground-truth CSV to write."),
-                                      QStringLiteral("TRUTH.csv"));
-    const QCommandLineOption seedOpt(QStringLiteral("seed"), QStringLiteral("Override the scenario's seed."),
-                                     QStringLiteral("N"));
-    parser.addOptions({outOpt, truthOpt, seedOpt});
-    parser.addPositionalArgument(QStringLiteral("SCENARIO.json"), QStringLiteral("Scenario file."));
+    const SimulateOptions options;
+    const QCommandLineOption& outOpt = options.outOpt;
+    const QCommandLineOption& truthOpt = options.truthOpt;
+    const QCommandLineOption& seedOpt = options.seedOpt;
+    options.table().addTo(parser);
     parseOrThrow(parser, QStringLiteral("simulate"), args, 1, 1);
     if (!parser.isSet(outOpt) || parser.value(outOpt).isEmpty()) {
         throw UsageError("simulate: expected --out SESSION_DIR");
@@ -84,7 +94,8 @@ int runSimulate(const QStringList& args, CliIo& io) {
 std::vector<Command> simulateCommands() {
     return {
         {QStringLiteral("simulate"), QStringLiteral("SCENARIO.json --out SESSION_DIR --truth TRUTH.csv [--seed N]"),
-         QStringLiteral("Virtual patient: write a session and its ground truth from a scenario"), runSimulate},
+         QStringLiteral("Virtual patient: write a session and its ground truth from a scenario."), runSimulate,
+         false, [] { return SimulateOptions().table(); }},
     };
 }
 
