@@ -2,6 +2,7 @@
 // armrehab-cli db ... as a process: init, migrate, backup, check, add-patient,
 // import-session, export-patient, and their errors and exit codes.
 #include "cli_runner.h"
+#include "../common/process_runner.h"
 
 #include "../db/session_fixture.h"
 
@@ -17,6 +18,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
 using armrehab::test::CliResult;
 using armrehab::test::runCli;
 
@@ -28,10 +34,8 @@ QStringList withDb(const QString& file, QStringList args) {
 }
 
 CliResult runWithPassword(const QStringList& args, const QString& password) {
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     QTemporaryDir home;
-    env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
+    QProcessEnvironment env = armrehab::test::isolatedEnvironment(home.path());
     env.insert(QStringLiteral("ARMREHAB_PASSWORD"), password);
     return runCli(args, env);
 }
@@ -303,8 +307,67 @@ TEST(DbCli, a_simulated_session_analysed_by_rom_imports_with_the_same_numbers) {
         ++compared;
     }
     EXPECT_EQ(compared, 5);
-    if (romDoc.value("max_shoulder_displacement").isDouble()) {
-        EXPECT_DOUBLE_EQ(results.value("max_shoulder_displacement_m").toDouble(),
-                         romDoc.value("max_shoulder_displacement").toDouble());
+    ASSERT_TRUE(romDoc.value("max_shoulder_displacement").isDouble()) << "rom must report max_shoulder_displacement: " << show(rom);
+    ASSERT_TRUE(results.value("max_shoulder_displacement_m").isDouble()) << "the export must carry it";
+    EXPECT_DOUBLE_EQ(results.value("max_shoulder_displacement_m").toDouble(),
+                     romDoc.value("max_shoulder_displacement").toDouble());
+
+    // And rom's numbers against the simulator's truth (truth.csv, docs/simulation.md):
+    // the joint extremes over the exercise (phases 4 exercise and 5 tail), the
+    // movements simulated, the shoulder's largest distance from where it was in
+    // the reference pose (phase 3). Tolerances: the product's ROM target (1° per
+    // joint) and shoulder RMSE target (0.35 cm) — a wrong analysis or a swapped
+    // joint is off by far more.
+    QFile truthFile(dir.filePath("truth.csv"));
+    ASSERT_TRUE(truthFile.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QStringList header = QString::fromUtf8(truthFile.readLine()).trimmed().split(',');
+    const qsizetype iPhase = header.indexOf("phase"), iMovement = header.indexOf("movement"), iSx = header.indexOf("sx");
+    ASSERT_EQ(header.indexOf("q1"), 1) << header.join(',').toStdString();
+    ASSERT_GE(iPhase, 0);
+    ASSERT_GE(iMovement, 0);
+    ASSERT_GE(iSx, 0);
+    std::array<double, 5> qMin{}, qMax{};
+    qMin.fill(1e9);
+    qMax.fill(-1e9);
+    std::vector<std::array<double, 3>> shoulderExercise;
+    std::array<double, 3> refSum{0, 0, 0};
+    int refCount = 0, lastMovement = 0;
+    while (!truthFile.atEnd()) {
+        const QStringList f = QString::fromUtf8(truthFile.readLine()).trimmed().split(',');
+        if (f.size() != header.size()) continue;
+        const int phase = f[iPhase].toInt();
+        const std::array<double, 3> sh{f[iSx].toDouble(), f[iSx + 1].toDouble(), f[iSx + 2].toDouble()};
+        if (phase == 3) {
+            for (int k = 0; k < 3; ++k) refSum[static_cast<std::size_t>(k)] += sh[static_cast<std::size_t>(k)];
+            ++refCount;
+        }
+        if (phase != 4 && phase != 5) continue;
+        for (std::size_t j = 0; j < 5; ++j) {
+            const double q = f[static_cast<qsizetype>(j) + 1].toDouble();
+            qMin[j] = std::min(qMin[j], q);
+            qMax[j] = std::max(qMax[j], q);
+        }
+        shoulderExercise.push_back(sh);
+        lastMovement = std::max(lastMovement, f[iMovement].toInt());
     }
+    ASSERT_GT(refCount, 10);
+    ASSERT_GT(shoulderExercise.size(), 100U);
+    EXPECT_EQ(romDoc.value("movements").toInt(), lastMovement) << "expected the simulated movements";
+    EXPECT_EQ(lastMovement, 3) << "simulate_short.json simulates 3 movements";
+    constexpr double kOneDeg = 3.14159265358979323846 / 180.0;
+    for (std::size_t j = 0; j < 5; ++j) {
+        const QJsonObject est = romDoc.value("joints").toObject().value(QStringLiteral("q%1").arg(j + 1)).toObject();
+        EXPECT_NEAR(est.value("min").toDouble(), qMin[j], kOneDeg) << "q" << j + 1 << " min vs truth";
+        EXPECT_NEAR(est.value("max").toDouble(), qMax[j], kOneDeg) << "q" << j + 1 << " max vs truth";
+        EXPECT_NEAR(est.value("range").toDouble(), qMax[j] - qMin[j], kOneDeg) << "q" << j + 1 << " range vs truth";
+    }
+    double trueMaxDisplacement = 0.0;
+    for (const auto& sh : shoulderExercise) {
+        double d2 = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) d2 += std::pow(sh[k] - refSum[k] / refCount, 2);
+        trueMaxDisplacement = std::max(trueMaxDisplacement, std::sqrt(d2));
+    }
+    EXPECT_GT(trueMaxDisplacement, 0.01) << "the scenario moves the trunk";
+    EXPECT_NEAR(romDoc.value("max_shoulder_displacement").toDouble(), trueMaxDisplacement, 0.0035)
+        << "max shoulder displacement vs truth";
 }

@@ -3,21 +3,21 @@
 // processes: two armrehab-shimmer-emu (byte-level Shimmer3 on ptys) and
 // armrehab-robot-sim (UDP) replay one simulated session in step (--epoch-ms).
 #include "cli_runner.h"
+#include "../common/wait_for.h"
 
 #include "core/io/json.h"
 #include "core/session/session_io.h"
 
 #include <QDateTime>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QThread>
-#include <QUdpSocket>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -26,10 +26,28 @@ namespace {
 
 QString data(const char* name) { return QDir(cliTestDataDir()).filePath(QString::fromLatin1(name)); }
 
-quint16 freeUdpPort() {
-    QUdpSocket s;
-    s.bind(QHostAddress::LocalHost, 0);
-    return s.localPort();
+const std::array<QString, 3> kStreams{QStringLiteral("/robot.csv"), QStringLiteral("/arm_acc.csv"),
+                                      QStringLiteral("/shoulder_marg.csv")};
+
+/// Rows of a CSV file that end with a newline, header excluded.
+qint64 completeRows(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return 0;
+    return std::max<qint64>(0, f.readAll().count('\n') - 1);
+}
+
+/// Time of the last complete row of a CSV file (−1 when none).
+double lastCompleteRowTime(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return -1.0;
+    QByteArray text = f.readAll();
+    const qsizetype end = text.lastIndexOf('\n');
+    if (end <= 0) return -1.0;
+    text.truncate(end);
+    const QByteArray line = text.mid(text.lastIndexOf('\n') + 1);
+    bool ok = false;
+    const double t = line.left(line.indexOf(',')).toDouble(&ok);
+    return ok ? t : -1.0;
 }
 
 QString readAll(const QString& path) {
@@ -43,11 +61,12 @@ struct DeviceTools {
     QString armLink, shoulderLink;
     quint16 robotPort = 0;
 
-    /// `session`: folder to replay (empty: the tools' synthetic motion).
+    /// `session`: folder to replay (empty: the tools' synthetic motion). The
+    /// robot simulator binds port 0 (the system picks a free one, no race with
+    /// a parallel test) and says which on its first line; ready() reads it.
     DeviceTools(const QString& dir, const QString& session, qint64 epochMs) {
         armLink = QDir(dir).filePath(QStringLiteral("rfcomm-arm"));
         shoulderLink = QDir(dir).filePath(QStringLiteral("rfcomm-shoulder"));
-        robotPort = freeUdpPort();
         QStringList common{QStringLiteral("--epoch-ms"), QString::number(epochMs), QStringLiteral("--duration"), QStringLiteral("60")};
         if (!session.isEmpty()) common << QStringLiteral("--session") << session;
         start(QStringLiteral(ARMREHAB_SHIMMER_EMU_PATH),
@@ -56,7 +75,7 @@ struct DeviceTools {
                                                                      QStringLiteral("shoulder"), QStringLiteral("--generation"),
                                                                      QStringLiteral("2")} +
                                                              common);
-        start(QStringLiteral(ARMREHAB_ROBOT_SIM_PATH), QStringList{QStringLiteral("--port"), QString::number(robotPort)} + common);
+        start(QStringLiteral(ARMREHAB_ROBOT_SIM_PATH), QStringList{QStringLiteral("--port"), QStringLiteral("0")} + common);
     }
     void start(const QString& program, const QStringList& args) {
         auto p = std::make_unique<QProcess>();
@@ -64,11 +83,18 @@ struct DeviceTools {
         processes.push_back(std::move(p));
     }
     /// Every tool has printed its first line (the pty path, the port): ready.
+    /// The waits are hang detectors; readiness is the tools' own report.
     bool ready() {
         for (auto& p : processes) {
-            if (!p->waitForReadyRead(20000)) return false;
+            if (!p->waitForReadyRead(60000)) return false;
         }
-        return QFile::exists(armLink) && QFile::exists(shoulderLink);
+        // "armrehab-robot-sim: listening on UDP port N"
+        const QString line = QString::fromLocal8Bit(processes.back()->readLine());
+        const QString marker = QStringLiteral("listening on UDP port ");
+        const qsizetype at = line.indexOf(marker);
+        if (at < 0) return false;
+        robotPort = static_cast<quint16>(line.mid(at + marker.size()).trimmed().toUInt());
+        return robotPort != 0 && QFile::exists(armLink) && QFile::exists(shoulderLink);
     }
     ~DeviceTools() {
         for (auto& p : processes) {
@@ -143,28 +169,32 @@ TEST(RecordCli, kill_dash_nine_mid_session_then_recover_loses_at_most_a_second) 
                              QStringLiteral("--upper-arm"), tools.armLink, QStringLiteral("--shoulder"), tools.shoulderLink,
                              QStringLiteral("--robot"), QStringLiteral("127.0.0.1:%1").arg(tools.robotPort),
                              QStringLiteral("--epoch-ms"), QString::number(epoch)});
-    ASSERT_TRUE(record.waitForStarted(5000));
-    // Until every stream has rows for a few seconds.
-    QElapsedTimer wait;
-    wait.start();
-    while (QFile(live + QStringLiteral("/shoulder_marg.csv")).size() < 30000 || QFile(live + QStringLiteral("/robot.csv")).size() < 30000) {
-        ASSERT_LT(wait.elapsed(), 30000) << record.readAllStandardError().toStdString();
-        QThread::msleep(50);
-    }
-    QThread::msleep(500);
-    const double killedAtS = static_cast<double>(QDateTime::currentMSecsSinceEpoch() - epoch) * 1e-3;
+    ASSERT_TRUE(record.waitForStarted(30000));
+    // Until every stream has rows for a few seconds (a count, not a time: the
+    // timeout only detects a hang).
+    ASSERT_TRUE(waitFor([&] {
+        return completeRows(live + QStringLiteral("/shoulder_marg.csv")) > 300 && completeRows(live + QStringLiteral("/arm_acc.csv")) > 300 &&
+               completeRows(live + QStringLiteral("/robot.csv")) > 300;
+    }, 60000, 20)) << record.readAllStandardError().toStdString();
+    // What is on disk just before the kill: every one of these rows must survive it.
+    std::array<double, 3> lastBeforeKill{};
+    for (std::size_t i = 0; i < 3; ++i) lastBeforeKill[i] = lastCompleteRowTime(live + kStreams[i]);
     record.kill();  // SIGKILL: no destructor, no flush, no "complete"
-    ASSERT_TRUE(record.waitForFinished(5000));
+    ASSERT_TRUE(record.waitForFinished(60000));
     EXPECT_TRUE(readAll(live + QStringLiteral("/meta.json")).contains(QStringLiteral("\"state\": \"running\"")));
 
     CliResult r = runCli({QStringLiteral("recover"), live});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("recovered, marked interrupted"))) << r.out.toStdString();
     const core::SessionData s = core::readSession(live.toStdString());  // strict reader: every row whole
-    for (const double last : {s.robot.back().t, s.armAcc.back().t, s.shoulderMarg.back().t}) {
-        EXPECT_GT(last, killedAtS - 1.0);
-        EXPECT_LT(last, killedAtS + 0.1);
+    // Nothing written before the kill is lost, and no stream lags the others by
+    // more than a second (rows are written as they arrive, not held back).
+    const std::array<double, 3> last{s.robot.back().t, s.armAcc.back().t, s.shoulderMarg.back().t};
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_GE(last[i], lastBeforeKill[i]) << kStreams[i].toStdString() << ": a row on disk before the kill was lost";
     }
+    const double spread = *std::max_element(last.begin(), last.end()) - *std::min_element(last.begin(), last.end());
+    EXPECT_LE(spread, 1.0) << "expected the three streams to end within 1 s of each other, got " << spread << " s";
     r = runCli({QStringLiteral("recover"), live});
     EXPECT_TRUE(r.out.contains(QStringLiteral("complete, nothing to recover"))) << r.out.toStdString();
     // The recovered session re-analyses.

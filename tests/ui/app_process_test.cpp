@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // armrehab and armrehab-cli run as a user runs them: real processes, real exit codes.
+#include "../common/process_runner.h"
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -10,33 +12,20 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
+using Result = armrehab::test::ProcessResult;
 
 Result run(const QString& program, const QStringList& args,
            const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
-    QProcess p;
-    p.setProcessEnvironment(env);
-    p.start(program, args);
-    EXPECT_TRUE(p.waitForFinished(60000)) << program.toStdString();
-    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit) << "crashed: " << program.toStdString();
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    Result r = armrehab::test::runProcess(program, args, env, 60000);
+    EXPECT_FALSE(r.crashed) << "crashed or hung: " << program.toStdString() << " " << args.join(' ').toStdString();
+    return r;
 }
 
 const QString kCli = QStringLiteral(ARMREHAB_CLI_PATH);
 const QString kGui = QStringLiteral(ARMREHAB_GUI_PATH);
 
 /// An environment with a private HOME/XDG tree so runs never touch the user's data.
-QProcessEnvironment isolatedEnv(const QTemporaryDir& home) {
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
-    return env;
-}
+QProcessEnvironment isolatedEnv(const QTemporaryDir& home) { return armrehab::test::isolatedEnvironment(home.path()); }
 
 }  // namespace
 
