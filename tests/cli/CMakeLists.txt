@@ -10,7 +10,7 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests armrehab-cli)
 armrehab_set_warnings(cli_tests)
 
-foreach(group orient simulate reconstruct devices record db help privacy report)
+foreach(group orient simulate reconstruct devices record db help privacy report export)
   include("${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake")
 endforeach()
 
