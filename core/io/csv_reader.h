@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -99,6 +100,38 @@ CsvTable parseCsv(std::string_view text, const std::string& fileName, const CsvR
 /// @throws FileFormatError if the file cannot be read or is malformed; the
 ///         message names the path as given.
 CsvTable readCsv(const std::filesystem::path& file, const CsvReadOptions& options);
+
+/// Reads a CSV file row by row in constant memory (blocks of kBlockBytes): the
+/// same format, checks and messages as readCsv (a blank line is an error only
+/// when a row follows it; `minRows` is checked when next() reaches the end).
+/// For session streams of any length (an hour-long recording is ~90 MB).
+class CsvRowReader {
+public:
+    static constexpr std::size_t kBlockBytes = std::size_t{1} << 18;
+
+    /// Opens `file` and reads its header.
+    /// @throws FileFormatError if it cannot be read, is empty or lacks a column.
+    CsvRowReader(const std::filesystem::path& file, const CsvReadOptions& options);
+    ~CsvRowReader();
+    CsvRowReader(CsvRowReader&&) noexcept;
+    CsvRowReader& operator=(CsvRowReader&&) noexcept;
+
+    /// Reads the next row; false at the end of the file.
+    /// @throws FileFormatError on a malformed row (or too few rows at the end).
+    bool next();
+    /// The last row read: cols() values in the order of `columns()`.
+    [[nodiscard]] std::span<const double> row() const noexcept;
+    /// 1-based file line of the last row read.
+    [[nodiscard]] std::size_t line() const noexcept;
+    [[nodiscard]] std::size_t rowsRead() const noexcept;
+    [[nodiscard]] const std::vector<std::string>& columns() const noexcept;
+    /// The path as given (for messages).
+    [[nodiscard]] const std::string& fileName() const noexcept;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
 
 /// Reads a whole file into a string.
 /// @throws FileFormatError (line 0) if it cannot be opened or read.

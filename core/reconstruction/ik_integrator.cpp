@@ -10,13 +10,11 @@
 namespace armrehab::core {
 
 ArmIkIntegrator::ArmIkIntegrator(ArmModel model, Params params)
-    : m_model(std::move(model)), m_params(params) {
-    forwardKinematics(m_model, m_q, m_kin);
-}
+    : m_model(std::move(model)), m_params(params) {}
 
 void ArmIkIntegrator::reset(const JointVector& qRad) {
     m_q = qRad;
-    forwardKinematics(m_model, m_q, m_kin);
+    m_kinValid = false;
     m_diag = Diagnostics();
 }
 
@@ -32,13 +30,13 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
         return kIkInvalidInput;
     }
     IkFlags flags = kIkOk;
-    forwardKinematics(m_model, m_q, m_kin);
-    const Twist e = poseError(T_s0_w_desired, m_kin.T_s0_w());
+    const ArmKinematics& kin = kinematics();
+    const Twist e = poseError(T_s0_w_desired, kin.T_s0_w());
     m_diag.positionErrorM = e.head<3>().norm();
     m_diag.orientationErrorRad = e.tail<3>().norm();
 
     const double w = m_params.orientationWeightM;
-    ArmJacobian Jw = geometricJacobian(m_kin);
+    ArmJacobian Jw = geometricJacobian(kin);
     Jw.bottomRows<3>() *= w;
     Twist rhs = twistDesired + m_params.gainPerS * e;
     rhs.tail<3>() *= w;
@@ -82,6 +80,7 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
         flags |= kIkRateLimited;
     }
     m_q += qdot * dtS;
+    m_kinValid = false;
     if (m_params.enforceLimits && !m_model.limits.contains(m_q, 0.0)) {
         m_q = m_model.limits.clamp(m_q);
         flags |= kIkJointLimit;

@@ -78,6 +78,15 @@ public:
     IkFlags step(const Eigen::Isometry3d& T_s0_w_desired, const Twist& twistDesired, double dtS);
 
     const JointVector& joints() const { return m_q; }
+    /// Forward kinematics at joints() (computed once per change of the joints:
+    /// step() uses the same, so a caller's FK of the current joints is free).
+    const ArmKinematics& kinematics() const {
+        if (!m_kinValid) {
+            forwardKinematics(m_model, m_q, m_kin);
+            m_kinValid = true;
+        }
+        return m_kin;
+    }
     const Diagnostics& diagnostics() const { return m_diag; }
     const Params& params() const { return m_params; }
 
@@ -88,7 +97,8 @@ private:
     ArmModel m_model;
     Params m_params;
     JointVector m_q = JointVector::Zero();
-    ArmKinematics m_kin;
+    mutable ArmKinematics m_kin;  ///< FK at m_q when m_kinValid
+    mutable bool m_kinValid = false;
     Diagnostics m_diag;
 };
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/reconstruction/local_fit.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Dense>  // inverse() of the 2×2 fallback
 
 #include <algorithm>
 #include <cmath>
@@ -25,23 +25,39 @@ std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<con
         while (a > lo && t[a] - t[a - 1] <= maxGapS) --a;
         while (b < hi && t[b] - t[b - 1] <= maxGapS) ++b;
 
-        Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
-        Eigen::Matrix<double, 3, 3> AtY = Eigen::Matrix<double, 3, 3>::Zero();  // rows: c0,c1,c2; cols: xyz
+        // Weighted moments of τ (Σwτ^0..4) and of the values (Σwτ^0..2 x):
+        // the normal equations of the quadratic, built from scalars.
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0;
+        Eigen::Vector3d y0 = Eigen::Vector3d::Zero(), y1 = Eigen::Vector3d::Zero(), y2 = Eigen::Vector3d::Zero();
         int count = 0;
         double reachBefore = 0.0, reachAfter = 0.0;
+        const double invHalf = 1.0 / (halfWindowS * 1.0001);
         for (std::size_t j = a; j < b; ++j) {
             if (!ok(j)) continue;
             const double tau = t[j] - t0;
             reachBefore = std::max(reachBefore, -tau);
             reachAfter = std::max(reachAfter, tau);
-            const double u = std::abs(tau) / (halfWindowS * 1.0001);
+            const double u = std::abs(tau) * invHalf;
             const double w0 = 1.0 - u * u * u;
             const double weight = w0 * w0 * w0;  // tricube
-            const Eigen::Vector3d phi(1.0, tau, tau * tau);
-            AtA += weight * phi * phi.transpose();
-            AtY += weight * phi * x[j].transpose();
+            const double wt = weight * tau;
+            const double wt2 = wt * tau;
+            s0 += weight;
+            s1 += wt;
+            s2 += wt2;
+            s3 += wt2 * tau;
+            s4 += wt2 * tau * tau;
+            y0 += weight * x[j];
+            y1 += wt * x[j];
+            y2 += wt2 * x[j];
             ++count;
         }
+        Eigen::Matrix3d AtA;
+        AtA << s0, s1, s2, s1, s2, s3, s2, s3, s4;
+        Eigen::Matrix3d AtY;  // rows: c0,c1,c2; cols: xyz
+        AtY.row(0) = y0.transpose();
+        AtY.row(1) = y1.transpose();
+        AtY.row(2) = y2.transpose();
         if (count < 2) continue;
         out[i].reachBeforeS = reachBefore;
         out[i].reachAfterS = reachAfter;
@@ -58,9 +74,20 @@ std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<con
             out[i].linear = true;
             continue;
         }
-        const Eigen::LDLT<Eigen::Matrix3d> ldlt(AtA);
-        if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-14)) continue;
-        const Eigen::Matrix3d c = ldlt.solve(AtY);
+        // The symmetric 3×3 normal equations by their adjugate (a fraction of
+        // a factorisation's cost); refused when the reciprocal condition
+        // number (1-norm) is below 1e-14, as a factorisation's estimate would.
+        const double c00 = s2 * s4 - s3 * s3, c01 = s2 * s3 - s1 * s4, c02 = s1 * s3 - s2 * s2;
+        const double c11 = s0 * s4 - s2 * s2, c12 = s1 * s2 - s0 * s3, c22 = s0 * s2 - s1 * s1;
+        const double det = s0 * c00 + s1 * c01 + s2 * c02;
+        if (!(det > 0.0)) continue;
+        Eigen::Matrix3d inv;
+        inv << c00, c01, c02, c01, c11, c12, c02, c12, c22;
+        inv /= det;
+        const double normA = AtA.cwiseAbs().colwise().sum().maxCoeff();
+        const double normInv = inv.cwiseAbs().colwise().sum().maxCoeff();
+        if (!(1.0 / (normA * normInv) > 1e-14)) continue;
+        const Eigen::Matrix3d c = inv * AtY;
         out[i].value = c.row(0).transpose();
         out[i].firstDerivative = c.row(1).transpose();
         out[i].secondDerivative = 2.0 * c.row(2).transpose();

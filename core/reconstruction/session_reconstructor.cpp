@@ -18,6 +18,7 @@ namespace armrehab::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 /// The first MARG sample has no predecessor; it lies on the dock at rest, so
 /// its integration step hardly matters. Offline and online use the same value.
 constexpr double kFirstMargDtS = 0.01;
@@ -129,18 +130,6 @@ private:
     double m_typicalDt = 0.0;
     double m_settledDt = 0.0;
 };
-
-MargTrack runMargFilter(const std::vector<MargSample>& samples, const ReconstructionParams& params) {
-    MargTrack track;
-    track.t.reserve(samples.size());
-    track.q_E_m.reserve(samples.size());
-    MargFeeder feeder(params);
-    for (const MargSample& s : samples) {
-        track.t.push_back(s.t);
-        track.q_E_m.push_back(feeder.feed(s));
-    }
-    return track;
-}
 
 template <typename T, typename Get>
 std::vector<T> samplesIn(const std::vector<double>& times, const TimeInterval& interval, Get get) {
@@ -504,15 +493,9 @@ WindowResult processWindow(std::span<const RobotSample> robot, std::span<const A
             x.flags |= kReconMargMissing;
         }
     }
-    // Samples shortly after a MARG gap: the filter is re-converging.
-    double lastMargGapEnd = -1e300;
-    for (std::size_t k = 0; k < n; ++k) {
-        if (w.inst[k].flags & kReconMargMissing) {
-            lastMargGapEnd = w.inst[k].t;
-        } else if (w.inst[k].t - lastMargGapEnd < params.margRecoveryS) {
-            w.inst[k].flags |= kReconMargRecovering;
-        }
-    }
+    // Samples shortly after a MARG gap are flagged when they are emitted
+    // (emitSample, in time order with the state carried over): a window may
+    // begin less than margRecoveryS after a gap.
 
     // Two closed-form passes: the second knows the shoulder's acceleration
     // and each instant's sensor orientation from the first.
@@ -535,12 +518,30 @@ WindowResult processWindow(std::span<const RobotSample> robot, std::span<const A
     return w;
 }
 
+/// What carries over from one emitted sample to the next (offline windows
+/// and live updates alike): the CLIK integrator and the time of the last
+/// MARG gap.
+struct EmitState {
+    ArmIkIntegrator ik;
+    bool running = false;
+    double lastMargGapEndS = -1e300;
+};
+
+/// The output sample of instant k; call for every instant in time order.
 ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGeometry& nominal,
-                               const ReconstructionParams& params, ArmIkIntegrator& ik, bool& running) {
+                               const ReconstructionParams& params, EmitState& state) {
     const std::size_t n = w.inst.size();
+    ArmIkIntegrator& ik = state.ik;
+    bool& running = state.running;
     ReconstructedSample out;
     out.tS = w.inst[k].t;
     out.flags = w.inst[k].flags;
+    // Samples shortly after a MARG gap: the filter is re-converging.
+    if (out.flags & kReconMargMissing) {
+        state.lastMargGapEndS = out.tS;
+    } else if (out.tS - state.lastMargGapEndS < params.margRecoveryS) {
+        out.flags |= kReconMargRecovering;
+    }
     out.p_hand_r = w.inst[k].T_r_ee.translation();
     if (w.pass.ok[k]) {
         if (w.pass.est[k].flags & kArmSolveIllConditioned) out.flags |= kReconIllConditioned;
@@ -556,8 +557,16 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
         out.p_wrist_r.setConstant(kNaN);
         return out;
     }
+    out.p_s_r = w.shoulder[k].value;
+    out.q_r_s0 = Eigen::Quaterniond(w.inst[k].R_r_s0);
+    // Elbow and wrist from the output joints (before the CLIK step moves them).
+    const auto segmentPositions = [&](const ArmKinematics& kin) {
+        out.p_elbow_r = out.p_s_r + w.inst[k].R_r_s0 * kin.T_s0_e().translation();
+        out.p_wrist_r = out.p_s_r + w.inst[k].R_r_s0 * kin.T_s0_w().translation();
+    };
     if (!params.integrate) {
         out.qRad = inverseKinematics(nominal.model, w.inst[k].R_r_s0.transpose() * w.pass.est[k].R_r_e, w.T_s0_w[k]).qRad;
+        segmentPositions(forwardKinematics(nominal.model, out.qRad));
     } else {
         if (!running) {
             // Initial conditions by the spherical-joint method (Section 2.6).
@@ -570,6 +579,7 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
             ik.reset(w.pass.est[k].qRad);
         }
         out.qRad = ik.joints();
+        segmentPositions(ik.kinematics());  // the FK the step uses too
         const double dtNext = k + 1 < n ? w.inst[k + 1].t - w.inst[k].t : 0.0;
         if (k + 1 < n && w.usable[k + 1] && dtNext <= params.maxSensorGapS) {
             const double dt = dtNext;
@@ -583,11 +593,6 @@ ReconstructedSample emitSample(const WindowResult& w, std::size_t k, const ArmGe
             running = false;
         }
     }
-    out.p_s_r = w.shoulder[k].value;
-    out.q_r_s0 = Eigen::Quaterniond(w.inst[k].R_r_s0);
-    const ArmKinematics kin = forwardKinematics(nominal.model, out.qRad);
-    out.p_elbow_r = out.p_s_r + w.inst[k].R_r_s0 * kin.T_s0_e().translation();
-    out.p_wrist_r = out.p_s_r + w.inst[k].R_r_s0 * kin.T_s0_w().translation();
     return out;
 }
 
@@ -601,69 +606,6 @@ void mirrorOutput(ReconstructedSample& out) {
 
 }  // namespace
 
-ReconstructionResult reconstructSession(const SessionData& original, const ReconstructionParams& params) {
-    const bool left = original.meta.side == ArmSide::Left;
-    const SessionData mirrored = left ? mirroredSession(original) : SessionData();
-    const SessionData& s = left ? mirrored : original;
-    const SessionMeta& meta = s.meta;
-    const ArmGeometry nominal = nominalGeometry(meta);
-
-    std::vector<double> robotT, accT;
-    robotT.reserve(s.robot.size());
-    for (const auto& r : s.robot) robotT.push_back(r.t);
-    accT.reserve(s.armAcc.size());
-    for (const auto& a : s.armAcc) accT.push_back(a.t);
-
-    ReconstructionResult result;
-    MargTrack marg;
-    if (params.filter == MargFilterKind::Default && params.settledStart) {
-        const MargSensorCalibration sensor = chooseSensorCalibration(meta, s.shoulderMarg);
-        std::vector<MargSample> cal;
-        cal.reserve(s.shoulderMarg.size());
-        for (const MargSample& x : s.shoulderMarg) cal.push_back(sensor.apply(x));
-        const SettledStart st = settledStart(meta, cal);
-        MargFeeder feeder(params);
-        feeder.startSettled(st.q_E_m_ref, st.accMean, st.magMean, st.dtS);
-        marg.t.reserve(cal.size() - st.firstRef);
-        marg.q_E_m.reserve(cal.size() - st.firstRef);
-        for (std::size_t i = st.firstRef; i < cal.size(); ++i) {
-            marg.t.push_back(cal[i].t);
-            marg.q_E_m.push_back(feeder.feed(cal[i]));
-        }
-        result.calibration = calibrateSession(s, nominal, marg, robotT, accT, params.refineAccMounting, &st.R_r_E);
-        result.calibration.sensor = sensor;
-        result.calibration.sensor.referenceFieldUT = st.magMean.norm();
-    } else {
-        marg = runMargFilter(s.shoulderMarg, params);
-        result.calibration = calibrateSession(s, nominal, marg, robotT, accT, params.refineAccMounting);
-    }
-
-    // Work from the start of the reference pose: the integration starts there, at q ≈ 0.
-    const std::size_t first = static_cast<std::size_t>(
-        std::lower_bound(robotT.begin(), robotT.end(), meta.referencePose.tStartS) - robotT.begin());
-    const WindowResult w =
-        processWindow(std::span<const RobotSample>(s.robot).subspan(first), s.armAcc, marg.t, marg.q_E_m,
-                              nominal, result.calibration, params);
-
-    ArmIkIntegrator ik(nominal.model, params.ik);
-    bool running = false;
-    for (std::size_t k = 0; k < w.inst.size(); ++k) {
-        ReconstructedSample out = emitSample(w, k, nominal, params, ik, running);
-        if (out.tS < meta.referencePose.tEndS) continue;
-        if (left) mirrorOutput(out);
-        if (!out.valid()) ++result.invalidSamples;
-        result.samples.push_back(out);
-    }
-    if (left) result.calibration.p_s_ref_r = mirrorVector(result.calibration.p_s_ref_r);
-    return result;
-}
-
-// --- OnlineReconstructor -----------------------------------------------------
-
-struct OnlineReconstructor::Feeder : MargFeeder {
-    using MargFeeder::MargFeeder;
-};
-
 namespace {
 
 /// The meta of the right arm the reconstruction works on (a left arm is its mirror image).
@@ -674,7 +616,260 @@ SessionMeta rightArmMeta(const SessionMeta& meta) {
     return mirroredSession(tmp).meta;
 }
 
+void mirrorSample(RobotSample& s) {
+    s.p_r_ee = mirrorVector(s.p_r_ee);
+    s.q_r_ee = mirrorQuaternion(s.q_r_ee);
+}
+void mirrorSample(AccSample& s) { s.accMPerS2 = mirrorVector(s.accMPerS2); }
+void mirrorSample(MargSample& s) {
+    s.accMPerS2 = mirrorVector(s.accMPerS2);
+    s.gyrRadPerS = mirrorAxialVector(s.gyrRadPerS);
+    s.magUT = mirrorVector(s.magUT);
+}
+
+/// One stream pulled sample by sample (mirrored for a left arm).
+template <typename S>
+class Pull {
+public:
+    Pull(const std::function<bool(S&)>& source, bool mirror) : m_source(source), m_mirror(mirror) {}
+    bool next(S& s) {
+        if (m_done) return false;
+        if (!m_source || !m_source(s)) {
+            m_done = true;
+            return false;
+        }
+        if (m_mirror) mirrorSample(s);
+        return true;
+    }
+    bool done() const { return m_done; }
+
+private:
+    const std::function<bool(S&)>& m_source;
+    bool m_mirror;
+    bool m_done = false;
+};
+
+/// Drops the samples of `v` before index `k` (the buffer's consumed front).
+template <typename V>
+void dropFront(V& v, std::size_t k) {
+    if (k > 0) v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(k, v.size())));
+}
+
+template <typename S>
+std::size_t firstAtOrAfter(const std::vector<S>& v, double t) {
+    return static_cast<std::size_t>(
+        std::lower_bound(v.begin(), v.end(), t, [](const S& x, double tt) { return x.t < tt; }) - v.begin());
+}
+
+std::size_t firstAtOrAfter(const std::vector<double>& v, double t) {
+    return static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), t) - v.begin());
+}
+
 }  // namespace
+
+double offlineWindowMarginS(const ReconstructionParams& p) {
+    // An output sample depends on the final shoulder fit (±shoulderSmoothing)
+    // of the second pass, whose instants use the first pass's shoulder
+    // acceleration fit (±kShoulderAccHalfWindowS) of instants that use the
+    // elbow fit (±elbowAcc) and the accelerometer interpolated between
+    // samples up to maxSensorGap apart, each smoothed (±accSmoothing); the
+    // CLIK step uses the next sample (≤ maxSensorGap). Twice that reach (the
+    // closed form's branch choice also starts afresh in a window) and 0.5 s.
+    const double reach = std::max(0.0, p.shoulderSmoothingHalfWindowS) + kShoulderAccHalfWindowS +
+                         std::max(std::max(0.0, p.elbowAccHalfWindowS),
+                                  std::max(0.0, p.accSmoothingHalfWindowS) + p.maxSensorGapS) +
+                         p.maxSensorGapS;
+    return 2.0 * reach + 0.5;
+}
+
+SessionStreams memoryStreams(const SessionData& session) {
+    SessionStreams s;
+    auto pull = [](const auto& v) {
+        using Sample = typename std::decay_t<decltype(v)>::value_type;
+        return [&v, i = std::size_t{0}](Sample& out) mutable {
+            if (i >= v.size()) return false;
+            out = v[i++];
+            return true;
+        };
+    };
+    s.robot = pull(session.robot);
+    s.armAcc = pull(session.armAcc);
+    s.shoulderMarg = pull(session.shoulderMarg);
+    return s;
+}
+
+StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, const SessionStreams& streams,
+                                           const ReconstructedSampleSink& sink, const ReconstructionParams& params) {
+    const bool left = originalMeta.side == ArmSide::Left;
+    const SessionMeta meta = rightArmMeta(originalMeta);
+    const ArmGeometry nominal = nominalGeometry(meta);
+    Pull<RobotSample> robotIn(streams.robot, left);
+    Pull<AccSample> accIn(streams.armAcc, left);
+    Pull<MargSample> margIn(streams.shoulderMarg, left);
+    StreamedReconstruction stats;
+    const auto noteHeld = [&](std::size_t robot, std::size_t acc, std::size_t marg) {
+        stats.maxRobotHeld = std::max(stats.maxRobotHeld, robot);
+        stats.maxAccHeld = std::max(stats.maxAccHeld, acc);
+        stats.maxMargHeld = std::max(stats.maxMargHeld, marg);
+    };
+
+    // 1. The calibration prefix: every stream up to its first sample after the
+    //    reference pose (and the dock and mag_rotation intervals).
+    double tPrefix = std::max(meta.referencePose.tEndS, meta.margDock.tEndS);
+    if (meta.magRotation) tPrefix = std::max(tPrefix, meta.magRotation->tEndS);
+    SessionData prefix;
+    prefix.meta = meta;
+    {
+        RobotSample r;
+        while ((prefix.robot.empty() || prefix.robot.back().t <= tPrefix) && robotIn.next(r)) prefix.robot.push_back(r);
+        AccSample a;
+        while ((prefix.armAcc.empty() || prefix.armAcc.back().t <= tPrefix) && accIn.next(a)) prefix.armAcc.push_back(a);
+        MargSample m;
+        while ((prefix.shoulderMarg.empty() || prefix.shoulderMarg.back().t <= tPrefix) && margIn.next(m)) {
+            prefix.shoulderMarg.push_back(m);
+        }
+    }
+    noteHeld(prefix.robot.size(), prefix.armAcc.size(), prefix.shoulderMarg.size());
+    std::vector<double> robotT, accT;
+    robotT.reserve(prefix.robot.size());
+    for (const auto& r : prefix.robot) robotT.push_back(r.t);
+    accT.reserve(prefix.armAcc.size());
+    for (const auto& a : prefix.armAcc) accT.push_back(a.t);
+
+    // 2. Sensor calibration, the MARG filter up to the end of the prefix, and
+    //    the calibration (as one pass over the whole session would).
+    MargFeeder feeder(params);
+    MargSensorCalibration sensor;
+    const bool settled = params.filter == MargFilterKind::Default && params.settledStart;
+    MargTrack marg;
+    if (settled) {
+        sensor = chooseSensorCalibration(meta, prefix.shoulderMarg);
+        std::vector<MargSample> cal;
+        cal.reserve(prefix.shoulderMarg.size());
+        for (const MargSample& x : prefix.shoulderMarg) cal.push_back(sensor.apply(x));
+        const SettledStart st = settledStart(meta, cal);
+        feeder.startSettled(st.q_E_m_ref, st.accMean, st.magMean, st.dtS);
+        for (std::size_t i = st.firstRef; i < cal.size(); ++i) {
+            marg.t.push_back(cal[i].t);
+            marg.q_E_m.push_back(feeder.feed(cal[i]));
+        }
+        stats.calibration = calibrateSession(prefix, nominal, marg, robotT, accT, params.refineAccMounting, &st.R_r_E);
+        stats.calibration.sensor = sensor;
+        stats.calibration.sensor.referenceFieldUT = st.magMean.norm();
+    } else {
+        for (const MargSample& x : prefix.shoulderMarg) {
+            marg.t.push_back(x.t);
+            marg.q_E_m.push_back(feeder.feed(x));
+        }
+        stats.calibration = calibrateSession(prefix, nominal, marg, robotT, accT, params.refineAccMounting);
+    }
+    const Calibration& cal = stats.calibration;
+    std::vector<RobotSample> robot = std::move(prefix.robot);
+    std::vector<AccSample> acc = std::move(prefix.armAcc);
+    std::vector<double> margT = std::move(marg.t);
+    std::vector<Eigen::Quaterniond> margQ = std::move(marg.q_E_m);
+    prefix = SessionData();
+    robotT = {};
+    accT = {};
+
+    // 3. Windows of output from the start of the reference pose on (the
+    //    integration starts there, at the reference posture). Each window
+    //    emits [its first unemitted sample, + windowS) and processes a margin
+    //    on both sides that covers every smoothing window the emitted samples
+    //    depend on, so the result equals one pass over the whole session.
+    const double windowS =
+        params.offlineWindowS > 0.0 && std::isfinite(params.offlineWindowS) ? params.offlineWindowS : kInf;
+    const double margin = windowS == kInf ? kInf : offlineWindowMarginS(params);
+    const double accReach = std::max(0.0, params.accSmoothingHalfWindowS) + params.maxSensorGapS + 0.05;
+    const double margReach = params.maxSensorGapS + 0.05;
+    dropFront(robot, firstAtOrAfter(robot, meta.referencePose.tStartS));
+    if (windowS != kInf) {
+        dropFront(acc, firstAtOrAfter(acc, meta.referencePose.tStartS - margin - accReach));
+        const std::size_t mDrop = firstAtOrAfter(margT, meta.referencePose.tStartS - margin - margReach);
+        dropFront(margT, mDrop);
+        dropFront(margQ, mDrop);
+    }
+    EmitState emit{ArmIkIntegrator(nominal.model, params.ik)};
+    double lastEmittedS = -kInf;
+    const auto emitFrom = [&](const WindowResult& w, double tUntil) {
+        for (std::size_t k = 0; k < w.inst.size(); ++k) {
+            const double t = w.inst[k].t;
+            if (t <= lastEmittedS || t >= tUntil) continue;
+            ReconstructedSample out = emitSample(w, k, nominal, params, emit);
+            lastEmittedS = t;
+            if (out.tS < meta.referencePose.tEndS) continue;
+            if (left) mirrorOutput(out);
+            if (!out.valid()) ++stats.invalidSamples;
+            ++stats.samples;
+            if (sink) sink(out);
+        }
+    };
+    while (true) {
+        // Pull robot samples until the window's end plus its margin is covered.
+        const std::size_t firstNew =
+            static_cast<std::size_t>(std::upper_bound(robot.begin(), robot.end(), lastEmittedS,
+                                                      [](double t, const RobotSample& r) { return t < r.t; }) -
+                                     robot.begin());
+        RobotSample r;
+        while ((firstNew >= robot.size() || robot.back().t < robot[firstNew].t + windowS + margin) && robotIn.next(r)) {
+            robot.push_back(r);
+        }
+        if (firstNew >= robot.size()) break;  // everything emitted
+        const double tUntil = robot[firstNew].t + windowS;
+        const double tLast = robot.back().t;
+        AccSample a;
+        while ((acc.empty() || acc.back().t <= tLast + accReach) && accIn.next(a)) acc.push_back(a);
+        MargSample m;
+        while ((margT.empty() || margT.back() <= tLast + margReach) && margIn.next(m)) {
+            const MargSample x = settled ? sensor.apply(m) : m;
+            margT.push_back(x.t);
+            margQ.push_back(feeder.feed(x));
+        }
+        noteHeld(robot.size(), acc.size(), margT.size());
+        // The window: the margin before its first unemitted sample, up to what was pulled.
+        const double tStart = robot[firstNew].t - margin;
+        const std::size_t r0 = firstAtOrAfter(robot, tStart);
+        const std::size_t a0 = firstAtOrAfter(acc, tStart - accReach);
+        const std::size_t m0 = firstAtOrAfter(margT, tStart - margReach);
+        const WindowResult w = processWindow(
+            std::span<const RobotSample>(robot).subspan(r0), std::span<const AccSample>(acc).subspan(a0),
+            std::span<const double>(margT).subspan(m0), std::span<const Eigen::Quaterniond>(margQ).subspan(m0),
+            nominal, cal, params);
+        ++stats.windows;
+        const bool last = robotIn.done() && tLast < tUntil;
+        emitFrom(w, last ? kInf : tUntil);
+        if (last) break;
+        // Keep what the next window's margin needs.
+        const double keepFrom = tUntil - margin;
+        dropFront(robot, firstAtOrAfter(robot, keepFrom));
+        dropFront(acc, firstAtOrAfter(acc, keepFrom - accReach));
+        const std::size_t mDrop = firstAtOrAfter(margT, keepFrom - margReach);
+        dropFront(margT, mDrop);
+        dropFront(margQ, mDrop);
+    }
+    if (left) stats.calibration.p_s_ref_r = mirrorVector(stats.calibration.p_s_ref_r);
+    return stats;
+}
+
+ReconstructionResult reconstructSession(const SessionData& session, const ReconstructionParams& params) {
+    ReconstructionResult result;
+    const StreamedReconstruction st = reconstructStreamed(
+        session.meta, memoryStreams(session), [&](const ReconstructedSample& s) { result.samples.push_back(s); },
+        params);
+    result.calibration = st.calibration;
+    result.invalidSamples = st.invalidSamples;
+    return result;
+}
+
+// --- OnlineReconstructor -----------------------------------------------------
+
+struct OnlineReconstructor::Feeder : MargFeeder {
+    using MargFeeder::MargFeeder;
+};
+
+struct OnlineReconstructor::Emitter : EmitState {
+    explicit Emitter(ArmIkIntegrator integrator) : EmitState{std::move(integrator)} {}
+};
 
 OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
     : m_meta(rightArmMeta(meta)),
@@ -682,7 +877,7 @@ OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
       m_params(params),
       m_nominal(nominalGeometry(m_meta)),
       m_feeder(std::make_shared<Feeder>(params.reconstruction)),
-      m_ik(m_nominal.model, params.reconstruction.ik) {
+      m_emitter(std::make_shared<Emitter>(ArmIkIntegrator(m_nominal.model, params.reconstruction.ik))) {
     if (!(params.latencyS >= 0.0) || !(params.windowS >= 1.0)) {
         throw std::invalid_argument("OnlineReconstructor: expected latencyS >= 0 and windowS >= 1 s");
     }
@@ -822,7 +1017,7 @@ std::vector<ReconstructedSample> OnlineReconstructor::update() {
     for (std::size_t k = 0; k < w.inst.size(); ++k) {
         const double t = w.inst[k].t;
         if (t <= m_lastEmittedS || t > tEmitUntil) continue;
-        ReconstructedSample s = emitSample(w, k, m_nominal, m_params.reconstruction, m_ik, m_running);
+        ReconstructedSample s = emitSample(w, k, m_nominal, m_params.reconstruction, *m_emitter);
         m_lastEmittedS = t;
         if (t < m_meta.referencePose.tEndS) continue;
         if (m_left) mirrorOutput(s);
@@ -832,19 +1027,21 @@ std::vector<ReconstructedSample> OnlineReconstructor::update() {
     return out;
 }
 
+ArmTrackPoint toTrackPoint(const ReconstructedSample& s) {
+    ArmTrackPoint p;
+    p.tS = s.tS;
+    p.qRad = s.qRad;
+    p.p_s_r = s.p_s_r;
+    p.p_hand_r = s.p_hand_r;
+    // Statistics (ROM, compensation) use only settled samples.
+    p.valid = s.valid() && (s.flags & kReconMargRecovering) == 0;
+    return p;
+}
+
 std::vector<ArmTrackPoint> toTrack(const ReconstructionResult& result) {
     std::vector<ArmTrackPoint> track;
     track.reserve(result.samples.size());
-    for (const auto& s : result.samples) {
-        ArmTrackPoint p;
-        p.tS = s.tS;
-        p.qRad = s.qRad;
-        p.p_s_r = s.p_s_r;
-        p.p_hand_r = s.p_hand_r;
-        // Statistics (ROM, compensation) use only settled samples.
-        p.valid = s.valid() && (s.flags & kReconMargRecovering) == 0;
-        track.push_back(p);
-    }
+    for (const auto& s : result.samples) track.push_back(toTrackPoint(s));
     return track;
 }
 

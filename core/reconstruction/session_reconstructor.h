@@ -32,6 +32,7 @@
 #include "core/session/session_data.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +74,11 @@ struct ReconstructionParams {
     /// Joints from the CLIK integration (Eqs. 1–2); false: plain closed form.
     bool integrate = true;
     ArmIkIntegrator::Params ik;
+    /// Offline sessions are processed in windows of this much output, s (plus
+    /// margins of offlineWindowMarginS() on both sides), so that memory stays
+    /// bounded whatever the session's length; the result equals one pass over
+    /// the whole session. ≤ 0 or infinite: one window (the whole session held).
+    double offlineWindowS = 60.0;
 };
 
 using ReconstructionFlags = std::uint32_t;
@@ -110,7 +116,52 @@ struct ReconstructionResult {
 
 /// @throws std::invalid_argument when the session cannot be calibrated (e.g. no
 ///         samples in the dock or reference-pose interval), naming what is missing.
+/// Runs reconstructStreamed() over the session in memory (windows included).
 ReconstructionResult reconstructSession(const SessionData& session, const ReconstructionParams& params = {});
+
+/// Pull sources of a session's three streams, each in increasing time:
+/// `next(sample)` fills the next sample and returns true, or false at the end.
+/// An empty function is an empty stream.
+struct SessionStreams {
+    std::function<bool(RobotSample&)> robot;
+    std::function<bool(AccSample&)> armAcc;
+    std::function<bool(MargSample&)> shoulderMarg;
+};
+
+/// Streams over a session in memory (which must outlive them).
+SessionStreams memoryStreams(const SessionData& session);
+
+/// What a streamed reconstruction reports besides its samples.
+struct StreamedReconstruction {
+    Calibration calibration;
+    std::size_t samples = 0;         ///< samples given to the sink
+    std::size_t invalidSamples = 0;  ///< of which not valid()
+    std::size_t windows = 0;         ///< windows processed
+    /// Most samples of each stream held at once (the calibration prefix — the
+    /// session up to the end of its reference pose — and then one window with
+    /// its margins): bounded by the window, whatever the session's length.
+    std::size_t maxRobotHeld = 0;
+    std::size_t maxAccHeld = 0;
+    std::size_t maxMargHeld = 0;
+};
+
+using ReconstructedSampleSink = std::function<void(const ReconstructedSample&)>;
+
+/// Margin processed on each side of an offline window, s: twice the reach of
+/// the smoothing windows an output sample depends on, plus 0.5 s (≈ 2.5 s
+/// with the default params).
+double offlineWindowMarginS(const ReconstructionParams& params);
+
+/// The offline reconstruction in windows (params.offlineWindowS): reads the
+/// streams as it goes, calibrates from the prefix up to the end of the
+/// reference pose, then gives every output sample (the same samples, in the
+/// same order, as reconstructSession) to `sink` as soon as it is final. Holds
+/// at most the calibration prefix and one window with its margins.
+/// @throws std::invalid_argument as reconstructSession; whatever the streams
+///         or the sink throw (e.g. io::FileFormatError) passes through.
+StreamedReconstruction reconstructStreamed(const SessionMeta& meta, const SessionStreams& streams,
+                                           const ReconstructedSampleSink& sink,
+                                           const ReconstructionParams& params = {});
 
 /// Live reconstruction, sample by sample (the application's path).
 ///
@@ -177,8 +228,8 @@ private:
     Calibration m_calibration;     ///< in the (possibly mirrored) processing frame
     Calibration m_calibrationOut;  ///< as reported
     std::string m_calibrationStatus = "waiting for the end of the reference pose";
-    ArmIkIntegrator m_ik;
-    bool m_running = false;
+    struct Emitter;
+    std::shared_ptr<Emitter> m_emitter;  ///< CLIK state and MARG-gap time, carried between updates
     double m_lastEmittedS = -1e300;
     std::size_t m_dropped = 0;
     StreamInputChecker m_input;
@@ -186,6 +237,8 @@ private:
 
 /// The track the analysis needs, from a reconstruction.
 std::vector<ArmTrackPoint> toTrack(const ReconstructionResult& result);
+/// One point of it (valid: a valid sample whose MARG is not re-converging).
+ArmTrackPoint toTrackPoint(const ReconstructedSample& sample);
 
 /// Roulette layout from meta.json (empty optionals when there is no exercise).
 RouletteLayout rouletteLayout(const SessionMeta& meta);

@@ -380,6 +380,64 @@ SessionData readSession(const std::filesystem::path& dir, const MetaTolerances& 
     return s;
 }
 
+// ---------------------------------------------------------------- streaming readers
+
+namespace {
+
+io::CsvReadOptions streamOptions(std::initializer_list<const char*> names) {
+    io::CsvReadOptions o;
+    for (const char* n : names) o.columns.push_back({n, false});
+    o.strictlyIncreasing = "t";
+    o.minRows = 1;
+    return o;
+}
+
+}  // namespace
+
+RobotCsvStream::RobotCsvStream(const std::filesystem::path& file)
+    : m_reader(file, streamOptions({"t", "px", "py", "pz", "qw", "qx", "qy", "qz"})) {}
+
+bool RobotCsvStream::next(RobotSample& s) {
+    if (!m_reader.next()) return false;
+    const auto v = m_reader.row();
+    s.t = v[0];
+    s.p_r_ee = Eigen::Vector3d(v[1], v[2], v[3]);
+    Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
+    const double norm = q.norm();
+    if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance)) {
+        throw FileFormatError(m_reader.fileName(), m_reader.line(),
+                              "expected a unit quaternion qw,qx,qy,qz (norm 1 +- " +
+                                  formatNumber(kQuaternionNormTolerance) + "), got norm " + formatNumber(norm));
+    }
+    q.coeffs() /= norm;
+    s.q_r_ee = q;
+    return true;
+}
+
+ArmAccCsvStream::ArmAccCsvStream(const std::filesystem::path& file)
+    : m_reader(file, streamOptions({"t", "ax", "ay", "az"})) {}
+
+bool ArmAccCsvStream::next(AccSample& s) {
+    if (!m_reader.next()) return false;
+    const auto v = m_reader.row();
+    s.t = v[0];
+    s.accMPerS2 = Eigen::Vector3d(v[1], v[2], v[3]);
+    return true;
+}
+
+ShoulderMargCsvStream::ShoulderMargCsvStream(const std::filesystem::path& file)
+    : m_reader(file, streamOptions({"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"})) {}
+
+bool ShoulderMargCsvStream::next(MargSample& s) {
+    if (!m_reader.next()) return false;
+    const auto v = m_reader.row();
+    s.t = v[0];
+    s.accMPerS2 = Eigen::Vector3d(v[1], v[2], v[3]);
+    s.gyrRadPerS = Eigen::Vector3d(v[4], v[5], v[6]);
+    s.magUT = Eigen::Vector3d(v[7], v[8], v[9]);
+    return true;
+}
+
 // ---------------------------------------------------------------- writing
 
 namespace {

@@ -71,6 +71,38 @@ std::vector<AccSample> parseArmAccCsv(std::string_view text, const std::string& 
 /// shoulder_marg.csv text. @throws io::FileFormatError naming `fileName`.
 std::vector<MargSample> parseShoulderMargCsv(std::string_view text, const std::string& fileName);
 
+// Streaming readers of the three streams, row by row in constant memory (an
+// hour-long session need not be held whole): the same columns, checks and
+// messages as the read*Csv functions above (≥ 1 row, strictly increasing t,
+// robot quaternions normalised). next() returns false at the end of the file.
+/// robot.csv, row by row. @throws io::FileFormatError (constructor and next()).
+class RobotCsvStream {
+public:
+    explicit RobotCsvStream(const std::filesystem::path& file);
+    bool next(RobotSample& out);
+
+private:
+    io::CsvRowReader m_reader;
+};
+/// arm_acc.csv, row by row. @throws io::FileFormatError.
+class ArmAccCsvStream {
+public:
+    explicit ArmAccCsvStream(const std::filesystem::path& file);
+    bool next(AccSample& out);
+
+private:
+    io::CsvRowReader m_reader;
+};
+/// shoulder_marg.csv, row by row. @throws io::FileFormatError.
+class ShoulderMargCsvStream {
+public:
+    explicit ShoulderMargCsvStream(const std::filesystem::path& file);
+    bool next(MargSample& out);
+
+private:
+    io::CsvRowReader m_reader;
+};
+
 /// Reads SESSION_DIR/{meta.json,robot.csv,arm_acc.csv,shoulder_marg.csv}.
 /// @throws io::FileFormatError (a missing folder or file included).
 SessionData readSession(const std::filesystem::path& dir, const MetaTolerances& tolerances = {});

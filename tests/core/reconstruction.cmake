@@ -9,6 +9,8 @@ target_sources(core_tests PRIVATE
   reconstruction/accuracy_eval.h
   reconstruction/clinic_accuracy_test.cpp
   reconstruction/session_accuracy_test.cpp
+  reconstruction/streaming_test.cpp
+  reconstruction/live_rom_test.cpp
 )
 
 if(ARMREHAB_BUILD_BENCHMARKS)

@@ -55,37 +55,80 @@ struct CommonOptions {
 };
 
 struct DirResult {
-    core::ReconstructionResult result;
+    core::StreamedReconstruction result;
     core::InputCheckResult input;
     bool forced = false;  ///< a wrong unit was found and --force given
 };
 
-/// Reads, checks the units (input_check.h) and reconstructs a session folder.
-/// A wrong unit stops with the checks' messages unless `force`; then the
+/// Reads (streamed, row by row), checks the units (input_check.h) and
+/// reconstructs a session folder in windows, giving each output sample to
+/// `sink` as it is produced: memory stays bounded whatever the session's
+/// length. The unit check sees every sample; it is decided at the end, so a
+/// wrong unit stops with the checks' messages (after the sink has seen the
+/// samples: the caller writes to a temporary file) unless `force`; then the
 /// problems are reported on stderr and the caller marks its output.
 DirResult reconstructDir(const QString& dir, const core::ReconstructionParams& params, bool force, CliIo& io,
-                         core::SessionMeta* metaOut) {
-    const core::SessionData session = core::readSession(std::filesystem::path(dir.toStdString()));
-    if (metaOut != nullptr) *metaOut = session.meta;
+                         core::SessionMeta* metaOut, const core::ReconstructedSampleSink& sink) {
+    const std::filesystem::path folder(dir.toStdString());
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) {
+        throw core::io::FileFormatError(folder.string(), 0,
+                                        "expected a session folder, got " +
+                                            std::string(std::filesystem::exists(folder, ec) ? "a file" : "nothing"));
+    }
+    const core::SessionMeta meta = core::readSessionMeta(folder / "meta.json");
+    if (metaOut != nullptr) *metaOut = meta;
+    core::RobotCsvStream robot(folder / "robot.csv");
+    core::ArmAccCsvStream acc(folder / "arm_acc.csv");
+    core::ShoulderMargCsvStream marg(folder / "shoulder_marg.csv");
+    core::StreamInputChecker checker;
+    core::SessionStreams streams;
+    streams.robot = [&](core::RobotSample& s) { return robot.next(s); };
+    streams.armAcc = [&](core::AccSample& s) {
+        if (!acc.next(s)) return false;
+        checker.addArmAcc(s);
+        return true;
+    };
+    streams.shoulderMarg = [&](core::MargSample& s) {
+        if (!marg.next(s)) return false;
+        checker.addShoulderMarg(s);
+        return true;
+    };
     DirResult out;
-    out.input = core::checkSessionInput(session);
-    const std::string folder = dir.toStdString();
+    const std::string name = dir.toStdString();
+    std::string reconstructionError;
+    try {
+        out.result = core::reconstructStreamed(meta, streams, sink, params);
+    } catch (const std::invalid_argument& e) {
+        reconstructionError = name + ": " + e.what();
+    }
+    // The unit check covers every sample (as checkSessionInput on the whole
+    // session): read what the reconstruction did not need.
+    {
+        core::RobotSample r;
+        while (robot.next(r)) {
+        }
+        core::AccSample a;
+        while (streams.armAcc(a)) {
+        }
+        core::MargSample m;
+        while (streams.shoulderMarg(m)) {
+        }
+    }
+    out.input.problems = checker.problems();
+    for (const auto& p : out.input.problems) out.input.flags |= p.flag;
     if (out.input.refused() && !force) {
         std::string msg;
         for (const auto& p : out.input.problems) {
-            if (p.refusal()) msg += (msg.empty() ? "" : "\n") + folder + "/" + p.message;
+            if (p.refusal()) msg += (msg.empty() ? "" : "\n") + name + "/" + p.message;
         }
         throw RunError(msg);
     }
     for (const auto& p : out.input.problems) {
-        io.err << "warning: " << QString::fromStdString(folder + "/" + p.message) << '\n';
+        io.err << "warning: " << QString::fromStdString(name + "/" + p.message) << '\n';
     }
+    if (!reconstructionError.empty()) throw RunError(reconstructionError);
     out.forced = out.input.refused();
-    try {
-        out.result = core::reconstructSession(session, params);
-    } catch (const std::invalid_argument& e) {
-        throw RunError(folder + ": " + e.what());
-    }
     return out;
 }
 
@@ -138,23 +181,43 @@ int runReconstruct(const QStringList& args, CliIo& io) {
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("reconstruct"), args, 1, 1);
     if (!parser.isSet(out)) throw UsageError("reconstruct: expected --out FILE.csv");
-    const DirResult dr = reconstructDir(parser.positionalArguments().first(),
-                                        paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
-                                        parser.isSet(common.force), io, nullptr);
-    const core::ReconstructionResult& result = dr.result;
-
-    core::io::CsvWriter writer(std::filesystem::path(parser.value(out).toStdString()),
-                               {"t", "q1", "q2", "q3", "q4", "q5", "sx", "sy", "sz"}, {9, true});
-    std::vector<core::io::CsvNumberFormat> formats(9, {9, true});
-    formats[0] = {6, true};
-    writer.setColumnFormats(formats);
-    for (const auto& s : result.samples) {
-        writer.writeRow({s.tS, s.qRad[0], s.qRad[1], s.qRad[2], s.qRad[3], s.qRad[4], s.p_s_r.x(), s.p_s_r.y(),
-                         s.p_s_r.z()});
+    // Rows are written as they are produced, to a temporary file that takes
+    // the output's name once the session has been read and checked whole.
+    const std::filesystem::path outPath(parser.value(out).toStdString());
+    const std::filesystem::path partial(outPath.string() + ".part");
+    DirResult dr;
+    {
+        core::io::CsvWriter writer(partial, {"t", "q1", "q2", "q3", "q4", "q5", "sx", "sy", "sz"}, {9, true});
+        std::vector<core::io::CsvNumberFormat> formats(9, {9, true});
+        formats[0] = {6, true};
+        writer.setColumnFormats(formats);
+        try {
+            dr = reconstructDir(parser.positionalArguments().first(),
+                                paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
+                                parser.isSet(common.force), io, nullptr, [&](const core::ReconstructedSample& s) {
+                                    writer.writeRow({s.tS, s.qRad[0], s.qRad[1], s.qRad[2], s.qRad[3], s.qRad[4],
+                                                     s.p_s_r.x(), s.p_s_r.y(), s.p_s_r.z()});
+                                });
+            writer.close();
+        } catch (...) {
+            // Nothing half-written keeps the output's name (the writer's
+            // destructor closes the removed file).
+            std::error_code ec;
+            std::filesystem::remove(partial, ec);
+            throw;
+        }
     }
-    writer.close();
+    {
+        std::error_code ec;
+        std::filesystem::rename(partial, outPath, ec);
+        if (ec) {
+            std::filesystem::remove(partial, ec);
+            throw RunError(outPath.string() + ": expected to write the output, got " + ec.message());
+        }
+    }
+    const core::StreamedReconstruction& result = dr.result;
     if (result.invalidSamples > 0) {
-        io.err << "reconstruct: " << result.invalidSamples << " of " << result.samples.size()
+        io.err << "reconstruct: " << result.invalidSamples << " of " << result.samples
                << " samples flagged (a sensor was missing for longer than the gap limit); written as nan\n";
     }
     io.err << "reconstruct: " << QString::fromStdString(describeSensor(result.calibration.sensor)) << '\n';
@@ -193,11 +256,14 @@ int runRom(const QStringList& args, CliIo& io) {
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("rom"), args, 1, 1);
     core::SessionMeta meta;
+    // The analysis needs the whole track, but only what it reads of each
+    // sample (core::ArmTrackPoint, as core::toTrack gives it).
+    std::vector<core::ArmTrackPoint> track;
     const DirResult dr = reconstructDir(parser.positionalArguments().first(),
                                         paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
-                                        parser.isSet(common.force), io, &meta);
-    const core::ReconstructionResult& result = dr.result;
-    const auto track = core::toTrack(result);
+                                        parser.isSet(common.force), io, &meta,
+                                        [&](const core::ReconstructedSample& s) { track.push_back(core::toTrackPoint(s)); });
+    const core::StreamedReconstruction& result = dr.result;
     const core::ExerciseResult ex =
         core::analyseExercise(track, result.calibration.p_s_ref_r, core::rouletteLayout(meta));
 
