@@ -769,15 +769,16 @@ void CoverageSphereWidget::paintEvent(QPaintEvent*) {
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
     const int textH = fontMetrics().height() + 4;
-    const double r = std::max(10.0, std::min((width() - 30) / 4.0, (height() - textH - 10) / 2.0));
-    const QPointF centres[2] = {QPointF(width() / 4.0, textH + r + 2), QPointF(3.0 * width() / 4.0, textH + r + 2)};
+    const double r = std::max(10.0, std::min((width() - 30) / 4.0, (height() - 2 * textH - 10) / 2.0));
+    const double cy = textH + (height() - textH) / 2.0;
+    const QPointF centres[2] = {QPointF(width() / 4.0, cy), QPointF(3.0 * width() / 4.0, cy)};
     const QString titles[2] = {tr("+z half (from above)"), tr("−z half (from below)")};
     for (int h = 0; h < 2; ++h) {
         p.setPen(QPen(palette().color(QPalette::Mid), 1.5));
         p.setBrush(palette().color(QPalette::AlternateBase));
         p.drawEllipse(centres[h], r, r);
         p.setPen(palette().color(QPalette::Text));
-        p.drawText(QRectF(centres[h].x() - r - 10, 0, 2 * r + 20, textH), Qt::AlignCenter, titles[h]);
+        p.drawText(QRectF(centres[h].x() - r - 10, cy - r - textH - 2, 2 * r + 20, textH), Qt::AlignCenter, titles[h]);
     }
     const auto project = [&](const Eigen::Vector3d& d, int& half) {
         half = d.z() >= 0.0 ? 0 : 1;

@@ -439,7 +439,7 @@ void CalibrationWizardTest::wizardEndToEndOnTheEmulators() {
     armParams.batteryMilliVolt = 3810;
     margParams.seed = 22;
     devices::shimmer::ShimmerEmulator armEmu(armParams, scripted(armMotion)), margEmu(margParams, scripted(margMotion));
-    const double speed = 8.0;
+    const double speed = 10.0;
     QTemporaryDir dir;
     devices::shimmer::ShimmerEmulatorPty armPty(armEmu, speed), margPty(margEmu, speed);
     armPty.open(dir.filePath(QStringLiteral("rfcomm-arm")));
@@ -452,8 +452,10 @@ void CalibrationWizardTest::wizardEndToEndOnTheEmulators() {
     pairing.addSerialPath(margPty.devicePath(), QStringLiteral("Shimmer3 emulator B"));
     QCOMPARE(int(pairing.candidates().size() >= 2), 1);
     CalibrationWizardLogic logic(setupFor(t, false));
+    double lastArmS = -1.0, lastMargS = -1.0;
     QObject::connect(&manager, &devices::DeviceManager::sample, &logic,
                      [&](devices::ShimmerRole role, const devices::ShimmerSample& s) {
+                         (role == devices::ShimmerRole::UpperArm ? lastArmS : lastMargS) = s.sessionTimeS;
                          const auto v = [](const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
                          if (role == devices::ShimmerRole::UpperArm)
                              logic.addArmAcc({s.sessionTimeS, v(s.value.accMPerS2)});
@@ -473,7 +475,10 @@ void CalibrationWizardTest::wizardEndToEndOnTheEmulators() {
     QVERIFY(QTest::qWaitFor([&] { return pairing.streaming(devices::ShimmerRole::UpperArm) && pairing.streaming(devices::ShimmerRole::Shoulder); }, 20000));
     QVERIFY(!wizard.currentPage()->isComplete());
     int blinksOk = 0;
-    QObject::connect(&pairing, &PairingLogic::blinkFinished, &logic, [&](devices::ShimmerRole, bool ok, const QString&) { blinksOk += ok; });
+    QObject::connect(&pairing, &PairingLogic::blinkFinished, &logic, [&](devices::ShimmerRole role, bool ok, const QString& msg) {
+        qInfo("blink %d ok %d: %s", int(role), int(ok), qPrintable(msg));
+        blinksOk += ok;
+    });
     QVERIFY(pairing.blink(devices::ShimmerRole::UpperArm));
     QVERIFY(pairing.blink(devices::ShimmerRole::Shoulder));
     QVERIFY(QTest::qWaitFor([&] { return blinksOk == 2; }, 20000));
@@ -484,9 +489,13 @@ void CalibrationWizardTest::wizardEndToEndOnTheEmulators() {
     QVERIFY(wizard.currentPage()->isComplete());
     QVERIFY(QTest::qWaitFor([&] { return pairing.batteryMilliVolt(devices::ShimmerRole::UpperArm) > 0 || true; }, 10));
 
+    // The script switches the replay, then waits until samples of the new part
+    // have arrived from both units (those already on the way belong to the old one).
     const auto replayFrom = [&](double sessionT) {
         *base = margPty.trueTimeS();
         *offset = sessionT;
+        const double from = *base + 0.3;
+        QVERIFY(QTest::qWaitFor([&] { return lastArmS > from && lastMargS > from; }, 10000));
     };
     // 2a. Gyroscope: the unit at rest (the dock part of the session).
     replayFrom(t.rotEnd + 0.3);
@@ -548,6 +557,7 @@ void CalibrationWizardTest::screenshotsOfEveryStepInEnglishAndSpanish() {
         pairing.setRobotEndpoint(QStringLiteral("localhost:47800"));
         pairing.startDiscovery(100);
         CalibrationWizardLogic logic(setupFor(t));
+        logic.setClock([] { return -1e9; });  // the steps are fed out of time order here: no link watch
         CalibrationWizard wizard(logic, &pairing);
         wizard.resize(820, 600);
         wizard.show();
