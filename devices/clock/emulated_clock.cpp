@@ -11,9 +11,11 @@ EmulatedClock::EmulatedClock(double speed, double stepS, QObject* parent)
     connect(&m_timer, &QTimer::timeout, this, &EmulatedClock::onTick);
 }
 
-void EmulatedClock::attach(std::function<bool()> hostHasUnread, std::function<void(double)> service) {
+void EmulatedClock::attach(std::function<bool()> hostHasUnread, std::function<void(double)> service,
+                           std::function<double()> nextDueS) {
     if (hostHasUnread) m_holdsFn.push_back(std::move(hostHasUnread));
     if (service) m_services.push_back(std::move(service));
+    if (nextDueS) m_nextDue.push_back(std::move(nextDueS));
 }
 
 void EmulatedClock::addHold(std::function<bool()> hostHasUnread) { m_holdsFn.push_back(std::move(hostHasUnread)); }
@@ -43,7 +45,12 @@ void EmulatedClock::onTick() {
         }
         for (const auto& s : m_services) s(m_nowS);
         if (held()) break;  // delivered now: the host reads it at this instant
-        m_nowS = std::min(m_nowS + m_stepS, target);
+        double next = std::min(m_nowS + m_stepS, target);
+        for (const auto& d : m_nextDue) {
+            const double due = d();
+            if (due > m_nowS && due < next) next = due;
+        }
+        m_nowS = next;
         ++m_steps;
     }
     // Caught up: wait for wall time; behind: come back at the next turn of the loop.

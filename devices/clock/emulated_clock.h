@@ -22,6 +22,8 @@
 // thread of the emulators and the host objects (one event loop).
 
 #include <QElapsedTimer>
+
+#include <algorithm>
 #include <QObject>
 #include <QTimer>
 
@@ -71,8 +73,11 @@ public:
     /// Emulated true time, s (0 until start()).
     [[nodiscard]] double nowS() const { return m_nowS; }
     /// A link: `hostHasUnread` true while the host has not read what the link
-    /// delivered; `service(now)` lets the emulator deliver what is due at now.
-    void attach(std::function<bool()> hostHasUnread, std::function<void(double nowS)> service);
+    /// delivered; `service(now)` lets the emulator deliver what is due at now;
+    /// `nextDueS()` (optional) the time of its next event (a delivery, a sample),
+    /// so the clock steps exactly there: deliveries are not rounded to a step.
+    void attach(std::function<bool()> hostHasUnread, std::function<void(double nowS)> service,
+                std::function<double()> nextDueS = {});
     /// An extra hold (e.g. the robot link's unread datagrams, seen from the host).
     void addHold(std::function<bool()> hostHasUnread);
     void start();
@@ -92,6 +97,7 @@ private:
     QTimer m_timer;
     std::vector<std::function<bool()>> m_holdsFn;
     std::vector<std::function<void(double)>> m_services;
+    std::vector<std::function<double()>> m_nextDue;
     std::uint64_t m_steps = 0, m_holds = 0;
 };
 

@@ -3,6 +3,7 @@
 
 #include <QNetworkDatagram>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,7 +38,15 @@ RobotSimulator::RobotSimulator(RobotSimParams params, RobotPath path, QObject* p
 
 void RobotSimulator::setClock(EmulatedClock* clock) {
     m_emulatedClock = clock;
-    if (clock) clock->attach(nullptr, [this](double now) { service(now); });
+    if (clock) {
+        clock->attach(nullptr, [this](double now) { service(now); },
+                      [this] {
+                          double due = static_cast<double>(m_sampleIndex) / m_params.rateHz;
+                          for (const Incoming& in : m_in) due = std::min(due, in.dueS);
+                          if (!m_out.empty()) due = std::min(due, m_out.begin()->first);
+                          return due;
+                      });
+    }
 }
 
 double RobotSimulator::trueTimeS() const {

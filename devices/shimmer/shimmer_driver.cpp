@@ -542,6 +542,7 @@ void ShimmerDriver::onReadyRead() {
     const QByteArray data = m_io->readAll();
     if (data.isEmpty()) return;
     const double arrival = nowS();
+    m_bytesRead += static_cast<std::uint64_t>(data.size());
     const auto bytes = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(data.constData()),
                                                      static_cast<std::size_t>(data.size()));
     if (m_capture) m_capture->write(CaptureRecord::Direction::DeviceToHost, static_cast<std::uint64_t>(m_captureClock.nsecsElapsed()), bytes);

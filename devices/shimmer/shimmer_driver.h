@@ -172,6 +172,8 @@ public:
     [[nodiscard]] const std::optional<shimmer::InquiryInfo>& inquiry() const { return m_inquiry; }
     [[nodiscard]] const ClockAligner& clockAligner() const { return m_aligner; }
     [[nodiscard]] QString lastError() const { return m_lastError; }
+    /// Bytes read from the link since construction (all connections).
+    [[nodiscard]] std::uint64_t bytesRead() const { return m_bytesRead; }
     /// Sensor bitmap for a role (§2.3).
     static std::uint32_t sensorsForRole(ShimmerRole role);
 
@@ -287,6 +289,7 @@ private:
     } m_ping;
     double m_completedSentS = 0.0;    // sentAtS of the command being completed
     std::uint64_t m_packetsThisLink = 0;
+    std::uint64_t m_bytesRead = 0;
     bool m_haveRwcOffset = false;
     std::int64_t m_rwcOffsetLo = 0, m_rwcOffsetHi = 0;  // RWC − packet ticks ∈ [lo, hi]
     int m_rwcContradictions = 0;

@@ -3,6 +3,7 @@
 
 #include <QFile>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -33,11 +34,26 @@ double ShimmerEmulatorPty::trueTimeS() const {
 
 void ShimmerEmulatorPty::setClock(EmulatedClock* clock) {
     m_emulatedClock = clock;
-    if (clock) clock->attach([this] { return hostHasUnread(); }, [this](double now) { service(now); });
+    if (clock) {
+        clock->attach([this] { return hostHasUnread(); }, [this](double now) { service(now); },
+                      [this] {
+                          double due = m_emulator.nextPacketTrueTimeS();
+                          if (!m_up.empty()) due = std::min(due, m_up.front().dueS);
+                          if (!m_down.empty()) due = std::min(due, m_down.front().dueS);
+                          if (m_reconnectAtS >= 0) due = std::min(due, m_reconnectAtS);
+                          return due;
+                      });
+    }
+}
+
+void ShimmerEmulatorPty::setHostReadCounter(std::function<std::uint64_t()> bytesRead) {
+    m_readCounter = std::move(bytesRead);
+    if (m_readCounter) m_readBase = m_readCounter() - m_written;
 }
 
 bool ShimmerEmulatorPty::hostHasUnread() const {
     if (m_slave < 0) return false;
+    if (m_readCounter) return m_readCounter() - m_readBase < m_written;
     int n = 0;
     return ::ioctl(m_slave, FIONREAD, &n) == 0 && n > 0;
 }
@@ -85,6 +101,7 @@ void ShimmerEmulatorPty::closePty() {
     m_out.clear();
     m_up.clear();
     m_down.clear();  // bytes in flight are lost with the link, as on RFCOMM
+    if (m_readCounter) m_readBase = m_readCounter() - m_written;  // and count as read
 }
 
 void ShimmerEmulatorPty::disconnectFor(double trueSeconds) {
@@ -165,7 +182,10 @@ void ShimmerEmulatorPty::flushOut() {
     }
     if (m_stallUntilS >= 0 && trueTimeS() < m_stallUntilS) return;
     const ssize_t n = ::write(m_master, m_out.data(), m_out.size());
-    if (n > 0) m_out.erase(m_out.begin(), m_out.begin() + n);
+    if (n > 0) {
+        m_out.erase(m_out.begin(), m_out.begin() + n);
+        m_written += static_cast<std::uint64_t>(n);
+    }
     m_writeNotifier->setEnabled(!m_out.empty());
 }
 

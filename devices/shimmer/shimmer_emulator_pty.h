@@ -29,6 +29,7 @@
 #include <QTimer>
 
 #include <deque>
+#include <functional>
 #include <memory>
 
 namespace armrehab::devices::shimmer {
@@ -57,7 +58,14 @@ public:
     /// must outlive this object.
     void setClock(EmulatedClock* clock);
     /// True while the host has not read every byte already delivered to the pty.
+    /// Without a read counter: bytes wait in the slave's input queue (the kernel
+    /// moves pty bytes to it asynchronously, so right after a write this can still
+    /// say no); with one (setHostReadCounter): the host's count of bytes read is
+    /// behind the bytes written — exact.
     [[nodiscard]] bool hostHasUnread() const;
+    /// The host's running count of bytes read from this pty (e.g. ShimmerDriver::bytesRead).
+    void setHostReadCounter(std::function<std::uint64_t()> bytesRead);
+    [[nodiscard]] std::uint64_t bytesWritten() const { return m_written; }
     [[nodiscard]] bool connected() const { return m_master >= 0; }
     [[nodiscard]] ShimmerEmulator& emulator() { return m_emulator; }
 
@@ -95,6 +103,8 @@ private:
     double m_lastUpDueS = -1e300, m_lastDownDueS = -1e300;
     LatencySampler m_latency;
     EmulatedClock* m_emulatedClock = nullptr;
+    std::function<std::uint64_t()> m_readCounter;
+    std::uint64_t m_written = 0, m_readBase = 0;
     double m_reconnectAtS = -1.0;
     double m_stallUntilS = -1.0;
 };
