@@ -51,6 +51,20 @@ QChartView* makeView(QChart* chart, QWidget* parent) {
     return view;
 }
 
+/// The chart's title as a label above it: Qt Charts elides a title that is
+/// wider than the chart (the Spanish displacement title at 1366 px); this one
+/// wraps.
+QLabel* makeTitleLabel(QWidget* parent) {
+    auto* label = new QLabel(parent);
+    label->setWordWrap(true);
+    label->setAlignment(Qt::AlignCenter);
+    QFont font = label->font();
+    font.setBold(true);
+    label->setFont(font);
+    label->setContentsMargins(4, 2, 4, 0);
+    return label;
+}
+
 QLabel* makeLegendLabel(QWidget* parent) {
     auto* label = new QLabel(parent);
     label->setTextFormat(Qt::RichText);
@@ -66,7 +80,7 @@ enum class Swatch { Line, DashedLine, Box };
 /// label wraps only between entries).
 QString legendEntry(const QColor& colour, Swatch swatch, const QString& name) {
     const QString glyph = swatch == Swatch::Box          ? QStringLiteral("&#9632;")
-                          : swatch == Swatch::DashedLine ? QStringLiteral("&#9476;&#9476;")
+                          : swatch == Swatch::DashedLine ? QStringLiteral("&#9549;&#9549;")
                                                          : QStringLiteral("&#9473;&#9473;");
     QString text = name.toHtmlEscaped();
     text.replace(QLatin1Char(' '), QStringLiteral("&nbsp;"));
@@ -117,11 +131,13 @@ JointAnglesChart::JointAnglesChart(const LivePlotModel& model, QWidget* parent) 
         m_series[j] = s;
     }
     m_view = makeView(m_chart, this);
+    m_title = makeTitleLabel(this);
     m_legend = makeLegendLabel(this);
     m_empty = makeEmptyLabel(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
+    layout->addWidget(m_title);
     layout->addWidget(m_view, 1);
     layout->addWidget(m_legend);
     layout->addWidget(m_empty);
@@ -130,7 +146,7 @@ JointAnglesChart::JointAnglesChart(const LivePlotModel& model, QWidget* parent) 
 }
 
 void JointAnglesChart::retranslate() {
-    m_chart->setTitle(tr("Joint angles, last %1 s").arg(m_model.params().windowS, 0, 'f', 0));
+    m_title->setText(tr("Joint angles, last %1 s").arg(m_model.params().windowS, 0, 'f', 0));
     m_xAxis->setTitleText(tr("Time (s)"));
     m_yAxis->setTitleText(tr("Angle (°)"));
     QStringList entries;
@@ -205,11 +221,13 @@ RomChart::RomChart(const LivePlotModel& model, QWidget* parent) : QWidget(parent
     m_series->attachAxis(m_jointAxis);
     m_series->attachAxis(m_degAxis);
     m_view = makeView(m_chart, this);
+    m_title = makeTitleLabel(this);
     m_legend = makeLegendLabel(this);
     m_empty = makeEmptyLabel(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
+    layout->addWidget(m_title);
     layout->addWidget(m_view, 1);
     layout->addWidget(m_legend);
     layout->addWidget(m_empty);
@@ -220,7 +238,7 @@ RomChart::RomChart(const LivePlotModel& model, QWidget* parent) : QWidget(parent
 QBarSet* RomChart::previousSet() const { return m_previousShown ? m_previous : nullptr; }
 
 void RomChart::retranslate() {
-    m_chart->setTitle(tr("Range of motion so far (°)"));
+    m_title->setText(tr("Range of motion so far (°)"));
     m_current->setLabel(tr("This trial"));
     const auto& previous = m_model.previousSession();
     if (previous && previous->startedAt.isValid()) {
@@ -315,11 +333,13 @@ DisplacementChart::DisplacementChart(const LivePlotModel& model, QWidget* parent
         s->attachAxis(m_yAxis);
     }
     m_view = makeView(m_chart, this);
+    m_title = makeTitleLabel(this);
     m_legend = makeLegendLabel(this);
     m_empty = makeEmptyLabel(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
+    layout->addWidget(m_title);
     layout->addWidget(m_view, 1);
     layout->addWidget(m_legend);
     layout->addWidget(m_empty);
@@ -328,7 +348,7 @@ DisplacementChart::DisplacementChart(const LivePlotModel& model, QWidget* parent
 }
 
 void DisplacementChart::retranslate() {
-    m_chart->setTitle(tr("Shoulder displacement from the reference position (cm)"));
+    m_title->setText(tr("Shoulder displacement from the reference position (cm)"));
     m_xAxis->setTitleText(tr("Time (s)"));
     m_yAxis->setTitleText(tr("cm"));
     m_series->setName(tr("Shoulder displacement"));

@@ -43,6 +43,8 @@ public:
     /// The legend under the chart (rich text, wraps between entries; the
     /// chart's own one-row legend, which elides names, is hidden).
     [[nodiscard]] QLabel* legend() const { return m_legend; }
+    /// The title above the chart (wraps; the chart's own title, which elides, is empty).
+    [[nodiscard]] QLabel* title() const { return m_title; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -57,6 +59,7 @@ private:
     QValueAxis* m_yAxis = nullptr;
     QLabel* m_empty = nullptr;
     QLabel* m_legend = nullptr;
+    QLabel* m_title = nullptr;
     QList<QPointF> m_points;
 };
 
@@ -76,6 +79,8 @@ public:
     /// The legend under the chart (rich text, wraps between entries; the
     /// chart's own one-row legend, which elides names, is hidden).
     [[nodiscard]] QLabel* legend() const { return m_legend; }
+    /// The title above the chart (wraps; the chart's own title, which elides, is empty).
+    [[nodiscard]] QLabel* title() const { return m_title; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -94,6 +99,7 @@ private:
     QValueAxis* m_degAxis = nullptr;
     QLabel* m_empty = nullptr;
     QLabel* m_legend = nullptr;
+    QLabel* m_title = nullptr;
 };
 
 /// Shoulder displacement (cm) over the window, with the caution and alert
@@ -111,6 +117,8 @@ public:
     /// The legend under the chart (rich text, wraps between entries; the
     /// chart's own one-row legend, which elides names, is hidden).
     [[nodiscard]] QLabel* legend() const { return m_legend; }
+    /// The title above the chart (wraps; the chart's own title, which elides, is empty).
+    [[nodiscard]] QLabel* title() const { return m_title; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -127,6 +135,7 @@ private:
     QValueAxis* m_yAxis = nullptr;
     QLabel* m_empty = nullptr;
     QLabel* m_legend = nullptr;
+    QLabel* m_title = nullptr;
     QList<QPointF> m_points;
 };
 

@@ -341,6 +341,16 @@ private slots:
                                     .arg(legend->minimumSizeHint().width())
                                     .arg(legend->width())));
         };
+        // The titles wrap too: each is as tall as its text needs.
+        for (QLabel* title : {panel.anglesChart()->title(), panel.romChart()->title(), panel.displacementChart()->title()}) {
+            QVERIFY(title != nullptr && !title->text().isEmpty());
+            QVERIFY2(title->heightForWidth(title->width()) <= title->height(),
+                     qPrintable(QStringLiteral("title \"%1\" at %2 px wide: expected %3 px of text to fit, got %4 px")
+                                    .arg(title->text())
+                                    .arg(title->width())
+                                    .arg(title->heightForWidth(title->width()))
+                                    .arg(title->height())));
+        }
         check(panel.anglesChart()->legend(), angleNames, "joint angles");
         check(panel.romChart()->legend(), romNames, "ROM");
         check(panel.displacementChart()->legend(), displacementNames, "displacement");
