@@ -20,6 +20,7 @@ foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
     add_subdirectory(${feature})
   endif()
 endforeach()
+add_subdirectory(bench)
 
 add_executable(ui_main_window_offscreen_tests main_window_offscreen_test.cpp)
 set_target_properties(ui_main_window_offscreen_tests PROPERTIES AUTOMOC ON)
