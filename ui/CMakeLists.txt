@@ -58,8 +58,10 @@ qt_add_translations(armrehab_ui_resources
 # (ui/<feature>/CMakeLists.txt defines armrehab_ui_<feature>), so a feature and
 # its tests build without the rest of the window. armrehab_ui is the window that
 # puts them together.
-set(ARMREHAB_UI_FEATURES view3d live accounts patients settings game plots alerts session
-    calibration report history export
+# Order matters: a feature links the ones before it (session uses game,
+# export and calibration).
+set(ARMREHAB_UI_FEATURES view3d live accounts patients settings game plots alerts
+    calibration report history export session
   CACHE INTERNAL "ui feature folders, each a library armrehab_ui_<feature>")
 foreach(feature IN LISTS ARMREHAB_UI_FEATURES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")

@@ -15,7 +15,12 @@
 #include "ui/live/simulated_patient_player.h"
 #include "ui/plots/live_plots_widget.h"
 #include "ui/plots/previous_rom.h"
+#include "ui/export/export_dialog.h"
 #include "ui/game/roulette_game.h"
+#include "ui/history/history_logic.h"
+#include "ui/history/history_view.h"
+#include "ui/report/report_printing.h"
+#include "ui/report/report_renderer.h"
 #include "ui/game/roulette_widget.h"
 #include "ui/game/roulette_window.h"
 #include "ui/patients/patient_browser.h"
@@ -36,6 +41,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
+#include <QFileDialog>
 #include <QIcon>
 #include <QKeySequence>
 #include <QLabel>
@@ -49,6 +55,7 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTranslator>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -234,6 +241,7 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     connect(&session, &AccountSession::locked, this, [this]() { m_pages->setCurrentWidget(m_lockedNotice); });
     connect(&session, &AccountSession::unlocked, this, [this]() { m_pages->setCurrentWidget(m_tabs); });
     connect(m_settings, &AppSettings::changed, this, &MainWindow::applySettings);
+    connect(m_settings, &AppSettings::languageChanged, this, &MainWindow::switchLanguage);
     applySettings(m_settings->values());
     retranslate();
     onLoggedOut();
@@ -269,8 +277,15 @@ void MainWindow::buildPatientViews(db::Repository& repository) {
     m_editor = new PatientEditor(repository, &QDate::currentDate, m_patientViews);
     m_editorWidget = new PatientEditorWidget(*m_editor, record);
     m_history = new SessionHistoryWidget(repository, record);
+    m_progressLogic = new HistoryLogic(repository, m_patientViews);
+    m_progressView = new HistoryView(*m_progressLogic, record);
+    m_progressView->setObjectName(QStringLiteral("progressView"));
     record->addTab(m_editorWidget, tr("Record"));
     record->addTab(m_history, tr("History"));
+    record->addTab(m_progressView, tr("Progress"));
+    connect(m_progressLogic, &HistoryLogic::sessionActivated, this, &MainWindow::openStoredSession);
+    connect(m_progressLogic, &HistoryLogic::errorOccurred, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
     rightLayout->addWidget(record, 1);
     m_startForPatient = new QPushButton(tr("Start a session for this patient"), right);
     m_startForPatient->setObjectName(QStringLiteral("startSessionForPatient"));
@@ -289,9 +304,12 @@ void MainWindow::buildPatientViews(db::Repository& repository) {
         const db::Patient p = m_editor->draft();
         const QString name = p.givenName + QLatin1Char(' ') + p.familyName;
         m_history->setPatient(id, name);
+        m_progressLogic->setPatient(id);
+        m_progressLogic->reload();
         m_sessionPage->setPatient(id, name, p.upperArmLengthM.value_or(0.30), p.forearmLengthM.value_or(0.25),
                                   p.affectedSide);
         m_startForPatient->setEnabled(true);
+        updatePatientActions();
     };
     connect(m_patientList, &PatientListWidget::currentPatientChanged, this, choose);
     connect(m_patientList, &PatientListWidget::patientActivated, this, choose);
@@ -304,20 +322,12 @@ void MainWindow::buildPatientViews(db::Repository& repository) {
         m_browser->refresh();
         choose(id);
     });
-    connect(m_history, &SessionHistoryWidget::sessionActivated, this, [this](qint64 sessionId) {
-        db::Repository* repo = m_accounts->session().repository();
-        if (repo == nullptr) return;
-        try {
-            SessionSummaryDialog dialog(*repo, sessionId, this);
-            dialog.exec();
-        } catch (const std::exception& e) {
-            statusBar()->showMessage(tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())), 10000);
-        }
-    });
+    connect(m_history, &SessionHistoryWidget::sessionActivated, this, &MainWindow::openStoredSession);
     connect(m_startForPatient, &QPushButton::clicked, this, [this]() { m_tabs->setCurrentWidget(m_sessionPage); });
     connect(m_runner, &SessionRunner::phaseChanged, m_history, [this](SessionPhase phase) {
         if (phase == SessionPhase::TrialSummary || phase == SessionPhase::Finished || phase == SessionPhase::Aborted) {
             m_history->refresh();
+            if (m_progressLogic) m_progressLogic->reload();
         }
     });
     m_browser->refresh();
@@ -332,6 +342,44 @@ void MainWindow::destroyPatientViews() {
     m_editorWidget = nullptr;
     m_history = nullptr;
     m_startForPatient = nullptr;
+    m_progressLogic = nullptr;
+    m_progressView = nullptr;
+    updatePatientActions();
+}
+
+void MainWindow::openStoredSession(qint64 sessionId) {
+    db::Repository* repo = m_accounts->session().repository();
+    if (repo == nullptr) return;
+    try {
+        SessionSummaryDialog dialog(*repo, sessionId, this, m_editor ? m_editor->patientId() : 0);
+        dialog.exec();
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())), 10000);
+    }
+}
+
+void MainWindow::updatePatientActions() {
+    const bool patient = m_editor != nullptr && m_editor->patientId() > 0 && m_progressLogic != nullptr;
+    for (QAction* a : {m_printReport, m_exportReportPdf, m_exportResearch})
+        if (a) a->setEnabled(patient);
+}
+
+namespace {
+
+ReportOptions reportOptions() {
+    ReportOptions o;
+    o.clinicName = QSettings().value(QStringLiteral("report/clinic_name")).toString();
+    o.locale = QLocale();
+    o.pageSize = reportPageSize(QSettings().value(QStringLiteral("report/page"), QStringLiteral("a4")).toString());
+    return o;
+}
+
+}  // namespace
+
+void MainWindow::writeProgressReport(const QString& pdfPath) {
+    if (m_progressLogic == nullptr) throw std::runtime_error("no patient is open");
+    const ReportRenderer report(m_progressLogic->data(), reportOptions());
+    exportReportPdf(report, pdfPath);
 }
 
 void MainWindow::onLoggedIn() {
@@ -499,6 +547,40 @@ void MainWindow::createActions() {
     quit->setShortcut(QKeySequence::Quit);
     quit->setObjectName(QStringLiteral("actionQuit"));
 
+    QMenu* patient = menuBar()->addMenu(tr("Pa&tient"));
+    remember(patient, QT_TR_NOOP("Pa&tient"));
+    patient->setObjectName(QStringLiteral("menuPatient"));
+    m_printReport = patient->addAction(tr("&Print Progress Report…"), this, [this]() {
+        if (m_progressLogic == nullptr) return;
+        const ReportRenderer report(m_progressLogic->data(), reportOptions());
+        previewReport(report, this);
+    });
+    remember(m_printReport, QT_TR_NOOP("&Print Progress Report…"));
+    m_printReport->setObjectName(QStringLiteral("actionPrintReport"));
+    m_printReport->setShortcut(QKeySequence::Print);
+    m_exportReportPdf = patient->addAction(tr("Export Progress Report as P&DF…"), this, [this]() {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export the progress report"),
+                                                          QDir::home().filePath(tr("progress-report.pdf")),
+                                                          tr("PDF documents (*.pdf)"));
+        if (path.isEmpty()) return;
+        try {
+            writeProgressReport(path);
+            statusBar()->showMessage(tr("Progress report written to %1").arg(QDir::toNativeSeparators(path)), 10000);
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, tr("Export the progress report"), QString::fromUtf8(e.what()));
+        }
+    });
+    remember(m_exportReportPdf, QT_TR_NOOP("Export Progress Report as P&DF…"));
+    m_exportReportPdf->setObjectName(QStringLiteral("actionExportReportPdf"));
+    m_exportResearch = patient->addAction(tr("Export &Research Data…"), this, [this]() {
+        db::Repository* repo = m_accounts->session().repository();
+        if (repo == nullptr || m_editor == nullptr || m_editor->patientId() <= 0) return;
+        ExportDialog::forPatient(*repo, m_editor->patientId(), this)->open();
+    });
+    remember(m_exportResearch, QT_TR_NOOP("Export &Research Data…"));
+    m_exportResearch->setObjectName(QStringLiteral("actionExportResearch"));
+    updatePatientActions();
+
     QMenu* session = menuBar()->addMenu(tr("&Session"));
     remember(session, QT_TR_NOOP("&Session"));
     session->setObjectName(QStringLiteral("menuSession"));
@@ -553,8 +635,42 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) retranslate();
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        // After every widget has had its own LanguageChange.
+        QMetaObject::invokeMethod(this, &MainWindow::rebuildPatientViewsForLanguage, Qt::QueuedConnection);
+    }
     QMainWindow::changeEvent(event);
+}
+
+void MainWindow::switchLanguage(const QString& languageCode) {
+    // Replace, not add: the previous language's translators go first.
+    for (QTranslator* old : qApp->findChildren<QTranslator*>(Qt::FindDirectChildrenOnly)) {
+        QCoreApplication::removeTranslator(old);
+        delete old;
+    }
+    QLocale::setDefault(languageCode == QLatin1String("es") ? QLocale(QLocale::Spanish, QLocale::Spain)
+                                                            : QLocale(QLocale::English, QLocale::UnitedStates));
+    // removeTranslator (from Spanish) and installTranslator (to Spanish) each
+    // send every widget a LanguageChange.
+    installTranslations(*qApp, languageCode);
+}
+
+void MainWindow::rebuildPatientViewsForLanguage() {
+    // The patient widgets set their texts once: rebuild them, on the same
+    // patient. Unsaved edits are never thrown away for a language: the views
+    // then change language at the next log-in.
+    db::Repository* repo = m_accounts->session().repository();
+    if (repo == nullptr || m_patientViews == nullptr || (m_editor != nullptr && m_editor->isModified())) return;
+    const qint64 patient = m_editor != nullptr ? m_editor->patientId() : 0;
+    const bool patientsShown = m_tabs->currentWidget() == m_patientsTab;
+    buildPatientViews(*repo);
+    if (patient > 0 && m_editor->load(patient)) {
+        const db::Patient p = m_editor->draft();
+        m_history->setPatient(patient, p.givenName + QLatin1Char(' ') + p.familyName);
+        m_startForPatient->setEnabled(true);
+    }
+    if (patientsShown) m_tabs->setCurrentWidget(m_patientsTab);
 }
 
 void MainWindow::retranslate() {

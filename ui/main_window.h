@@ -50,6 +50,8 @@ class PatientListWidget;
 class PatientEditor;
 class PatientEditorWidget;
 class SessionHistoryWidget;
+class HistoryLogic;
+class HistoryView;
 struct ArmFrame;
 struct DeviceSetup;
 struct SettingsValues;
@@ -87,6 +89,16 @@ public:
     PatientEditor* patientEditor() const { return m_editor; }
     PatientEditorWidget* patientEditorWidget() const { return m_editorWidget; }
     SessionHistoryWidget* sessionHistory() const { return m_history; }
+    /// The patient's progress (ROM over sessions, FMA) on the patient page.
+    HistoryLogic* progressLogic() const { return m_progressLogic; }
+    HistoryView* progressView() const { return m_progressView; }
+    /// The patient menu's report and export actions (enabled with a patient).
+    QAction* printReportAction() const { return m_printReport; }
+    QAction* exportReportPdfAction() const { return m_exportReportPdf; }
+    QAction* exportResearchAction() const { return m_exportResearch; }
+    /// Writes the current patient's progress report as PDF (the action's work
+    /// without the file dialog). @throws std::runtime_error naming the file.
+    void writeProgressReport(const QString& pdfPath);
 
     /// Replaces the virtual patient with a live session on real devices (or
     /// their emulators), recorded as it runs. Problems are shown in the status
@@ -111,6 +123,12 @@ private:
     void applySettings(const SettingsValues& values);
     void openSettings();
     void retranslate();
+    /// Installs `languageCode`'s translations now (the settings' language):
+    /// every widget gets a LanguageChange; the patient views are rebuilt.
+    void switchLanguage(const QString& languageCode);
+    void rebuildPatientViewsForLanguage();
+    void updatePatientActions();
+    void openStoredSession(qint64 sessionId);
 
     db::Database& m_database;
     std::unique_ptr<AccountsController> m_accounts;
@@ -126,6 +144,11 @@ private:
     PatientEditorWidget* m_editorWidget = nullptr;
     SessionHistoryWidget* m_history = nullptr;
     QPushButton* m_startForPatient = nullptr;
+    HistoryLogic* m_progressLogic = nullptr;
+    HistoryView* m_progressView = nullptr;
+    QAction* m_printReport = nullptr;
+    QAction* m_exportReportPdf = nullptr;
+    QAction* m_exportResearch = nullptr;
     View3DPanel* m_view3d = nullptr;
     LivePlotsPanel* m_plots = nullptr;
     CompensationMonitor* m_monitor = nullptr;

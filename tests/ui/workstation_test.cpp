@@ -26,13 +26,18 @@
 #include "ui/session/session_runner.h"
 #include "ui/session/trial_summary_widget.h"
 #include "ui/session/virtual_session.h"
+#include "ui/history/history_view.h"
+#include "ui/settings/app_settings.h"
 
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QLocale>
+#include <QMenuBar>
+#include <QProcess>
 #include <QPushButton>
+#include <QFile>
 #include <QSet>
 #include <QSettings>
 #include <QTabWidget>
@@ -74,6 +79,55 @@ class WorkstationTest : public QObject {
     Q_OBJECT
 
 private slots:
+    void the_language_changes_at_once_from_the_settings() {
+        // English at start; the therapist picks Español in the settings and the
+        // open window speaks Spanish at once (menus, tabs, the rebuilt patient
+        // page), then English again.
+        QTemporaryDir dir;
+        db::Database database =
+            db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
+        ui::MainWindow window(database);
+        window.resize(1366, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        db::Actor actor;
+        actor.name = QStringLiteral("ana");
+        window.logInAs(actor, QStringLiteral("Ana García"));
+        auto* tabs = window.findChild<QTabWidget*>(QStringLiteral("workspace"));
+        QVERIFY(tabs != nullptr);
+        const QString mw = QStringLiteral("armrehab::ui::MainWindow");
+        auto tabTexts = [&] {
+            QStringList t;
+            for (int i = 0; i < tabs->count(); ++i) t << tabs->tabText(i);
+            return t;
+        };
+        auto startButtonText = [&] {
+            auto* b = window.findChild<QPushButton*>(QStringLiteral("startSessionForPatient"));
+            return b ? b->text() : QString();
+        };
+        QVERIFY(tabTexts().contains(QStringLiteral("&Patients")));
+        QCOMPARE(startButtonText(), QStringLiteral("Start a session for this patient"));
+
+        ui::SettingsValues values = window.settings()->values();
+        values.language = QStringLiteral("es");
+        QVERIFY(window.settings()->apply(values).empty());
+        QTRY_VERIFY(tabTexts().contains(QStringLiteral("&Pacientes")));
+        QTRY_COMPARE(startButtonText(), QStringLiteral("Iniciar una sesión para este paciente"));
+        QVERIFY(!window.menuBar()->actions().isEmpty());
+        QCOMPARE(window.menuBar()->actions().first()->text(),
+                 QCoreApplication::translate(qPrintable(mw), "&File"));
+        QVERIFY(window.menuBar()->actions().first()->text() != QStringLiteral("&File"));
+        g_language = QStringLiteral("es");
+        shoot(&window, QStringLiteral("workstation-language-switched"));
+
+        values.language = QStringLiteral("en");
+        QVERIFY(window.settings()->apply(values).empty());
+        QTRY_VERIFY(tabTexts().contains(QStringLiteral("&Patients")));
+        QTRY_COMPARE(startButtonText(), QStringLiteral("Start a session for this patient"));
+        QCOMPARE(window.menuBar()->actions().first()->text(), QStringLiteral("&File"));
+        g_language = QStringLiteral("en");
+    }
+
     void a_therapists_day_from_first_run_to_stored_results_data() {
         QTest::addColumn<QString>("language");
         QTest::newRow("en") << QStringLiteral("en");
@@ -266,11 +320,29 @@ private slots:
         window.workspace()->setCurrentWidget(window.patientsTab());
         QCOMPARE(window.sessionHistory()->model()->rowCount(), 1);
         shoot(&window, QStringLiteral("patient-history"));
-        ui::SessionSummaryDialog summaryDialog(repo, runner->sessionId(), &window);
+        ui::SessionSummaryDialog summaryDialog(repo, runner->sessionId(), &window, patientId);
         QCOMPARE(summaryDialog.trialCount(), 2);
+        QVERIFY(summaryDialog.findChild<QPushButton*>(QStringLiteral("exportSession")) != nullptr);
         summaryDialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&summaryDialog));
         shoot(&summaryDialog, QStringLiteral("session-summary-dialog"));
+
+        // 7. Progress on the patient page and the printed report of the day.
+        QVERIFY(window.progressView() != nullptr);
+        QVERIFY(window.printReportAction()->isEnabled());
+        QVERIFY(window.exportResearchAction()->isEnabled());
+        const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+        window.writeProgressReport(pdf);
+        QFile file(pdf);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.read(5), QByteArray("%PDF-"));
+        QProcess text;
+        text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+        QVERIFY2(text.waitForFinished(60000), "pdftotext (poppler-utils) is needed");
+        const QString body = QString::fromUtf8(text.readAllStandardOutput());
+        QVERIFY2(body.contains(QStringLiteral("Muñoz")) && body.contains(QStringLiteral("HC-2026-0042")),
+                 qPrintable(body.left(600)));
+        test::saveScreenshot(window.progressView(), QStringLiteral("patient-progress-") + g_language);
     }
 };
 

@@ -16,7 +16,9 @@ add_library(armrehab_ui_session STATIC
 set_target_properties(armrehab_ui_session PROPERTIES AUTOMOC ON)
 target_link_libraries(armrehab_ui_session
   PUBLIC armrehab_ui_live armrehab_core armrehab_devices armrehab_db Qt6::Widgets)
-if(TARGET armrehab_ui_game)
-  target_link_libraries(armrehab_ui_session PUBLIC armrehab_ui_game)
-endif()
+foreach(feature game export calibration)
+  if(TARGET armrehab_ui_${feature})
+    target_link_libraries(armrehab_ui_session PUBLIC armrehab_ui_${feature})
+  endif()
+endforeach()
 armrehab_set_warnings(armrehab_ui_session)

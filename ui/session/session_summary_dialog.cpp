@@ -2,16 +2,19 @@
 #include "ui/session/session_summary_dialog.h"
 
 #include "db/repository.h"
+#include "ui/export/export_dialog.h"
 #include "ui/session/trial_summary_widget.h"
 
 #include <QDialogButtonBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace armrehab::ui {
 
-SessionSummaryDialog::SessionSummaryDialog(db::Repository& repository, qint64 sessionId, QWidget* parent)
+SessionSummaryDialog::SessionSummaryDialog(db::Repository& repository, qint64 sessionId, QWidget* parent,
+                                           qint64 patientId)
     : QDialog(parent) {
     setObjectName(QStringLiteral("sessionSummaryDialog"));
     setWindowTitle(tr("Session summary"));
@@ -41,6 +44,14 @@ SessionSummaryDialog::SessionSummaryDialog(db::Repository& repository, qint64 se
     layout->addWidget(tabs, 1);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    if (patientId > 0 && !trials.empty()) {
+        QPushButton* exportButton = buttons->addButton(tr("&Export…"), QDialogButtonBox::ActionRole);
+        exportButton->setObjectName(QStringLiteral("exportSession"));
+        exportButton->setToolTip(tr("Research formats: CSV, OpenSim (.mot, .sto, .trc), HL7 FHIR"));
+        connect(exportButton, &QPushButton::clicked, this, [this, &repository, patientId, sessionId]() {
+            ExportDialog::forStoredSession(repository, patientId, sessionId, this)->open();
+        });
+    }
     layout->addWidget(buttons);
     resize(900, 640);
 }

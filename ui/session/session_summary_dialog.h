@@ -16,8 +16,10 @@ class SessionSummaryDialog : public QDialog {
     Q_OBJECT
 
 public:
+    /// `patientId` (> 0) adds "Export…" (research formats, ExportDialog).
     /// @throws db::NotFoundError for an unknown session.
-    SessionSummaryDialog(db::Repository& repository, qint64 sessionId, QWidget* parent = nullptr);
+    SessionSummaryDialog(db::Repository& repository, qint64 sessionId, QWidget* parent = nullptr,
+                         qint64 patientId = 0);
     [[nodiscard]] int trialCount() const { return m_trials; }
 
 private:

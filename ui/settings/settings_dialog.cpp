@@ -112,7 +112,7 @@ SettingsDialog::SettingsDialog(AppSettings& settings, QWidget* parent) : QDialog
     auto* general = new QGroupBox(tr("General"), this);
     auto* generalForm = new QFormLayout(general);
     generalForm->addRow(tr("La&nguage:"), withMessage(m_language, m_languageError, general));
-    auto* languageNote = new QLabel(tr("A new language takes effect at the next start."), general);
+    auto* languageNote = new QLabel(tr("The new language applies as soon as the settings are saved."), general);
     languageNote->setWordWrap(true);
     generalForm->addRow(QString(), languageNote);
     generalForm->addRow(tr("&Lock the screen after:"), withMessage(m_idleLock, m_idleLockError, general));

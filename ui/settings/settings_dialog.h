@@ -2,7 +2,7 @@
 #pragma once
 // The settings dialog: shows an AppSettings, validates as the user types
 // (the message next to the field, OK disabled while invalid) and applies on OK.
-// A new language takes effect at the next start (the dialog says so).
+// A new language applies at once (the window installs it on AppSettings::languageChanged).
 
 #include "ui/settings/app_settings.h"
 
