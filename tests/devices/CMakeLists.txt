@@ -12,6 +12,10 @@ add_executable(devices_tests
   live_session_object_test.cpp
   reconnect_test.cpp
   session_motion_test.cpp
+  shimmer_led_test.cpp
+  clock_alignment_test.cpp
+  soak_test.cpp
+  crc_fault_recovery_test.cpp
   fuzz/fuzz_targets.cpp
   fuzz/fuzz_targets.h
   wait_for.h

@@ -21,6 +21,7 @@ namespace {
 
 struct Result {
     double maxErrAfterFitS = 0;
+    std::size_t checked = 0;  // samples compared with truth (after the first fit)
     double driftPpm = 0;
 };
 
@@ -37,8 +38,11 @@ Result run(double skewPpm, double rateHz, double durationS, std::uint64_t seed) 
         double delay = dMin + jitter(rng);
         if (u01(rng) < 0.02) delay += 0.03 + 0.05 * u01(rng);
         aligner.observe(d, t + delay);
-        if (aligner.hasDriftFit() && t > 10.0) {
+        if (t > 10.0) {
+            // From 10 s on the fit must exist (minFitSpanS = 4 s): a sample without one fails.
+            if (!aligner.hasDriftFit()) r.maxErrAfterFitS = 1e9;
             r.maxErrAfterFitS = std::max(r.maxErrAfterFitS, std::abs(aligner.toSession(d) - (t + dMin)));
+            ++r.checked;
         }
     }
     r.driftPpm = aligner.driftPpm();
@@ -49,6 +53,8 @@ TEST(ClockAligner, CorrectsPlusAndMinus100PpmSkew) {
     for (double skew : {100.0, -100.0, 0.0}) {
         for (std::uint64_t seed : {1u, 2u, 3u}) {
             const Result r = run(skew, 102.4, 120.0, seed);
+            EXPECT_EQ(r.checked, static_cast<std::size_t>(std::ceil(120.0 * 102.4)) - static_cast<std::size_t>(10.0 * 102.4) - 1)
+                << "every sample after 10 s is compared";
             EXPECT_LT(r.maxErrAfterFitS, 0.25e-3) << "skew " << skew << " seed " << seed;
             EXPECT_NEAR(r.driftPpm, skew, 5.0) << "skew " << skew << " seed " << seed;
         }
@@ -61,17 +67,23 @@ TEST(ClockAligner, SensorAndRobotStayAlignedWithOppositeSkews) {
     ClockAligner sensor, robotClock;
     std::mt19937_64 rng(9);
     std::exponential_distribution<double> jitter(1.0 / 0.004);
-    double worst = 0;
+    double worst = 0, worstFixed = 0;
+    double fixedSensor = 0, fixedRobot = 0;  // control: each offset frozen after the first second
     for (int k = 0; k < 60 * 100; ++k) {
         const double t = k / 100.0;
         const double ds = (1 + 100e-6) * t + 50.0, dr = (1 - 100e-6) * t + 900.0;
         sensor.observe(ds, t + 0.010 + jitter(rng));
         robotClock.observe(dr, t + 0.010 + jitter(rng));
-        if (t > 10.0) worst = std::max(worst, std::abs(sensor.toSession(ds) - robotClock.toSession(dr)));
+        if (k == 100) fixedSensor = sensor.toSession(ds) - ds, fixedRobot = robotClock.toSession(dr) - dr;
+        if (t > 10.0) {
+            worst = std::max(worst, std::abs(sensor.toSession(ds) - robotClock.toSession(dr)));
+            worstFixed = std::max(worstFixed, std::abs((ds + fixedSensor) - (dr + fixedRobot)));
+        }
     }
     EXPECT_LT(worst, 0.5e-3);
-    // Without correction (offset fixed at the start) they would be 12 ms apart at the end.
-    EXPECT_GT(std::abs((1 + 100e-6) * 60.0 - (1 - 100e-6) * 60.0), 0.011);
+    // The same streams mapped without drift correction end up 11.8 ms apart (200 ppm
+    // × 59 s): the scenario does exercise the drift.
+    EXPECT_GT(worstFixed, 0.011);
 }
 
 TEST(ClockAligner, BeforeAnyFitUsesTheLowestOffsetSeen) {
@@ -82,6 +94,71 @@ TEST(ClockAligner, BeforeAnyFitUsesTheLowestOffsetSeen) {
     EXPECT_NEAR(a.toSession(10.01), 3.030, 1e-12);  // offset −6.98 from the first packet
     EXPECT_FALSE(a.hasDriftFit());
     EXPECT_EQ(a.driftPpm(), 0.0);
+}
+
+// Round trips (issue 11): packets of a link with least latency 20 ms each way
+// (+ exponential jitter), and pings whose receive time the device knows. The
+// mapping without them is 20 ms late (the least down-link latency absorbed);
+// with them it is the sampling instant, within the excess of the least ping.
+TEST(ClockAligner, RoundTripsRemoveTheLeastLatencyOfTheLink) {
+    std::mt19937_64 rng(4);
+    std::exponential_distribution<double> jitter(1.0 / 0.005);
+    const double skew = 50e-6, d0 = 77.0, upMin = 0.020, downMin = 0.020;
+    ClockAligner withTrips, without;
+    double worst = 0, worstWithout = 0;
+    std::size_t checked = 0;
+    for (int k = 0; k < 60 * 100; ++k) {
+        const double t = k / 100.0;
+        const double d = (1 + skew) * t + d0;
+        const double a = t + downMin + jitter(rng);
+        withTrips.observe(d, a);
+        without.observe(d, a);
+        if (k % 10 == 3) {  // a ping every 100 ms: sent at s, received at s + up on the device
+            const double s = t + 0.001;
+            const double r = s + upMin + jitter(rng);
+            withTrips.observeRoundTrip(s, (1 + skew) * r + d0);
+        }
+        if (t > 10.0) {
+            worst = std::max(worst, std::abs(withTrips.toSession(d) - t));
+            worstWithout = std::max(worstWithout, std::abs(without.toSession(d) - t));
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 5000u - 1u);
+    // Least of ~600 exponential excesses (mean 5 ms): ≈ 8 µs on each side.
+    EXPECT_LT(worst, 0.3e-3) << "with round trips";
+    EXPECT_NEAR(withTrips.oneWayLatencyS(), downMin, 0.3e-3);
+    EXPECT_NEAR(withTrips.leastRoundTripS(), upMin + downMin, 0.6e-3);
+    EXPECT_GT(worstWithout, 0.0195) << "control: without round trips the least latency stays in";
+    EXPECT_EQ(withTrips.roundTrips(), 600u);
+    EXPECT_EQ(without.oneWayLatencyS(), 0.0);
+}
+
+TEST(ClockAligner, AnAsymmetryOfTheLeastLatenciesMovesTheMappingByHalfOfIt) {
+    // Up 10 ms, down 30 ms, no jitter: round trips see 40 ms and assume 20 each way,
+    // so the mapping is 10 ms late (half of 30 − 10), the documented limit.
+    ClockAligner a;
+    for (int k = 0; k < 2000; ++k) {
+        const double t = k / 100.0;
+        a.observe(t + 5.0, t + 0.030);
+        if (k % 10 == 0) a.observeRoundTrip(t, t + 0.010 + 5.0);
+    }
+    EXPECT_NEAR(a.toSession(15.0) - 10.0, 0.010, 1e-9);
+    EXPECT_NEAR(a.leastRoundTripS(), 0.040, 1e-9);
+}
+
+TEST(ClockAligner, ABareRoundTripTimeBoundsTheLatencyToo) {
+    ClockAligner a;
+    a.observe(100.0, 2.030);           // one packet: 30 ms least latency absorbed
+    EXPECT_NEAR(a.toSession(100.0), 2.030, 1e-12);
+    a.observeRoundTripTime(0.080);     // a slow trip: at most 40 ms each way
+    EXPECT_NEAR(a.toSession(100.0), 1.990, 1e-12);
+    a.observeRoundTripTime(0.060);     // a faster one replaces it
+    EXPECT_NEAR(a.toSession(100.0), 2.000, 1e-12);
+    a.observeRoundTripTime(0.070);     // a slower one does not
+    EXPECT_NEAR(a.oneWayLatencyS(), 0.030, 1e-12);
+    a.observeRoundTripTime(-1.0);      // nonsense is ignored
+    EXPECT_EQ(a.roundTrips(), 3u);
 }
 
 }  // namespace

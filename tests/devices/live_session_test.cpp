@@ -142,7 +142,8 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     // samples over the whole stream; the rate itself is checked from the fit on.
     auto expectCovers = [&](const char* name, const std::vector<double>& t, double rateHz) {
         ASSERT_GT(t.size(), 100u) << name;
-        EXPECT_LT(t.front(), 1.0) << name;  // the links are up within a second
+        // (When the links come up is wall time — a busy machine delays it — so it is
+        // not checked; the counts below are.)
         EXPECT_GT(t.back(), endOriginalS - shift) << name;
         EXPECT_GE(static_cast<double>(t.size()), rateHz * (t.back() - t.front()) + 1 - 2.0) << name;
         const double fitFromS = t.front() + ClockAlignerParams{}.minFitSpanS + 1.0;
@@ -178,9 +179,10 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
         std::cout << "  worst " << w << " at " << wt << " s, rms " << std::sqrt(sum / static_cast<double>(v.size())) << "\n";
         return w;
     };
-    // The robot's mapped time carries the link's least latency, which grows when
-    // every device of this test shares one busy event loop: estimate that constant
-    // lag (least squares over a grid), bound it, and compare the values without it.
+    // The robot's heartbeat echoes measure its link's latency (ClockAligner round
+    // trips), so its mapped time is the sampling instant, not "+ least latency"
+    // (which was 7.5 ms with both cores busy before): estimate what constant lag is
+    // left (least squares over a grid), bound it, and compare the values without it.
     auto robotRms = [&](double lagS) {
         double sum = 0;
         for (const auto& s : rec.robot) {
@@ -195,7 +197,9 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
         if (sum < bestSum) bestSum = sum, robotLagS = lag;
     }
     std::cout << "robot link lag " << robotLagS * 1e3 << " ms\n";
-    EXPECT_LT(std::abs(robotLagS), 0.03);  // a local UDP link: a few ms idle, tens under load
+    // Left: half the asymmetry of the least delays of the loopback link and of the
+    // simulator's 2 ms tick (it sends a pose at the first tick after its instant).
+    EXPECT_LT(std::abs(robotLagS), 0.002);
     const double robotErrM = worst(
         [&](const core::RobotSample& s) {
             const auto p = interpolate(original.robot, s.t + shift - robotLagS,
@@ -333,16 +337,14 @@ TEST(LiveSource, ARobotThatStopsAnsweringIsReportedAndResubscribed) {
     QObject::connect(&source, &SampleSource::robotSample, [&](const core::RobotSample&) { ++poses; });
     source.start();
     ASSERT_TRUE(test::waitFor([&] { return poses > 50 && manager.robotQuality().connected; }, 5000));
-    robot.close();
+    robot.pause();  // BYE, then silence; the port stays bound (no other test can take it)
     ASSERT_TRUE(test::waitFor([&] { return !errors.isEmpty(); }, 5000));
     EXPECT_TRUE(errors.front().startsWith(QStringLiteral("robot:"))) << errors.front().toStdString();
     EXPECT_FALSE(manager.robotQuality().connected);
     EXPECT_EQ(manager.robotQuality().linkLosses, 1u);
     // The robot comes back on the same port: the link resubscribes by itself.
-    RobotSimParams again;
-    again.port = port;
-    RobotSimulator robot2(again);
-    robot2.listen();
+    robot.resume();
+    EXPECT_EQ(robot.port(), port);
     const std::size_t before = poses;
     ASSERT_TRUE(test::waitFor([&] { return poses > before + 50; }, 5000));
     EXPECT_TRUE(manager.robotQuality().connected);

@@ -92,6 +92,48 @@ TEST(RobotProtocol, RejectsDamagedDatagrams) {
     EXPECT_THROW(serializeMessage(Message{1, HelloPayload{std::string(65, 'x'), 1}}), std::invalid_argument);
 }
 
+TEST(RobotProtocol, HeartbeatEchoIsAppendedAndOptional) {
+    // With the echo: 28 payload bytes, the two times after the version-1 fields.
+    const auto b = serializeMessage(Message{9, HeartbeatPayload{1000, 1, HeartbeatEcho{0x0102030405060708ull, 77}}});
+    ASSERT_EQ(b.size(), 16u + 28u + 4u);
+    EXPECT_EQ(b[12] | (b[13] << 8), 28);
+    EXPECT_EQ(b[16 + 12], 0x08);  // origin time, little-endian, right after the 12 bytes of version 1
+    EXPECT_EQ(b[16 + 19], 0x01);
+    EXPECT_EQ(b[16 + 20], 77);
+    const auto m = parseMessage(b);
+    ASSERT_TRUE(m.has_value());
+    const auto& hb = std::get<HeartbeatPayload>(m->payload);
+    EXPECT_EQ(hb.timeUs, 1000u);
+    ASSERT_TRUE(hb.echo.has_value());
+    EXPECT_EQ(hb.echo->originTimeUs, 0x0102030405060708ull);
+    EXPECT_EQ(hb.echo->receiveTimeUs, 77u);
+    // Without it: the version-1 datagram of 12 payload bytes, parsed with no echo.
+    const auto old = serializeMessage(Message{10, HeartbeatPayload{55, 1}});
+    EXPECT_EQ(old[12] | (old[13] << 8), 12);
+    const auto mo = parseMessage(old);
+    ASSERT_TRUE(mo.has_value());
+    EXPECT_FALSE(std::get<HeartbeatPayload>(mo->payload).echo.has_value());
+}
+
+TEST(RobotLink, HeartbeatEchoesMeasureTheLinkLatency) {
+    // 10 ms each way (± 1 ms): poses mapped onto the session clock at their sampling
+    // instant, not 9–11 ms late. Real time here, but the bound is physics: the least of
+    // ≥ 10 echoes is within the jitter of the least latency, and loopback adds ≥ 0.
+    RobotSimParams sp;
+    sp.latency = devices::LinkLatency::symmetric(0.010, 0.001, 5);
+    RobotSimulator sim(sp);
+    sim.listen();
+    RobotLinkParams lp;
+    lp.robotPort = sim.port();
+    lp.heartbeatMs = 50;
+    RobotLink link(lp);
+    link.start();
+    ASSERT_TRUE(test::waitFor([&] { return link.stats().roundTrips >= 10 && link.stats().poses > 200; }, 10000));
+    EXPECT_GE(link.clockAligner().leastRoundTripS(), 0.018);  // two least latencies: ≥ 2 × 9 ms
+    EXPECT_GE(link.clockAligner().oneWayLatencyS(), 0.009);
+    link.stop();
+}
+
 TEST(RobotProtocol, LongerPayloadFromANewerMinorRevisionIsAccepted) {
     auto b = serializeMessage(Message{7, HeartbeatPayload{55, 1}});
     b.resize(b.size() - 4);
@@ -145,18 +187,16 @@ TEST(RobotLink, StreamsPathOnLoopbackCountsLossAndDeliversEvents) {
     EXPECT_EQ(link.stats().lost, gaps);
     EXPECT_EQ(link.stats().malformed, 0u);
 
-    // The robot goes away: the link notices within its timeout and re-subscribes when it is back.
+    // The robot goes away: the link notices within its timeout and re-subscribes when it
+    // is back. The simulator keeps its port meanwhile (pause/resume): a port released
+    // and bound again could be taken in between by another test under ctest -j2.
     bool lost = false;
     QObject::connect(&link, &RobotLink::linkLost, [&] { lost = true; });
-    const quint16 port = sim.port();
-    sim.close();
+    sim.pause(/*sayBye=*/false);  // silent, not a BYE: the link's own timeout must notice
     ASSERT_TRUE(test::waitFor([&] { return lost; }, 5000));
     EXPECT_FALSE(link.isConnected());
-    RobotSimParams again = sp;
-    again.port = port;
-    again.dropProbability = 0;
-    RobotSimulator sim2(again);
-    sim2.listen();
+    EXPECT_EQ(link.stats().linkLosses, 1u);
+    sim.resume();
     const std::size_t before = poses.size();
     ASSERT_TRUE(test::waitFor([&] { return link.isConnected() && poses.size() > before + 50; }, 5000));
     link.stop();

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Issue 11, "the rare single missed intact packet next to a fault in the CRC-16
+// fault test": the emulator's fault-injected byte stream fed straight into the
+// driver's StreamDecoder (no pty, no driver, no timing), in random chunk sizes,
+// over many seeds. Every packet the emulator delivered intact must come out, each
+// once, and nothing else; where one does not, the bytes around it are printed
+// (the packet trace that locates the cause).
+#include "devices/shimmer/shimmer_emulator.h"
+#include "devices/shimmer/shimmer_protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace armrehab::devices {
+namespace {
+
+using shimmer::ShimmerEmulator;
+
+struct Outcome {
+    std::uint64_t intact = 0, decoded = 0, missed = 0, invented = 0;
+};
+
+Outcome runSeed(std::uint64_t seed, double seconds, bool print) {
+    shimmer::EmulatorParams params;
+    params.seed = seed;
+    ShimmerEmulator emu(params);
+    shimmer::StreamDecoder decoder;
+    decoder.setCrcBytes(2);
+    std::vector<shimmer::StreamEvent> events;
+    auto send = [&](std::vector<std::uint8_t> cmd) {
+        const auto reply = emu.receive(cmd);
+        decoder.setAckHint(cmd[0] == shimmer::op::kInquiry ? shimmer::StreamDecoder::AckHint::Reply
+                                                          : shimmer::StreamDecoder::AckHint::BareAck);
+        decoder.feed(reply, events);
+    };
+    send({shimmer::op::kSetSamplingRate, 0x40, 0x01});  // 102.4 Hz
+    send({shimmer::op::kSetCrc, 2});
+    send({shimmer::op::kInquiry});
+    EXPECT_TRUE(decoder.hasLayout());
+    send({shimmer::op::kStartStreaming});
+    decoder.setAckHint(shimmer::StreamDecoder::AckHint::BareAck);
+    events.clear();
+    shimmer::FaultPlan faults;  // as the driver's CRC-16 fault test
+    faults.garbageProbability = 0.02;
+    faults.truncateProbability = 0.01;
+    faults.corruptProbability = 0.01;
+    faults.dropProbability = 0.005;
+    emu.setFaults(faults);
+
+    std::mt19937_64 rng(seed * 7919);
+    for (double t = 0.01; t <= seconds; t += 0.01) {
+        const auto bytes = emu.advance(t);
+        std::size_t pos = 0;
+        while (pos < bytes.size()) {
+            const std::size_t n = std::min<std::size_t>(bytes.size() - pos, 1 + rng() % 64);
+            decoder.feed(std::span<const std::uint8_t>(bytes.data() + pos, n), events);
+            pos += n;
+        }
+    }
+    const double lastT = emu.history().back().trueTimeS;
+    std::set<std::uint32_t> got;
+    Outcome o;
+    for (const auto& ev : events) {
+        if (ev.kind != shimmer::StreamEvent::Kind::Packet) continue;
+        got.insert(ev.sample.timestamp);
+        ++o.decoded;
+    }
+    std::set<std::uint32_t> delivered;
+    for (const auto& g : emu.history()) {
+        if (g.fate != ShimmerEmulator::Fate::Delivered) continue;
+        delivered.insert(static_cast<std::uint32_t>(g.ticks & 0xFFFFFF));
+        if (g.trueTimeS > lastT - 0.05) continue;  // the last ones may wait for more bytes
+        ++o.intact;
+        if (!got.count(static_cast<std::uint32_t>(g.ticks & 0xFFFFFF))) {
+            ++o.missed;
+            if (print) {
+                std::cerr << "seed " << seed << ": intact packet ts 0x" << std::hex << (g.ticks & 0xFFFFFF) << std::dec << " at "
+                          << g.trueTimeS << " s not decoded; fates around it:";
+                for (const auto& h : emu.history()) {
+                    if (std::abs(h.trueTimeS - g.trueTimeS) < 0.035) std::cerr << " " << static_cast<int>(h.fate);
+                }
+                std::cerr << "\n";
+            }
+        }
+    }
+    for (std::uint32_t ts : got) o.invented += delivered.count(ts) ? 0 : 1;
+    return o;
+}
+
+TEST(CrcFaultRecovery, DecoderAloneRecoversEveryIntactPacketInAnyChunking) {
+    Outcome total;
+    for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+        const Outcome o = runSeed(seed, 25.0, true);
+        total.intact += o.intact;
+        total.decoded += o.decoded;
+        total.missed += o.missed;
+        total.invented += o.invented;
+    }
+    std::cout << "intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed << ", invented "
+              << total.invented << "\n";
+    EXPECT_GT(total.intact, 50000u);
+    EXPECT_EQ(total.missed, 0u);
+    EXPECT_EQ(total.invented, 0u);
+}
+
+}  // namespace
+}  // namespace armrehab::devices
