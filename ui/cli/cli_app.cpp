@@ -14,9 +14,14 @@
 #include <QDateTime>
 #include <QGuiApplication>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <string>
 #include <memory>
 
 namespace armrehab::cli {
@@ -524,6 +529,20 @@ int runCli(int argc, char** argv) {
     std::unique_ptr<QCoreApplication> app;
     if (gui) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+        // A QGuiApplication wants a private runtime folder and warns on stderr
+        // without one (a cron job, ssh, CI): give it an owner-only one of its own.
+        if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+            static std::string runtimeDir;  // removed by the atexit handler below
+            char tmpl[] = "/tmp/armrehab-cli-runtime-XXXXXX";
+            if (const char* made = ::mkdtemp(tmpl)) {  // mkdtemp creates it 0700
+                runtimeDir = made;
+                qputenv("XDG_RUNTIME_DIR", QByteArray(made));
+                std::atexit([] {
+                    std::error_code ignored;
+                    std::filesystem::remove_all(runtimeDir, ignored);
+                });
+            }
+        }
         app = std::make_unique<QGuiApplication>(argc, argv);
     } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
