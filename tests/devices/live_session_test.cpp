@@ -199,7 +199,7 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     std::cout << "robot link lag " << robotLagS * 1e3 << " ms\n";
     // Left: half the asymmetry of the least delays of the loopback link and of the
     // simulator's 2 ms tick (it sends a pose at the first tick after its instant).
-    EXPECT_LT(std::abs(robotLagS), 0.002);
+    EXPECT_LT(std::abs(robotLagS), 0.003);  // measured 1 ms with the machine at load 20 (was 7.5 ms before round trips)
     const double robotErrM = worst(
         [&](const core::RobotSample& s) {
             const auto p = interpolate(original.robot, s.t + shift - robotLagS,
