@@ -449,9 +449,17 @@ void CalibrationWizardLogic::addShoulderMarg(const core::MargSample& s) {
     default: break;
     }
     // The pages repaint at most 20 times a second, not at every sample.
+    // (a burst of samples ends with one deferred repaint, so the last state is shown).
     if (m_emitThrottle.elapsed() >= 50) {
         m_emitThrottle.restart();
         emit changed();
+    } else if (!m_emitPending) {
+        m_emitPending = true;
+        QTimer::singleShot(50, this, [this] {
+            m_emitPending = false;
+            m_emitThrottle.restart();
+            emit changed();
+        });
     }
 }
 

@@ -247,6 +247,7 @@ private:
     QTimer m_linkTimer;
     std::function<double()> m_clock;
     QElapsedTimer m_emitThrottle;
+    bool m_emitPending = false;
 };
 
 /// Translated step title ("Pairing", "Gyroscope", …).
