@@ -246,7 +246,7 @@ TEST(ExportCli, a_patient_from_the_database_with_a_non_ascii_name_and_a_period) 
     const QString text = readAll(fhir);
     EXPECT_TRUE(text.contains(QStringLiteral("Núñez Øvrebø"))) << "UTF-8 name in the bundle";
     EXPECT_TRUE(text.contains(QStringLiteral("\"41389-8\"")));
-    EXPECT_TRUE(f.out.contains(QStringLiteral("30 observation(s)"))) << show(f);  // 6 trials × (5 joints + displacement)
+    EXPECT_TRUE(f.out.contains(QStringLiteral("36 observation(s)"))) << show(f);  // 6 trials × (5 joints + displacement)
     expectSchemaValid(fhir);
 }
 
