@@ -170,11 +170,15 @@ TEST(RecordCli, kill_dash_nine_mid_session_then_recover_loses_at_most_a_second) 
                              QStringLiteral("--robot"), QStringLiteral("127.0.0.1:%1").arg(tools.robotPort),
                              QStringLiteral("--epoch-ms"), QString::number(epoch)});
     ASSERT_TRUE(record.waitForStarted(30000));
-    // Until every stream has rows for a few seconds (a count, not a time: the
-    // timeout only detects a hang).
+    // Until every stream has rows past the reference pose (so the recovered
+    // session can be analysed): the rows' own session times, not a wall-clock
+    // wait (the timeout only detects a hang).
+    const double referenceEndS = core::readSessionMeta((original + QStringLiteral("/meta.json")).toStdString()).referencePose.tEndS;
     ASSERT_TRUE(waitFor([&] {
-        return completeRows(live + QStringLiteral("/shoulder_marg.csv")) > 300 && completeRows(live + QStringLiteral("/arm_acc.csv")) > 300 &&
-               completeRows(live + QStringLiteral("/robot.csv")) > 300;
+        for (const QString& f : kStreams) {
+            if (lastCompleteRowTime(live + f) < referenceEndS + 1.0) return false;
+        }
+        return completeRows(live + QStringLiteral("/robot.csv")) > 300;
     }, 60000, 20)) << record.readAllStandardError().toStdString();
     // What is on disk just before the kill: every one of these rows must survive it.
     std::array<double, 3> lastBeforeKill{};
