@@ -303,6 +303,9 @@ void MainWindow::buildPatientViews(db::Repository& repository) {
         }
         const db::Patient p = m_editor->draft();
         const QString name = p.givenName + QLatin1Char(' ') + p.familyName;
+        // Whatever is logged from now on (an exception's text, a path) never
+        // shows who the patient is.
+        addLogRedaction({p.recordNumber, p.familyName, p.givenName});
         m_history->setPatient(id, name);
         m_progressLogic->setPatient(id);
         m_progressLogic->reload();
@@ -393,6 +396,7 @@ void MainWindow::onLoggedIn() {
 }
 
 void MainWindow::onLoggedOut() {
+    clearLogRedactions();
     m_player->stop();
     m_statusUser->setText(tr("Nobody logged in"));
     m_pages->setCurrentWidget(m_lockedNotice);

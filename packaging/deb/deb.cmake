@@ -44,7 +44,19 @@ foreach(_pair "changelog|changelog.gz" "armrehab.1|armrehab.1.gz"
     DEPENDS "${_deb}/${_in}" VERBATIM)
   list(APPEND _gzipped "${_gen}/${_out}")
 endforeach()
+# armrehab-cli's man page and bash completion come from its own option tables
+# (the same ones its --help prints), generated at build time.
+add_custom_command(OUTPUT "${_gen}/armrehab-cli.1.gz"
+  COMMAND sh -c "\"$1\" man | \"$2\" -9n > \"$3\"" sh "$<TARGET_FILE:armrehab-cli>" "${ARMREHAB_GZIP}"
+          "${_gen}/armrehab-cli.1.gz"
+  DEPENDS armrehab-cli VERBATIM)
+add_custom_command(OUTPUT "${_gen}/armrehab-cli.bash"
+  COMMAND sh -c "\"$1\" completion bash > \"$2\"" sh "$<TARGET_FILE:armrehab-cli>" "${_gen}/armrehab-cli.bash"
+  DEPENDS armrehab-cli VERBATIM)
+list(APPEND _gzipped "${_gen}/armrehab-cli.1.gz" "${_gen}/armrehab-cli.bash")
 add_custom_target(armrehab_package_docs ALL DEPENDS ${_gzipped})
+install(FILES "${_gen}/armrehab-cli.1.gz" DESTINATION share/man/man1)
+install(FILES "${_gen}/armrehab-cli.bash" DESTINATION share/bash-completion/completions RENAME armrehab-cli)
 install(FILES "${_gen}/changelog.gz" DESTINATION share/doc/armrehab)
 install(FILES "${_gen}/armrehab.1.gz" "${_gen}/armrehab-shimmer-emu.1.gz" "${_gen}/armrehab-robot-sim.1.gz"
         DESTINATION share/man/man1)

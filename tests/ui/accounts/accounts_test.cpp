@@ -56,7 +56,7 @@ struct Clinic {
     std::unique_ptr<FirstRunLogic> firstRun;
 
     Clinic() {
-        params.kdfIterations = 2;  // the hash's strength is db's concern; keep the test fast
+        params.passwordLimits = db::PasswordHashLimits::minimum();  // the hash's strength is db's concern; keep the test fast
         params.maxFailedLogins = 3;
         params.lockoutSeconds = 15 * 60;
         database.emplace(db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))),

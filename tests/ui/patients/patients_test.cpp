@@ -57,7 +57,7 @@ struct Clinic {
         database.emplace(db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))),
                                                 {.targetVersion = -1, .backupBeforeMigration = false, .backupDir = {}}));
         db::UserStoreParams params;
-        params.kdfIterations = 2;
+        params.passwordLimits = db::PasswordHashLimits::minimum();  // fast hashes: the strength is db's concern
         db::UserStore store(*database, params);
         const qint64 adminId = store.createUser(std::nullopt, QStringLiteral("admin"), QStringLiteral("Admin"),
                                                 db::Role::Administrator, QStringLiteral("Clinic-key-2026"));
@@ -390,7 +390,7 @@ private slots:
     void the_logged_in_therapist_is_the_actor_of_every_save() {
         Clinic c;
         db::UserStoreParams params;
-        params.kdfIterations = 2;
+        params.passwordLimits = db::PasswordHashLimits::minimum();  // fast hashes: the strength is db's concern
         db::UserStore store(*c.database, params);
         AccountSession session(*c.database);
         LoginLogic login(store, params, session);
