@@ -277,6 +277,155 @@
     </message>
 </context>
 <context>
+    <name>armrehab::ui::ExportDialog</name>
+    <message>
+        <source>Export for research</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Format:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save to:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pseudonymise (no name, record number or date of birth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudo&amp;nym:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>random if left empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F&amp;rom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;To</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export into folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export to file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exporting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n file(s) to %1.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Left out: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The export failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::ExportDialogLogic</name>
+    <message>
+        <source>Recorded session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session of %1 %2 (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All sessions of %1 %2 (record %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV tables (trials and movements)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenSim joint angles (.mot)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenSense sensor orientations (.sto)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenSim joint centres (.trc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HL7 FHIR R4 bundle (.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion, durations and compensation per trial and per movement, for spreadsheets and statistics.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint angles in degrees over time, named as in OpenSim&apos;s Rajagopal model. Needs the session&apos;s recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Orientations of the shoulder and upper-arm sensors as quaternions, with a calibration file for OpenSense. Needs the session&apos;s recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder, elbow and wrist centres in millimetres over time. Needs the session&apos;s recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range-of-motion results as FHIR Observations (LOINC, degrees) for the electronic health record.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose where to save the export.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This session&apos;s recording is not available, so only CSV and FHIR can be exported.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The first day of the period is after the last one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The destination is a folder; choose a file name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The destination is a file; choose a folder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to ArmRehab</source>
@@ -299,6 +448,275 @@
     </message>
     <message>
         <source>The administrator could not be created: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::FuglMeyerModel</name>
+    <message>
+        <source>Date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FMA-UE motor (0–66)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::HistoryLogic</name>
+    <message>
+        <source>Shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elbow flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forearm pronation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the patient&apos;s history: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unaffected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %2
+%3: %4 (%n trial(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Change since baseline: %1 (MDC %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n compensation event(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n alert(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 per movement (%n movement(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: FMA-UE motor %2 / 66</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: fewer than two sessions, no change to show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 → %3, change %4 — %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beyond the MDC of %1: a real change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within the MDC of %1: not a detectable change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>MDC95 %1, measured from %n pair(s) of repeated trials of this patient.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>MDC %1, set by the clinic.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MDC %1 (default: too few repeated trials to measure it).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Fugl-Meyer score was not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add Fugl-Meyer score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Fugl-Meyer score on %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit Fugl-Meyer score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete Fugl-Meyer score</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::HistoryView</name>
+    <message>
+        <source>Progress of %1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress history: no patient selected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: range of motion per session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normative range (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baseline ± MDC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unaffected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without trunk restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No session in this period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compensation events per session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cautions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alerts (≥ %1 cm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fugl-Meyer (FMA-UE motor)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FMA-UE motor score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change %1 points since %2 — %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beyond the MDC of %1 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within the MDC of %1 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Fugl-Meyer score yet: add one below.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One score: add another to see the change.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Joint:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Add score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store the Fugl-Meyer score for the chosen date (undo with Ctrl+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Delete score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FMA-UE motor score, 0–66</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of the assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo the last Fugl-Meyer change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo the last undone Fugl-Meyer change</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -575,6 +993,42 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>last sample %1 s ago</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pa&amp;tient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Print Progress Report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Progress Report as P&amp;DF…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the progress report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>progress-report.pdf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress report written to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;Research Data…</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -926,6 +1380,293 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>No patient matches “%1”. Check the spelling, or create a new patient (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::ReportRenderer</name>
+    <message>
+        <source>Progress report — %1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>female</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>male</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(%1 years)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Generated on %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials (restrained)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Movements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compensation events (alerts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max. shoulder displacement (cm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No session in this period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (other arm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of motion per session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whole-trial range of each joint, mean of the session&apos;s trials. Blue: without trunk restraint; orange (dashed): with trunk restraint; grey (dotted): the unaffected arm. Green band: normative range for the patient&apos;s age group; violet band: baseline ± minimal detectable change (MDC).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No ROM recorded for this joint in the period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: baseline %2°, latest %3°, change %4° — %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beyond the MDC (%1°): a real change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within the MDC (%1°): not a detectable change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normative range %1° (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change against baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The minimal detectable change (MDC) is the smallest change larger than the measurement error: a change at least as large as the MDC is a real change; a smaller one may be noise. The baseline is the first session of the period with that kind of trial.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>without restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with restraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>real change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within MDC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fewer than two sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Latest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MDC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MDC95 %1° from %2 pairs of repeated trials (1.96 × RMS difference)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MDC %1° set by the clinic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MDC %1° by default (too few repeated trials to measure it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trunk compensation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left: events per session (dark: alerts, ≥ %1 cm shoulder displacement). Right: affected-side events per target direction (T1 = right, counter-clockwise, seen from above): %2 alerts, %3 cautions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 without a target.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fugl-Meyer assessment (FMA-UE motor, 0–66)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Fugl-Meyer score in this period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From %1 to %2 points (%3) — %4. Severity: mild ≥ 54, moderate 35–53, severe &lt; 35.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beyond the MDC of %1 points: a real change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within the MDC of %1 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fewer than two scores in the period: no change to show. Severity: mild ≥ 54, moderate 35–53, severe &lt; 35.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist&apos;s notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record %1 · %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress report — %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1445,6 +2186,38 @@ Log in to see patients and run sessions.</source>
         <source>cannot store trial %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Check the unit&apos;s configuration, then start a new session: this recording cannot be analysed as it is.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper-arm sensor: the accelerometer reads about 1 at rest instead of 9.81 m/s² — it streams in g, not m/s².</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder sensor: the accelerometer reads about 1 at rest instead of 9.81 m/s² — it streams in g, not m/s².</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder sensor: the gyroscope reads rates no arm can reach — it streams in degrees per second, not rad/s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder sensor: the magnetometer does not read an Earth field of 20–70 µT — it streams in gauss or nT, not µT.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper-arm sensor: the accelerometer at rest does not read gravity. Check that the unit is strapped firmly and working.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder sensor: the accelerometer at rest does not read gravity. Check that the unit is strapped firmly and working.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder sensor: the magnetic field is outside the Earth&apos;s range (20–70 µT). Move magnets, phones and metal away from the sensor.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::SessionSummaryDialog</name>
@@ -1466,6 +2239,14 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>This session has no trials.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Research formats: CSV, OpenSim (.mot, .sto, .trc), HL7 FHIR</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1520,10 +2301,6 @@ Log in to see patients and run sessions.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>A new language takes effect at the next start.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Lock the screen after:</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1557,6 +2334,10 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>Monitor %1 (not attached)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The new language applies as soon as the settings are saved.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1851,6 +2632,566 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>Arm: %1 no compensation %2 caution %3 alert &amp;nbsp; %4 reference shoulder and its displacement</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::CalibrationWizard</name>
+    <message>
+        <source>The unit blinked: is it the one on this body part?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the two Shimmer3 units and the robot, then blink each unit to check that it sits on the right body part.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensors and the robot are connected by the session: nothing to pair here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Units paired before on this workstation are listed first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search Bluetooth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Serial port:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper arm (accelerometer):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder (MARG):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Blink</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Blinks the unit&apos;s red LED</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The blinking unit is on the upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The blinking unit is on the shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot (host:port):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bluetooth: press Search to look for units.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(choose a unit)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> — paired before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> · battery %1 V</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> · firmware %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No robot: the handle checks are skipped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot answers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot does not answer yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Put the shoulder sensor flat on the table and do not touch it until the countdown ends.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stillness:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time left:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reuse this unit&apos;s self-checks of %1 (skips the gyroscope and magnetometer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bias: x %1, y %2, z %3 °/s (± %4 °/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The stored self-checks will be used.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Away from the robot and from metal, turn the shoulder sensor slowly through every orientation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each dot is a direction the field has pointed to in the sensor; grey rings are directions still missing. Turn the unit so that its faces point up, down and to every side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Directions covered:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quality: residual %1 % · field %2 µT · %3 readings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quality: not enough readings yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration accepted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seat the shoulder sensor in the robot&apos;s calibration dock and let go: this ties the sensor&apos;s Earth frame to the robot.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter drift:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 °/s (converged below %2 °/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Strap each sensor as shown; the arrows are the accelerometer&apos;s axes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper-arm sensor (accelerometer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>On the lateral side of the upper arm, halfway between the acromion and the elbow, strap snug. Its y axis points up the arm towards the shoulder, z out of the skin.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder sensor (MARG)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat on the acromion with double-sided tape and a strap. Its z axis points up, y forwards; keep phones and metal away.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure with a tape: upper arm from the lateral acromion to the radial head, forearm from the radial head to the radial styloid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper arm:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forearm:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check with the robot (optional)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Touch each landmark with the tip of the handle, hold it still and press its button.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Acromion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial head</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial styloid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>previous: %1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no previous value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot upper arm %1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot forearm %1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lengths accepted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient holds the reference posture still for 3 s: upper arm hanging slightly away from the trunk, elbow at 90°, hand on the handle, thumb up.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Support the arm if needed; the countdown starts when every sensor is still.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient cannot hold it: another posture, measured with a goniometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder flexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shoulder rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elbow flexion (0 = 90°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forearm pronation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gravity vs expected: upper arm %1°, shoulder %2°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensor self-checks are stored with the unit and can be reused for a few days; the dock and the reference pose belong to this session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor self-checks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reused from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gyroscope bias</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 °/s (± %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coverage %1 %, residual %2 %, field %3 µT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not calibrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s, drift %2 °/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>upper arm %1 cm, forearm %2 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gravity vs expected: upper arm %1°, shoulder %2°%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (goniometer posture)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration is incomplete: go back to the steps marked with a cross.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration — not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor pairing and calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::CoverageSphereWidget</name>
+    <message>
+        <source>+z half (from above)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>−z half (from below)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::DockStep</name>
+    <message>
+        <source>The orientation filter has converged on the dock.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waiting for the filter to settle (drift %1 °/s, at most %2 °/s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave the sensor on the dock…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensor moved on the dock: seat it in the dock and let go; the dock starts again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seat the shoulder sensor in the robot&apos;s dock and let go.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::GyroBiasStep</name>
+    <message>
+        <source>Gyroscope bias measured.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The gyroscope reads %1 °/s at rest (at most %2 °/s expected): the unit was turning slowly or is faulty. Put it flat on the table and try again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold still…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The unit moved: put it down and leave it still for %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Put the shoulder sensor flat on the table and do not touch it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::MagCalibrationStep</name>
+    <message>
+        <source>Too few readings yet (%1 of %2): keep turning the unit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The unit was turned about one axis only: also tilt it forwards, backwards and onto its sides.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Too little of the sphere covered (%1 %, at least %2 % needed): point the unit&apos;s faces towards the directions still shown in grey.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The readings do not fit one field (residual %1 %, at most %2 %): move away from metal and magnets (robot base, phones, bed) and start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The field strength is %1 µT, not the Earth&apos;s %2–%3 µT: a magnet or metal is close; move away from it and start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::PairingLogic</name>
+    <message>
+        <source>No Shimmer3 unit found over Bluetooth: switch the units on, or use a serial port.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shimmer3 units found over Bluetooth: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Bluetooth discovery (%1): use the serial ports below (bound /dev/rfcomm* devices or emulators).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Searching for Shimmer3 units over Bluetooth…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the unit for the upper arm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the unit for the shoulder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The same unit cannot be on the upper arm and on the shoulder: choose two units.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot endpoint: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::ReferencePoseStep</name>
+    <message>
+        <source>Hold still…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient did not keep still: support the arm in the reference posture, wait until the meter is green and start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bring the arm into the reference posture and keep still.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The arm moved: hold still for %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>upper-arm sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shoulder sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No data from the %1 during the hold: check its link and start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensors look swapped: the unit paired as upper-arm sensor is on the shoulder. Swap the two units (use the blink test) and start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The upper-arm sensor&apos;s gravity is %1° from the expected direction (at most %2°): strap it as in the picture, or the arm is not in the reference posture.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The shoulder sensor&apos;s gravity is %1° from the expected direction (at most %2°): place it flat on the acromion as in the picture and sit the patient upright.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With these segment lengths the shoulder would be %1 cm above the handle (expected %2–%3 cm): check the lengths and the posture.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference pose accepted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::SegmentLengthStep</name>
+    <message>
+        <source>No handle position from the robot: check that the robot is connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The handle moved (%1 mm): hold its tip on the landmark and press again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The upper-arm length %1 cm is outside %2–%3 cm: measure from the lateral acromion to the radial head.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The forearm length %1 cm is outside %2–%3 cm: measure from the radial head to the radial styloid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The upper-arm length disagrees with the robot by %1 cm (entered %2 cm, robot %3 cm): measure again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The forearm length disagrees with the robot by %1 cm (entered %2 cm, robot %3 cm): measure again.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

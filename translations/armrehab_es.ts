@@ -277,6 +277,155 @@
         </message>
     </context>
     <context>
+        <name>armrehab::ui::ExportDialog</name>
+        <message>
+            <source>Export for research</source>
+            <translation>Exportar para investigación</translation>
+        </message>
+        <message>
+            <source>&amp;Format:</source>
+            <translation>&amp;Formato:</translation>
+        </message>
+        <message>
+            <source>&amp;Save to:</source>
+            <translation>&amp;Guardar en:</translation>
+        </message>
+        <message>
+            <source>&amp;Browse…</source>
+            <translation>E&amp;xaminar…</translation>
+        </message>
+        <message>
+            <source>&amp;Pseudonymise (no name, record number or date of birth)</source>
+            <translation>&amp;Seudonimizar (sin nombre, número de historia ni fecha de nacimiento)</translation>
+        </message>
+        <message>
+            <source>Pseudo&amp;nym:</source>
+            <translation>Seu&amp;dónimo:</translation>
+        </message>
+        <message>
+            <source>random if left empty</source>
+            <translation>aleatorio si se deja vacío</translation>
+        </message>
+        <message>
+            <source>F&amp;rom</source>
+            <translation>&amp;Desde</translation>
+        </message>
+        <message>
+            <source>&amp;To</source>
+            <translation>&amp;Hasta</translation>
+        </message>
+        <message>
+            <source>&amp;Export</source>
+            <translation>&amp;Exportar</translation>
+        </message>
+        <message>
+            <source>Export into folder</source>
+            <translation>Exportar a la carpeta</translation>
+        </message>
+        <message>
+            <source>Export to file</source>
+            <translation>Exportar al archivo</translation>
+        </message>
+        <message>
+            <source>Exporting…</source>
+            <translation>Exportando…</translation>
+        </message>
+        <message>
+            <source>Cancel</source>
+            <translation>Cancelar</translation>
+        </message>
+        <message numerus="yes">
+            <source>Exported %n file(s) to %1.</source>
+            <translation>
+                <numerusform>Se exportaron %n archivo(s) a %1.</numerusform>
+                <numerusform>Se exportaron %n archivo(s) a %1.</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Left out: %1</source>
+            <translation>No incluido: %1</translation>
+        </message>
+        <message>
+            <source>The export failed: %1</source>
+            <translation>La exportación falló: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::ExportDialogLogic</name>
+        <message>
+            <source>Recorded session %1</source>
+            <translation>Sesión grabada %1</translation>
+        </message>
+        <message>
+            <source>Session of %1 %2 (%3)</source>
+            <translation>Sesión de %1 %2 (%3)</translation>
+        </message>
+        <message>
+            <source>All sessions of %1 %2 (record %3)</source>
+            <translation>Todas las sesiones de %1 %2 (historia %3)</translation>
+        </message>
+        <message>
+            <source>CSV tables (trials and movements)</source>
+            <translation>Tablas CSV (ensayos y movimientos)</translation>
+        </message>
+        <message>
+            <source>OpenSim joint angles (.mot)</source>
+            <translation>Ángulos articulares para OpenSim (.mot)</translation>
+        </message>
+        <message>
+            <source>OpenSense sensor orientations (.sto)</source>
+            <translation>Orientaciones de los sensores para OpenSense (.sto)</translation>
+        </message>
+        <message>
+            <source>OpenSim joint centres (.trc)</source>
+            <translation>Centros articulares para OpenSim (.trc)</translation>
+        </message>
+        <message>
+            <source>HL7 FHIR R4 bundle (.json)</source>
+            <translation>Paquete HL7 FHIR R4 (.json)</translation>
+        </message>
+        <message>
+            <source>Range of motion, durations and compensation per trial and per movement, for spreadsheets and statistics.</source>
+            <translation>Rango de movimiento, duraciones y compensación por ensayo y por movimiento, para hojas de cálculo y estadística.</translation>
+        </message>
+        <message>
+            <source>Joint angles in degrees over time, named as in OpenSim's Rajagopal model. Needs the session's recording.</source>
+            <translation>Ángulos articulares en grados a lo largo del tiempo, con los nombres del modelo Rajagopal de OpenSim. Necesita la grabación de la sesión.</translation>
+        </message>
+        <message>
+            <source>Orientations of the shoulder and upper-arm sensors as quaternions, with a calibration file for OpenSense. Needs the session's recording.</source>
+            <translation>Orientaciones de los sensores del hombro y del brazo como cuaterniones, con un archivo de calibración para OpenSense. Necesita la grabación de la sesión.</translation>
+        </message>
+        <message>
+            <source>Shoulder, elbow and wrist centres in millimetres over time. Needs the session's recording.</source>
+            <translation>Centros del hombro, el codo y la muñeca en milímetros a lo largo del tiempo. Necesita la grabación de la sesión.</translation>
+        </message>
+        <message>
+            <source>Range-of-motion results as FHIR Observations (LOINC, degrees) for the electronic health record.</source>
+            <translation>Resultados del rango de movimiento como observaciones FHIR (LOINC, grados) para la historia clínica electrónica.</translation>
+        </message>
+        <message>
+            <source>Choose where to save the export.</source>
+            <translation>Elija dónde guardar la exportación.</translation>
+        </message>
+        <message>
+            <source>This session's recording is not available, so only CSV and FHIR can be exported.</source>
+            <translation>La grabación de esta sesión no está disponible; solo se puede exportar en CSV y FHIR.</translation>
+        </message>
+        <message>
+            <source>The first day of the period is after the last one.</source>
+            <translation>El primer día del periodo es posterior al último.</translation>
+        </message>
+        <message>
+            <source>The destination is a folder; choose a file name.</source>
+            <translation>El destino es una carpeta; elija un nombre de archivo.</translation>
+        </message>
+        <message>
+            <source>The destination is a file; choose a folder.</source>
+            <translation>El destino es un archivo; elija una carpeta.</translation>
+        </message>
+    </context>
+    <context>
         <name>armrehab::ui::FirstRunDialog</name>
         <message>
             <source>Welcome to ArmRehab</source>
@@ -300,6 +449,277 @@
         <message>
             <source>The administrator could not be created: %1</source>
             <translation>No se pudo crear el administrador: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::FuglMeyerModel</name>
+        <message>
+            <source>Date</source>
+            <translation>Fecha</translation>
+        </message>
+        <message>
+            <source>FMA-UE motor (0–66)</source>
+            <translation>FMA-MS motor (0–66)</translation>
+        </message>
+        <message>
+            <source>Notes</source>
+            <translation>Notas</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::HistoryLogic</name>
+        <message>
+            <source>Shoulder abduction</source>
+            <translation>Abducción de hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder flexion</source>
+            <translation>Flexión de hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder rotation</source>
+            <translation>Rotación de hombro</translation>
+        </message>
+        <message>
+            <source>Elbow flexion</source>
+            <translation>Flexión de codo</translation>
+        </message>
+        <message>
+            <source>Forearm pronation</source>
+            <translation>Pronación de antebrazo</translation>
+        </message>
+        <message>
+            <source>Cannot load the patient's history: %1</source>
+            <translation>No se puede cargar el historial del paciente: %1</translation>
+        </message>
+        <message>
+            <source>without trunk restraint</source>
+            <translation>sin restricción de tronco</translation>
+        </message>
+        <message>
+            <source>with trunk restraint</source>
+            <translation>con restricción de tronco</translation>
+        </message>
+        <message>
+            <source>unaffected side</source>
+            <translation>lado no afectado</translation>
+        </message>
+        <message numerus="yes">
+            <source>%1, %2
+%3: %4 (%n trial(s))</source>
+            <translation>
+                <numerusform>%1, %2
+%3: %4 (%n ensayo)</numerusform>
+                <numerusform>%1, %2
+%3: %4 (%n ensayos)</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Change since baseline: %1 (MDC %2)</source>
+            <translation>Cambio desde la sesión basal: %1 (MDC %2)</translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n compensation event(s)</source>
+            <translation>
+                <numerusform>%1: %n evento de compensación</numerusform>
+                <numerusform>%1: %n eventos de compensación</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%n alert(s)</source>
+            <translation>
+                <numerusform>%n alerta</numerusform>
+                <numerusform>%n alertas</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%1 per movement (%n movement(s))</source>
+            <translation>
+                <numerusform>%1 por movimiento (%n movimiento)</numerusform>
+                <numerusform>%1 por movimiento (%n movimientos)</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>%1: FMA-UE motor %2 / 66</source>
+            <translation>%1: FMA-MS motor %2 / 66</translation>
+        </message>
+        <message>
+            <source>%1: fewer than two sessions, no change to show</source>
+            <translation>%1: menos de dos sesiones, sin cambio que mostrar</translation>
+        </message>
+        <message>
+            <source>%1: %2 → %3, change %4 — %5</source>
+            <translation>%1: %2 → %3, cambio %4 — %5</translation>
+        </message>
+        <message>
+            <source>beyond the MDC of %1: a real change</source>
+            <translation>supera el MDC de %1: un cambio real</translation>
+        </message>
+        <message>
+            <source>within the MDC of %1: not a detectable change</source>
+            <translation>dentro del MDC de %1: no es un cambio detectable</translation>
+        </message>
+        <message>
+            <source>Without trunk restraint</source>
+            <translation>Sin restricción de tronco</translation>
+        </message>
+        <message>
+            <source>With trunk restraint</source>
+            <translation>Con restricción de tronco</translation>
+        </message>
+        <message numerus="yes">
+            <source>MDC95 %1, measured from %n pair(s) of repeated trials of this patient.</source>
+            <translation>
+                <numerusform>MDC95 %1, medido a partir de %n par de ensayos repetidos de este paciente.</numerusform>
+                <numerusform>MDC95 %1, medido a partir de %n pares de ensayos repetidos de este paciente.</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>MDC %1, set by the clinic.</source>
+            <translation>MDC %1, fijado por la clínica.</translation>
+        </message>
+        <message>
+            <source>MDC %1 (default: too few repeated trials to measure it).</source>
+            <translation>MDC %1 (valor por defecto: hay muy pocos ensayos repetidos para medirlo).</translation>
+        </message>
+        <message>
+            <source>The Fugl-Meyer score was not saved: %1</source>
+            <translation>No se ha guardado la puntuación Fugl-Meyer: %1</translation>
+        </message>
+        <message>
+            <source>Add Fugl-Meyer score</source>
+            <translation>Añadir puntuación Fugl-Meyer</translation>
+        </message>
+        <message>
+            <source>No Fugl-Meyer score on %1.</source>
+            <translation>No hay puntuación Fugl-Meyer el %1.</translation>
+        </message>
+        <message>
+            <source>Edit Fugl-Meyer score</source>
+            <translation>Modificar puntuación Fugl-Meyer</translation>
+        </message>
+        <message>
+            <source>Delete Fugl-Meyer score</source>
+            <translation>Eliminar puntuación Fugl-Meyer</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::HistoryView</name>
+        <message>
+            <source>Progress of %1, %2</source>
+            <translation>Evolución de %1, %2</translation>
+        </message>
+        <message>
+            <source>Progress history: no patient selected</source>
+            <translation>Historial de evolución: ningún paciente seleccionado</translation>
+        </message>
+        <message>
+            <source>%1: range of motion per session</source>
+            <translation>%1: rango de movimiento por sesión</translation>
+        </message>
+        <message>
+            <source>Range (°)</source>
+            <translation>Rango (°)</translation>
+        </message>
+        <message>
+            <source>Normative range (%1)</source>
+            <translation>Rango normativo (%1)</translation>
+        </message>
+        <message>
+            <source>Baseline ± MDC</source>
+            <translation>Basal ± MDC</translation>
+        </message>
+        <message>
+            <source>Unaffected side</source>
+            <translation>Lado no afectado</translation>
+        </message>
+        <message>
+            <source>With trunk restraint</source>
+            <translation>Con restricción de tronco</translation>
+        </message>
+        <message>
+            <source>Without trunk restraint</source>
+            <translation>Sin restricción de tronco</translation>
+        </message>
+        <message>
+            <source>No session in this period.</source>
+            <translation>No hay sesiones en este periodo.</translation>
+        </message>
+        <message>
+            <source>Compensation events per session</source>
+            <translation>Eventos de compensación por sesión</translation>
+        </message>
+        <message>
+            <source>Cautions</source>
+            <translation>Avisos</translation>
+        </message>
+        <message>
+            <source>Alerts (≥ %1 cm)</source>
+            <translation>Alertas (≥ %1 cm)</translation>
+        </message>
+        <message>
+            <source>Events</source>
+            <translation>Eventos</translation>
+        </message>
+        <message>
+            <source>Fugl-Meyer (FMA-UE motor)</source>
+            <translation>Fugl-Meyer (FMA-MS motor)</translation>
+        </message>
+        <message>
+            <source>FMA-UE motor score</source>
+            <translation>Puntuación motora FMA-MS</translation>
+        </message>
+        <message>
+            <source>Change %1 points since %2 — %3</source>
+            <translation>Cambio de %1 puntos desde el %2 — %3</translation>
+        </message>
+        <message>
+            <source>beyond the MDC of %1 points</source>
+            <translation>supera el MDC de %1 puntos</translation>
+        </message>
+        <message>
+            <source>within the MDC of %1 points</source>
+            <translation>dentro del MDC de %1 puntos</translation>
+        </message>
+        <message>
+            <source>No Fugl-Meyer score yet: add one below.</source>
+            <translation>Aún no hay puntuaciones Fugl-Meyer: añada una abajo.</translation>
+        </message>
+        <message>
+            <source>One score: add another to see the change.</source>
+            <translation>Una sola puntuación: añada otra para ver el cambio.</translation>
+        </message>
+        <message>
+            <source>&amp;Joint:</source>
+            <translation>&amp;Articulación:</translation>
+        </message>
+        <message>
+            <source>&amp;Add score</source>
+            <translation>&amp;Añadir puntuación</translation>
+        </message>
+        <message>
+            <source>Store the Fugl-Meyer score for the chosen date (undo with Ctrl+Z)</source>
+            <translation>Guardar la puntuación Fugl-Meyer de la fecha elegida (deshacer con Ctrl+Z)</translation>
+        </message>
+        <message>
+            <source>&amp;Delete score</source>
+            <translation>&amp;Eliminar puntuación</translation>
+        </message>
+        <message>
+            <source>FMA-UE motor score, 0–66</source>
+            <translation>Puntuación motora FMA-MS, 0–66</translation>
+        </message>
+        <message>
+            <source>Date of the assessment</source>
+            <translation>Fecha de la valoración</translation>
+        </message>
+        <message>
+            <source>Undo the last Fugl-Meyer change</source>
+            <translation>Deshacer el último cambio de Fugl-Meyer</translation>
+        </message>
+        <message>
+            <source>Redo the last undone Fugl-Meyer change</source>
+            <translation>Rehacer el último cambio de Fugl-Meyer deshecho</translation>
         </message>
     </context>
     <context>
@@ -577,6 +997,42 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>last sample %1 s ago</source>
             <translation>última muestra hace %1 s</translation>
+        </message>
+        <message>
+            <source>Progress</source>
+            <translation>Evolución</translation>
+        </message>
+        <message>
+            <source>Pa&amp;tient</source>
+            <translation>Pa&amp;ciente</translation>
+        </message>
+        <message>
+            <source>&amp;Print Progress Report…</source>
+            <translation>&amp;Imprimir informe de evolución…</translation>
+        </message>
+        <message>
+            <source>Export Progress Report as P&amp;DF…</source>
+            <translation>Exportar informe de evolución en P&amp;DF…</translation>
+        </message>
+        <message>
+            <source>Export the progress report</source>
+            <translation>Exportar el informe de evolución</translation>
+        </message>
+        <message>
+            <source>progress-report.pdf</source>
+            <translation>informe-evolucion.pdf</translation>
+        </message>
+        <message>
+            <source>PDF documents (*.pdf)</source>
+            <translation>Documentos PDF (*.pdf)</translation>
+        </message>
+        <message>
+            <source>Progress report written to %1</source>
+            <translation>Informe de evolución guardado en %1</translation>
+        </message>
+        <message>
+            <source>Export &amp;Research Data…</source>
+            <translation>Exportar datos de &amp;investigación…</translation>
         </message>
     </context>
     <context>
@@ -928,6 +1384,293 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>No patient matches “%1”. Check the spelling, or create a new patient (%2).</source>
             <translation>Ningún paciente coincide con «%1». Revise la ortografía o cree un paciente nuevo (%2).</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::ReportRenderer</name>
+        <message>
+            <source>Progress report — %1, %2</source>
+            <translation>Informe de evolución — %1, %2</translation>
+        </message>
+        <message>
+            <source>left</source>
+            <translation>izquierdo</translation>
+        </message>
+        <message>
+            <source>right</source>
+            <translation>derecho</translation>
+        </message>
+        <message>
+            <source>both</source>
+            <translation>ambos</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>ninguno</translation>
+        </message>
+        <message>
+            <source>unknown</source>
+            <translation>desconocido</translation>
+        </message>
+        <message>
+            <source>female</source>
+            <translation>mujer</translation>
+        </message>
+        <message>
+            <source>male</source>
+            <translation>hombre</translation>
+        </message>
+        <message>
+            <source>other</source>
+            <translation>otro</translation>
+        </message>
+        <message>
+            <source>(%1 years)</source>
+            <translation>(%1 años)</translation>
+        </message>
+        <message>
+            <source>Patient</source>
+            <translation>Paciente</translation>
+        </message>
+        <message>
+            <source>Record number</source>
+            <translation>N.º de historia</translation>
+        </message>
+        <message>
+            <source>Date of birth</source>
+            <translation>Fecha de nacimiento</translation>
+        </message>
+        <message>
+            <source>Sex</source>
+            <translation>Sexo</translation>
+        </message>
+        <message>
+            <source>Affected side</source>
+            <translation>Lado afectado</translation>
+        </message>
+        <message>
+            <source>Diagnosis</source>
+            <translation>Diagnóstico</translation>
+        </message>
+        <message>
+            <source>Period</source>
+            <translation>Periodo</translation>
+        </message>
+        <message>
+            <source>%1 to %2</source>
+            <translation>%1 a %2</translation>
+        </message>
+        <message>
+            <source>Sessions</source>
+            <translation>Sesiones</translation>
+        </message>
+        <message>
+            <source>Generated on %1</source>
+            <translation>Generado el %1</translation>
+        </message>
+        <message>
+            <source>Progress report</source>
+            <translation>Informe de evolución</translation>
+        </message>
+        <message>
+            <source>Date</source>
+            <translation>Fecha</translation>
+        </message>
+        <message>
+            <source>Arm</source>
+            <translation>Brazo</translation>
+        </message>
+        <message>
+            <source>Trials (restrained)</source>
+            <translation>Ensayos (con restricción)</translation>
+        </message>
+        <message>
+            <source>Movements</source>
+            <translation>Movimientos</translation>
+        </message>
+        <message>
+            <source>Compensation events (alerts)</source>
+            <translation>Eventos de compensación (alertas)</translation>
+        </message>
+        <message>
+            <source>Max. shoulder displacement (cm)</source>
+            <translation>Desplaz. máx. del hombro (cm)</translation>
+        </message>
+        <message>
+            <source>%1 (°)</source>
+            <translation>%1 (°)</translation>
+        </message>
+        <message>
+            <source>No session in this period.</source>
+            <translation>No hay sesiones en este periodo.</translation>
+        </message>
+        <message>
+            <source>%1 (other arm)</source>
+            <translation>%1 (otro brazo)</translation>
+        </message>
+        <message>
+            <source>Range of motion per session</source>
+            <translation>Rango de movimiento por sesión</translation>
+        </message>
+        <message>
+            <source>Whole-trial range of each joint, mean of the session's trials. Blue: without trunk restraint; orange (dashed): with trunk restraint; grey (dotted): the unaffected arm. Green band: normative range for the patient's age group; violet band: baseline ± minimal detectable change (MDC).</source>
+            <translation>Rango de cada articulación en todo el ensayo, media de los ensayos de la sesión. Azul: sin restricción de tronco; naranja (discontinua): con restricción de tronco; gris (punteada): el brazo no afectado. Banda verde: rango normativo para el grupo de edad del paciente; banda violeta: basal ± cambio mínimo detectable (MDC).</translation>
+        </message>
+        <message>
+            <source>No ROM recorded for this joint in the period.</source>
+            <translation>No hay rango de movimiento registrado para esta articulación en el periodo.</translation>
+        </message>
+        <message>
+            <source>%1: baseline %2°, latest %3°, change %4° — %5</source>
+            <translation>%1: basal %2°, última %3°, cambio %4° — %5</translation>
+        </message>
+        <message>
+            <source>beyond the MDC (%1°): a real change</source>
+            <translation>supera el MDC (%1°): un cambio real</translation>
+        </message>
+        <message>
+            <source>within the MDC (%1°): not a detectable change</source>
+            <translation>dentro del MDC (%1°): no es un cambio detectable</translation>
+        </message>
+        <message>
+            <source>Without restraint</source>
+            <translation>Sin restricción</translation>
+        </message>
+        <message>
+            <source>With restraint</source>
+            <translation>Con restricción</translation>
+        </message>
+        <message>
+            <source>Normative range %1° (%2).</source>
+            <translation>Rango normativo %1° (%2).</translation>
+        </message>
+        <message>
+            <source>Change against baseline</source>
+            <translation>Cambio respecto a la sesión basal</translation>
+        </message>
+        <message>
+            <source>The minimal detectable change (MDC) is the smallest change larger than the measurement error: a change at least as large as the MDC is a real change; a smaller one may be noise. The baseline is the first session of the period with that kind of trial.</source>
+            <translation>El cambio mínimo detectable (MDC) es el menor cambio que supera el error de medida: un cambio igual o mayor que el MDC es un cambio real; uno menor puede ser ruido. La sesión basal es la primera del periodo con ese tipo de ensayo.</translation>
+        </message>
+        <message>
+            <source>without restraint</source>
+            <translation>sin restricción</translation>
+        </message>
+        <message>
+            <source>with restraint</source>
+            <translation>con restricción</translation>
+        </message>
+        <message>
+            <source>real change</source>
+            <translation>cambio real</translation>
+        </message>
+        <message>
+            <source>within MDC</source>
+            <translation>dentro del MDC</translation>
+        </message>
+        <message>
+            <source>fewer than two sessions</source>
+            <translation>menos de dos sesiones</translation>
+        </message>
+        <message>
+            <source>Joint</source>
+            <translation>Articulación</translation>
+        </message>
+        <message>
+            <source>Trials</source>
+            <translation>Ensayos</translation>
+        </message>
+        <message>
+            <source>Baseline</source>
+            <translation>Basal</translation>
+        </message>
+        <message>
+            <source>Latest</source>
+            <translation>Última</translation>
+        </message>
+        <message>
+            <source>Change</source>
+            <translation>Cambio</translation>
+        </message>
+        <message>
+            <source>MDC</source>
+            <translation>MDC</translation>
+        </message>
+        <message>
+            <source>Assessment</source>
+            <translation>Valoración</translation>
+        </message>
+        <message>
+            <source>MDC95 %1° from %2 pairs of repeated trials (1.96 × RMS difference)</source>
+            <translation>MDC95 %1° a partir de %2 pares de ensayos repetidos (1,96 × diferencia cuadrática media)</translation>
+        </message>
+        <message>
+            <source>MDC %1° set by the clinic</source>
+            <translation>MDC %1° fijado por la clínica</translation>
+        </message>
+        <message>
+            <source>MDC %1° by default (too few repeated trials to measure it)</source>
+            <translation>MDC %1° por defecto (hay muy pocos ensayos repetidos para medirlo)</translation>
+        </message>
+        <message>
+            <source>Trunk compensation</source>
+            <translation>Compensación del tronco</translation>
+        </message>
+        <message>
+            <source>Left: events per session (dark: alerts, ≥ %1 cm shoulder displacement). Right: affected-side events per target direction (T1 = right, counter-clockwise, seen from above): %2 alerts, %3 cautions.</source>
+            <translation>Izquierda: eventos por sesión (oscuro: alertas, desplazamiento del hombro ≥ %1 cm). Derecha: eventos del lado afectado por dirección del objetivo (T1 = derecha, en sentido antihorario, visto desde arriba): %2 alertas, %3 avisos.</translation>
+        </message>
+        <message>
+            <source>%1 without a target.</source>
+            <translation>%1 sin objetivo.</translation>
+        </message>
+        <message>
+            <source>Fugl-Meyer assessment (FMA-UE motor, 0–66)</source>
+            <translation>Valoración Fugl-Meyer (FMA-MS motor, 0–66)</translation>
+        </message>
+        <message>
+            <source>No Fugl-Meyer score in this period.</source>
+            <translation>No hay puntuaciones Fugl-Meyer en este periodo.</translation>
+        </message>
+        <message>
+            <source>From %1 to %2 points (%3) — %4. Severity: mild ≥ 54, moderate 35–53, severe &lt; 35.</source>
+            <translation>De %1 a %2 puntos (%3) — %4. Gravedad: leve ≥ 54, moderada 35–53, grave &lt; 35.</translation>
+        </message>
+        <message>
+            <source>beyond the MDC of %1 points: a real change</source>
+            <translation>supera el MDC de %1 puntos: un cambio real</translation>
+        </message>
+        <message>
+            <source>within the MDC of %1 points</source>
+            <translation>dentro del MDC de %1 puntos</translation>
+        </message>
+        <message>
+            <source>Fewer than two scores in the period: no change to show. Severity: mild ≥ 54, moderate 35–53, severe &lt; 35.</source>
+            <translation>Menos de dos puntuaciones en el periodo: sin cambio que mostrar. Gravedad: leve ≥ 54, moderada 35–53, grave &lt; 35.</translation>
+        </message>
+        <message>
+            <source>Therapist's notes</source>
+            <translation>Notas del terapeuta</translation>
+        </message>
+        <message>
+            <source>Therapist</source>
+            <translation>Terapeuta</translation>
+        </message>
+        <message>
+            <source>Signature</source>
+            <translation>Firma</translation>
+        </message>
+        <message>
+            <source>Record %1 · %2 to %3</source>
+            <translation>Historia %1 · %2 a %3</translation>
+        </message>
+        <message>
+            <source>Progress report — %1</source>
+            <translation>Informe de evolución — %1</translation>
+        </message>
+        <message>
+            <source>Page %1 of %2</source>
+            <translation>Página %1 de %2</translation>
         </message>
     </context>
     <context>
@@ -1446,6 +2189,38 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <source>cannot store trial %1: %2</source>
             <translation>no se puede guardar el ensayo %1: %2</translation>
         </message>
+        <message>
+            <source>Check the unit's configuration, then start a new session: this recording cannot be analysed as it is.</source>
+            <translation>Revise la configuración del sensor y empiece una sesión nueva: esta grabación no se puede analizar tal como está.</translation>
+        </message>
+        <message>
+            <source>Upper-arm sensor: the accelerometer reads about 1 at rest instead of 9.81 m/s² — it streams in g, not m/s².</source>
+            <translation>Sensor del brazo: en reposo el acelerómetro marca alrededor de 1 en lugar de 9,81 m/s²; envía en g, no en m/s².</translation>
+        </message>
+        <message>
+            <source>Shoulder sensor: the accelerometer reads about 1 at rest instead of 9.81 m/s² — it streams in g, not m/s².</source>
+            <translation>Sensor del hombro: en reposo el acelerómetro marca alrededor de 1 en lugar de 9,81 m/s²; envía en g, no en m/s².</translation>
+        </message>
+        <message>
+            <source>Shoulder sensor: the gyroscope reads rates no arm can reach — it streams in degrees per second, not rad/s.</source>
+            <translation>Sensor del hombro: el giroscopio marca velocidades que ningún brazo alcanza; envía en grados por segundo, no en rad/s.</translation>
+        </message>
+        <message>
+            <source>Shoulder sensor: the magnetometer does not read an Earth field of 20–70 µT — it streams in gauss or nT, not µT.</source>
+            <translation>Sensor del hombro: el magnetómetro no marca un campo terrestre de 20–70 µT; envía en gauss o nT, no en µT.</translation>
+        </message>
+        <message>
+            <source>Upper-arm sensor: the accelerometer at rest does not read gravity. Check that the unit is strapped firmly and working.</source>
+            <translation>Sensor del brazo: en reposo el acelerómetro no marca la gravedad. Compruebe que el sensor está bien sujeto y funciona.</translation>
+        </message>
+        <message>
+            <source>Shoulder sensor: the accelerometer at rest does not read gravity. Check that the unit is strapped firmly and working.</source>
+            <translation>Sensor del hombro: en reposo el acelerómetro no marca la gravedad. Compruebe que el sensor está bien sujeto y funciona.</translation>
+        </message>
+        <message>
+            <source>Shoulder sensor: the magnetic field is outside the Earth's range (20–70 µT). Move magnets, phones and metal away from the sensor.</source>
+            <translation>Sensor del hombro: el campo magnético está fuera del rango terrestre (20–70 µT). Aleje imanes, teléfonos y metales del sensor.</translation>
+        </message>
     </context>
     <context>
         <name>armrehab::ui::SessionSummaryDialog</name>
@@ -1468,6 +2243,14 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>This session has no trials.</source>
             <translation>Esta sesión no tiene ensayos.</translation>
+        </message>
+        <message>
+            <source>&amp;Export…</source>
+            <translation>&amp;Exportar…</translation>
+        </message>
+        <message>
+            <source>Research formats: CSV, OpenSim (.mot, .sto, .trc), HL7 FHIR</source>
+            <translation>Formatos de investigación: CSV, OpenSim (.mot, .sto, .trc), HL7 FHIR</translation>
         </message>
     </context>
     <context>
@@ -1521,10 +2304,6 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <translation>&amp;Idioma:</translation>
         </message>
         <message>
-            <source>A new language takes effect at the next start.</source>
-            <translation>El nuevo idioma se aplica en el próximo inicio.</translation>
-        </message>
-        <message>
             <source>&amp;Lock the screen after:</source>
             <translation>&amp;Bloquear la pantalla tras:</translation>
         </message>
@@ -1559,6 +2338,10 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>Monitor %1 (not attached)</source>
             <translation>Monitor %1 (no conectado)</translation>
+        </message>
+        <message>
+            <source>The new language applies as soon as the settings are saved.</source>
+            <translation>El nuevo idioma se aplica en cuanto se guardan los ajustes.</translation>
         </message>
     </context>
     <context>
@@ -1853,6 +2636,566 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>Arm: %1 no compensation %2 caution %3 alert &amp;nbsp; %4 reference shoulder and its displacement</source>
             <translation>Brazo: %1 sin compensación %2 precaución %3 alerta &amp;nbsp; %4 hombro de referencia y su desplazamiento</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::CalibrationWizard</name>
+        <message>
+            <source>The unit blinked: is it the one on this body part?</source>
+            <translation>La unidad ha parpadeado: ¿es la que está en esta parte del cuerpo?</translation>
+        </message>
+        <message>
+            <source>Choose the two Shimmer3 units and the robot, then blink each unit to check that it sits on the right body part.</source>
+            <translation>Elija las dos unidades Shimmer3 y el robot; después haga parpadear cada unidad para comprobar que está en la parte del cuerpo correcta.</translation>
+        </message>
+        <message>
+            <source>The sensors and the robot are connected by the session: nothing to pair here.</source>
+            <translation>Los sensores y el robot los conecta la sesión: no hay nada que emparejar aquí.</translation>
+        </message>
+        <message>
+            <source>Units paired before on this workstation are listed first.</source>
+            <translation>Las unidades emparejadas antes en este puesto aparecen primero.</translation>
+        </message>
+        <message>
+            <source>Search Bluetooth</source>
+            <translation>Buscar por Bluetooth</translation>
+        </message>
+        <message>
+            <source>Serial port:</source>
+            <translation>Puerto serie:</translation>
+        </message>
+        <message>
+            <source>Add port</source>
+            <translation>Añadir puerto</translation>
+        </message>
+        <message>
+            <source>Upper arm (accelerometer):</source>
+            <translation>Brazo (acelerómetro):</translation>
+        </message>
+        <message>
+            <source>Shoulder (MARG):</source>
+            <translation>Hombro (MARG):</translation>
+        </message>
+        <message>
+            <source>Blink</source>
+            <translation>Parpadear</translation>
+        </message>
+        <message>
+            <source>Blinks the unit's red LED</source>
+            <translation>Hace parpadear el LED rojo de la unidad</translation>
+        </message>
+        <message>
+            <source>The blinking unit is on the upper arm</source>
+            <translation>La unidad que parpadea está en el brazo</translation>
+        </message>
+        <message>
+            <source>The blinking unit is on the shoulder</source>
+            <translation>La unidad que parpadea está en el hombro</translation>
+        </message>
+        <message>
+            <source>Robot (host:port):</source>
+            <translation>Robot (host:puerto):</translation>
+        </message>
+        <message>
+            <source>Connect</source>
+            <translation>Conectar</translation>
+        </message>
+        <message>
+            <source>Bluetooth: press Search to look for units.</source>
+            <translation>Bluetooth: pulse Buscar para localizar unidades.</translation>
+        </message>
+        <message>
+            <source>(choose a unit)</source>
+            <translation>(elija una unidad)</translation>
+        </message>
+        <message>
+            <source> — paired before</source>
+            <translation> — emparejada antes</translation>
+        </message>
+        <message>
+            <source>Streaming</source>
+            <translation>Transmitiendo</translation>
+        </message>
+        <message>
+            <source>Not connected</source>
+            <translation>Sin conexión</translation>
+        </message>
+        <message>
+            <source> · battery %1 V</source>
+            <translation> · batería %1 V</translation>
+        </message>
+        <message>
+            <source> · firmware %1</source>
+            <translation> · firmware %1</translation>
+        </message>
+        <message>
+            <source>No robot: the handle checks are skipped.</source>
+            <translation>Sin robot: se omiten las comprobaciones del mango.</translation>
+        </message>
+        <message>
+            <source>The robot answers.</source>
+            <translation>El robot responde.</translation>
+        </message>
+        <message>
+            <source>The robot does not answer yet.</source>
+            <translation>El robot aún no responde.</translation>
+        </message>
+        <message>
+            <source>Put the shoulder sensor flat on the table and do not touch it until the countdown ends.</source>
+            <translation>Deje el sensor del hombro plano sobre la mesa y no lo toque hasta que termine la cuenta atrás.</translation>
+        </message>
+        <message>
+            <source>Stillness:</source>
+            <translation>Quietud:</translation>
+        </message>
+        <message>
+            <source>Time left:</source>
+            <translation>Tiempo restante:</translation>
+        </message>
+        <message>
+            <source>Measure again</source>
+            <translation>Medir de nuevo</translation>
+        </message>
+        <message>
+            <source>Reuse this unit's self-checks of %1 (skips the gyroscope and magnetometer)</source>
+            <translation>Reutilizar las autocomprobaciones de esta unidad del %1 (se omiten giroscopio y magnetómetro)</translation>
+        </message>
+        <message>
+            <source>%1 s</source>
+            <translation>%1 s</translation>
+        </message>
+        <message>
+            <source>Bias: x %1, y %2, z %3 °/s (± %4 °/s)</source>
+            <translation>Sesgo: x %1, y %2, z %3 °/s (± %4 °/s)</translation>
+        </message>
+        <message>
+            <source>The stored self-checks will be used.</source>
+            <translation>Se usarán las autocomprobaciones guardadas.</translation>
+        </message>
+        <message>
+            <source>Away from the robot and from metal, turn the shoulder sensor slowly through every orientation.</source>
+            <translation>Lejos del robot y de los metales, gire el sensor del hombro despacio por todas las orientaciones.</translation>
+        </message>
+        <message>
+            <source>Each dot is a direction the field has pointed to in the sensor; grey rings are directions still missing. Turn the unit so that its faces point up, down and to every side.</source>
+            <translation>Cada punto es una dirección que ha tomado el campo en el sensor; los círculos grises son direcciones que aún faltan. Gire la unidad para que sus caras miren hacia arriba, hacia abajo y a todos los lados.</translation>
+        </message>
+        <message>
+            <source>Directions covered:</source>
+            <translation>Direcciones cubiertas:</translation>
+        </message>
+        <message>
+            <source>Start again</source>
+            <translation>Empezar de nuevo</translation>
+        </message>
+        <message>
+            <source>Quality: residual %1 % · field %2 µT · %3 readings</source>
+            <translation>Calidad: residuo %1 % · campo %2 µT · %3 lecturas</translation>
+        </message>
+        <message>
+            <source>Quality: not enough readings yet.</source>
+            <translation>Calidad: aún no hay lecturas suficientes.</translation>
+        </message>
+        <message>
+            <source>Calibration accepted.</source>
+            <translation>Calibración aceptada.</translation>
+        </message>
+        <message>
+            <source>Seat the shoulder sensor in the robot's calibration dock and let go: this ties the sensor's Earth frame to the robot.</source>
+            <translation>Coloque el sensor del hombro en la base de calibración del robot y suéltelo: así se relaciona el sistema terrestre del sensor con el robot.</translation>
+        </message>
+        <message>
+            <source>Filter drift:</source>
+            <translation>Deriva del filtro:</translation>
+        </message>
+        <message>
+            <source>%1 °/s (converged below %2 °/s)</source>
+            <translation>%1 °/s (convergido por debajo de %2 °/s)</translation>
+        </message>
+        <message>
+            <source>Strap each sensor as shown; the arrows are the accelerometer's axes.</source>
+            <translation>Sujete cada sensor como se muestra; las flechas son los ejes del acelerómetro.</translation>
+        </message>
+        <message>
+            <source>Upper-arm sensor (accelerometer)</source>
+            <translation>Sensor del brazo (acelerómetro)</translation>
+        </message>
+        <message>
+            <source>On the lateral side of the upper arm, halfway between the acromion and the elbow, strap snug. Its y axis points up the arm towards the shoulder, z out of the skin.</source>
+            <translation>En la cara lateral del brazo, a medio camino entre el acromion y el codo, con la cinta ajustada. Su eje y apunta brazo arriba hacia el hombro; z sale de la piel.</translation>
+        </message>
+        <message>
+            <source>Shoulder sensor (MARG)</source>
+            <translation>Sensor del hombro (MARG)</translation>
+        </message>
+        <message>
+            <source>Flat on the acromion with double-sided tape and a strap. Its z axis points up, y forwards; keep phones and metal away.</source>
+            <translation>Plano sobre el acromion, con cinta adhesiva de doble cara y una correa. Su eje z apunta hacia arriba, y hacia delante; mantenga alejados teléfonos y metales.</translation>
+        </message>
+        <message>
+            <source>Measure with a tape: upper arm from the lateral acromion to the radial head, forearm from the radial head to the radial styloid.</source>
+            <translation>Mida con una cinta: el brazo desde el acromion lateral hasta la cabeza del radio, el antebrazo desde la cabeza del radio hasta la apófisis estiloides del radio.</translation>
+        </message>
+        <message>
+            <source>Upper arm:</source>
+            <translation>Brazo:</translation>
+        </message>
+        <message>
+            <source>Forearm:</source>
+            <translation>Antebrazo:</translation>
+        </message>
+        <message>
+            <source>Check with the robot (optional)</source>
+            <translation>Comprobar con el robot (opcional)</translation>
+        </message>
+        <message>
+            <source>Touch each landmark with the tip of the handle, hold it still and press its button.</source>
+            <translation>Toque cada punto de referencia con la punta del mango, manténgalo quieto y pulse su botón.</translation>
+        </message>
+        <message>
+            <source>Acromion</source>
+            <translation>Acromion</translation>
+        </message>
+        <message>
+            <source>Radial head</source>
+            <translation>Cabeza del radio</translation>
+        </message>
+        <message>
+            <source>Radial styloid</source>
+            <translation>Estiloides radial</translation>
+        </message>
+        <message>
+            <source>previous: %1 cm</source>
+            <translation>anterior: %1 cm</translation>
+        </message>
+        <message>
+            <source>no previous value</source>
+            <translation>sin valor anterior</translation>
+        </message>
+        <message>
+            <source>robot upper arm %1 cm</source>
+            <translation>brazo según el robot %1 cm</translation>
+        </message>
+        <message>
+            <source>robot forearm %1 cm</source>
+            <translation>antebrazo según el robot %1 cm</translation>
+        </message>
+        <message>
+            <source>Lengths accepted.</source>
+            <translation>Longitudes aceptadas.</translation>
+        </message>
+        <message>
+            <source>The patient holds the reference posture still for 3 s: upper arm hanging slightly away from the trunk, elbow at 90°, hand on the handle, thumb up.</source>
+            <translation>El paciente mantiene quieta la postura de referencia durante 3 s: brazo colgando algo separado del tronco, codo a 90°, mano en el mango, pulgar hacia arriba.</translation>
+        </message>
+        <message>
+            <source>Support the arm if needed; the countdown starts when every sensor is still.</source>
+            <translation>Apoye el brazo si hace falta; la cuenta atrás empieza cuando todos los sensores están quietos.</translation>
+        </message>
+        <message>
+            <source>The patient cannot hold it: another posture, measured with a goniometer</source>
+            <translation>El paciente no puede mantenerla: otra postura, medida con goniómetro</translation>
+        </message>
+        <message>
+            <source>Shoulder abduction</source>
+            <translation>Abducción de hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder flexion</source>
+            <translation>Flexión de hombro</translation>
+        </message>
+        <message>
+            <source>Shoulder rotation</source>
+            <translation>Rotación de hombro</translation>
+        </message>
+        <message>
+            <source>Elbow flexion (0 = 90°)</source>
+            <translation>Flexión de codo (0 = 90°)</translation>
+        </message>
+        <message>
+            <source>Forearm pronation</source>
+            <translation>Pronación del antebrazo</translation>
+        </message>
+        <message>
+            <source>Gravity vs expected: upper arm %1°, shoulder %2°</source>
+            <translation>Gravedad frente a la esperada: brazo %1°, hombro %2°</translation>
+        </message>
+        <message>
+            <source>The sensor self-checks are stored with the unit and can be reused for a few days; the dock and the reference pose belong to this session.</source>
+            <translation>Las autocomprobaciones de los sensores se guardan con la unidad y pueden reutilizarse durante unos días; la base y la postura de referencia son de esta sesión.</translation>
+        </message>
+        <message>
+            <source>Sensor self-checks</source>
+            <translation>Autocomprobaciones de los sensores</translation>
+        </message>
+        <message>
+            <source>reused from %1</source>
+            <translation>reutilizadas del %1</translation>
+        </message>
+        <message>
+            <source>Gyroscope bias</source>
+            <translation>Sesgo del giroscopio</translation>
+        </message>
+        <message>
+            <source>%1 °/s (± %2)</source>
+            <translation>%1 °/s (± %2)</translation>
+        </message>
+        <message>
+            <source>not measured</source>
+            <translation>sin medir</translation>
+        </message>
+        <message>
+            <source>Magnetometer</source>
+            <translation>Magnetómetro</translation>
+        </message>
+        <message>
+            <source>coverage %1 %, residual %2 %, field %3 µT</source>
+            <translation>cobertura %1 %, residuo %2 %, campo %3 µT</translation>
+        </message>
+        <message>
+            <source>not calibrated</source>
+            <translation>sin calibrar</translation>
+        </message>
+        <message>
+            <source>Dock</source>
+            <translation>Base</translation>
+        </message>
+        <message>
+            <source>%1 s, drift %2 °/s</source>
+            <translation>%1 s, deriva %2 °/s</translation>
+        </message>
+        <message>
+            <source>not done</source>
+            <translation>sin hacer</translation>
+        </message>
+        <message>
+            <source>Segment lengths</source>
+            <translation>Longitudes de los segmentos</translation>
+        </message>
+        <message>
+            <source>upper arm %1 cm, forearm %2 cm</source>
+            <translation>brazo %1 cm, antebrazo %2 cm</translation>
+        </message>
+        <message>
+            <source>Reference pose</source>
+            <translation>Postura de referencia</translation>
+        </message>
+        <message>
+            <source>gravity vs expected: upper arm %1°, shoulder %2°%3</source>
+            <translation>gravedad frente a la esperada: brazo %1°, hombro %2°%3</translation>
+        </message>
+        <message>
+            <source> (goniometer posture)</source>
+            <translation> (postura de goniómetro)</translation>
+        </message>
+        <message>
+            <source>The calibration is incomplete: go back to the steps marked with a cross.</source>
+            <translation>La calibración está incompleta: vuelva a los pasos marcados con una cruz.</translation>
+        </message>
+        <message>
+            <source>Calibration — not saved: %1</source>
+            <translation>Calibración — no guardada: %1</translation>
+        </message>
+        <message>
+            <source>Sensor pairing and calibration</source>
+            <translation>Emparejamiento y calibración de sensores</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::CoverageSphereWidget</name>
+        <message>
+            <source>+z half (from above)</source>
+            <translation>Mitad +z (vista desde arriba)</translation>
+        </message>
+        <message>
+            <source>−z half (from below)</source>
+            <translation>Mitad −z (vista desde abajo)</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::DockStep</name>
+        <message>
+            <source>The orientation filter has converged on the dock.</source>
+            <translation>El filtro de orientación ha convergido en la base.</translation>
+        </message>
+        <message>
+            <source>Waiting for the filter to settle (drift %1 °/s, at most %2 °/s).</source>
+            <translation>Esperando a que el filtro se estabilice (deriva %1 °/s, máximo %2 °/s).</translation>
+        </message>
+        <message>
+            <source>Leave the sensor on the dock…</source>
+            <translation>Deje el sensor en la base…</translation>
+        </message>
+        <message>
+            <source>The sensor moved on the dock: seat it in the dock and let go; the dock starts again.</source>
+            <translation>El sensor se ha movido en la base: colóquelo en la base y suéltelo; la medida empieza de nuevo.</translation>
+        </message>
+        <message>
+            <source>Seat the shoulder sensor in the robot's dock and let go.</source>
+            <translation>Coloque el sensor del hombro en la base del robot y suéltelo.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::GyroBiasStep</name>
+        <message>
+            <source>Gyroscope bias measured.</source>
+            <translation>Sesgo del giroscopio medido.</translation>
+        </message>
+        <message>
+            <source>The gyroscope reads %1 °/s at rest (at most %2 °/s expected): the unit was turning slowly or is faulty. Put it flat on the table and try again.</source>
+            <translation>El giroscopio marca %1 °/s en reposo (se esperan como máximo %2 °/s): la unidad giraba lentamente o está averiada. Déjela plana sobre la mesa y vuelva a intentarlo.</translation>
+        </message>
+        <message>
+            <source>Hold still…</source>
+            <translation>No se mueva…</translation>
+        </message>
+        <message>
+            <source>The unit moved: put it down and leave it still for %1 s.</source>
+            <translation>La unidad se ha movido: déjela apoyada y quieta durante %1 s.</translation>
+        </message>
+        <message>
+            <source>Put the shoulder sensor flat on the table and do not touch it.</source>
+            <translation>Deje el sensor del hombro plano sobre la mesa y no lo toque.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::MagCalibrationStep</name>
+        <message>
+            <source>Too few readings yet (%1 of %2): keep turning the unit.</source>
+            <translation>Aún hay pocas lecturas (%1 de %2): siga girando la unidad.</translation>
+        </message>
+        <message>
+            <source>The unit was turned about one axis only: also tilt it forwards, backwards and onto its sides.</source>
+            <translation>La unidad solo se ha girado sobre un eje: inclínela también hacia delante, hacia atrás y sobre sus lados.</translation>
+        </message>
+        <message>
+            <source>Too little of the sphere covered (%1 %, at least %2 % needed): point the unit's faces towards the directions still shown in grey.</source>
+            <translation>Se ha cubierto muy poco de la esfera (%1 %, se necesita al menos un %2 %): oriente las caras de la unidad hacia las direcciones que siguen en gris.</translation>
+        </message>
+        <message>
+            <source>The readings do not fit one field (residual %1 %, at most %2 %): move away from metal and magnets (robot base, phones, bed) and start again.</source>
+            <translation>Las lecturas no corresponden a un único campo (residuo %1 %, máximo %2 %): aléjese de metales e imanes (base del robot, teléfonos, camilla) y empiece de nuevo.</translation>
+        </message>
+        <message>
+            <source>The field strength is %1 µT, not the Earth's %2–%3 µT: a magnet or metal is close; move away from it and start again.</source>
+            <translation>La intensidad del campo es %1 µT, no los %2–%3 µT del campo terrestre: hay un imán o un metal cerca; aléjese y empiece de nuevo.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::PairingLogic</name>
+        <message>
+            <source>No Shimmer3 unit found over Bluetooth: switch the units on, or use a serial port.</source>
+            <translation>No se ha encontrado ninguna unidad Shimmer3 por Bluetooth: encienda las unidades o use un puerto serie.</translation>
+        </message>
+        <message>
+            <source>Shimmer3 units found over Bluetooth: %1.</source>
+            <translation>Unidades Shimmer3 encontradas por Bluetooth: %1.</translation>
+        </message>
+        <message>
+            <source>No Bluetooth discovery (%1): use the serial ports below (bound /dev/rfcomm* devices or emulators).</source>
+            <translation>Sin búsqueda Bluetooth (%1): use los puertos serie de abajo (dispositivos /dev/rfcomm* vinculados o emuladores).</translation>
+        </message>
+        <message>
+            <source>Searching for Shimmer3 units over Bluetooth…</source>
+            <translation>Buscando unidades Shimmer3 por Bluetooth…</translation>
+        </message>
+        <message>
+            <source>Choose the unit for the upper arm.</source>
+            <translation>Elija la unidad del brazo.</translation>
+        </message>
+        <message>
+            <source>Choose the unit for the shoulder.</source>
+            <translation>Elija la unidad del hombro.</translation>
+        </message>
+        <message>
+            <source>The same unit cannot be on the upper arm and on the shoulder: choose two units.</source>
+            <translation>La misma unidad no puede estar en el brazo y en el hombro: elija dos unidades.</translation>
+        </message>
+        <message>
+            <source>Robot endpoint: %1</source>
+            <translation>Dirección del robot: %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::ReferencePoseStep</name>
+        <message>
+            <source>Hold still…</source>
+            <translation>No se mueva…</translation>
+        </message>
+        <message>
+            <source>The patient did not keep still: support the arm in the reference posture, wait until the meter is green and start again.</source>
+            <translation>El paciente no se ha quedado quieto: apoye el brazo en la postura de referencia, espere a que el indicador esté en verde y empiece de nuevo.</translation>
+        </message>
+        <message>
+            <source>Bring the arm into the reference posture and keep still.</source>
+            <translation>Lleve el brazo a la postura de referencia y no se mueva.</translation>
+        </message>
+        <message>
+            <source>The arm moved: hold still for %1 s.</source>
+            <translation>El brazo se ha movido: manténgalo quieto durante %1 s.</translation>
+        </message>
+        <message>
+            <source>upper-arm sensor</source>
+            <translation>sensor del brazo</translation>
+        </message>
+        <message>
+            <source>shoulder sensor</source>
+            <translation>sensor del hombro</translation>
+        </message>
+        <message>
+            <source>robot</source>
+            <translation>robot</translation>
+        </message>
+        <message>
+            <source>No data from the %1 during the hold: check its link and start again.</source>
+            <translation>No llegan datos del %1 durante la medida: compruebe su conexión y empiece de nuevo.</translation>
+        </message>
+        <message>
+            <source>The sensors look swapped: the unit paired as upper-arm sensor is on the shoulder. Swap the two units (use the blink test) and start again.</source>
+            <translation>Los sensores parecen intercambiados: la unidad asignada al brazo está en el hombro. Intercambie las dos unidades (use la prueba de parpadeo) y empiece de nuevo.</translation>
+        </message>
+        <message>
+            <source>The upper-arm sensor's gravity is %1° from the expected direction (at most %2°): strap it as in the picture, or the arm is not in the reference posture.</source>
+            <translation>La gravedad del sensor del brazo está a %1° de la dirección esperada (máximo %2°): sujételo como en la imagen, o el brazo no está en la postura de referencia.</translation>
+        </message>
+        <message>
+            <source>The shoulder sensor's gravity is %1° from the expected direction (at most %2°): place it flat on the acromion as in the picture and sit the patient upright.</source>
+            <translation>La gravedad del sensor del hombro está a %1° de la dirección esperada (máximo %2°): colóquelo plano sobre el acromion como en la imagen y siente al paciente erguido.</translation>
+        </message>
+        <message>
+            <source>With these segment lengths the shoulder would be %1 cm above the handle (expected %2–%3 cm): check the lengths and the posture.</source>
+            <translation>Con estas longitudes el hombro quedaría %1 cm por encima del mango (se esperan %2–%3 cm): revise las longitudes y la postura.</translation>
+        </message>
+        <message>
+            <source>Reference pose accepted.</source>
+            <translation>Postura de referencia aceptada.</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::SegmentLengthStep</name>
+        <message>
+            <source>No handle position from the robot: check that the robot is connected.</source>
+            <translation>El robot no envía la posición del mango: compruebe que el robot está conectado.</translation>
+        </message>
+        <message>
+            <source>The handle moved (%1 mm): hold its tip on the landmark and press again.</source>
+            <translation>El mango se ha movido (%1 mm): mantenga la punta sobre el punto de referencia y pulse de nuevo.</translation>
+        </message>
+        <message>
+            <source>The upper-arm length %1 cm is outside %2–%3 cm: measure from the lateral acromion to the radial head.</source>
+            <translation>La longitud del brazo, %1 cm, está fuera del intervalo %2–%3 cm: mida desde el acromion lateral hasta la cabeza del radio.</translation>
+        </message>
+        <message>
+            <source>The forearm length %1 cm is outside %2–%3 cm: measure from the radial head to the radial styloid.</source>
+            <translation>La longitud del antebrazo, %1 cm, está fuera del intervalo %2–%3 cm: mida desde la cabeza del radio hasta la apófisis estiloides del radio.</translation>
+        </message>
+        <message>
+            <source>The upper-arm length disagrees with the robot by %1 cm (entered %2 cm, robot %3 cm): measure again.</source>
+            <translation>La longitud del brazo difiere de la del robot en %1 cm (introducida %2 cm, robot %3 cm): vuelva a medir.</translation>
+        </message>
+        <message>
+            <source>The forearm length disagrees with the robot by %1 cm (entered %2 cm, robot %3 cm): measure again.</source>
+            <translation>La longitud del antebrazo difiere de la del robot en %1 cm (introducida %2 cm, robot %3 cm): vuelva a medir.</translation>
         </message>
     </context>
     <context>
