@@ -107,6 +107,12 @@ void ShimmerEmulatorPty::closePty() {
 void ShimmerEmulatorPty::disconnectFor(double trueSeconds) {
     if (m_master < 0) return;
     closePty();
+    // The unit is gone: so is its device path. The old /dev/pts/N is free for
+    // the kernel to give to another process's pty, and a host retrying the
+    // link would otherwise reach a different emulator (seen under ctest -j2:
+    // two reconnect tests talking to each other's units). openPty() links the
+    // new pty when the unit returns.
+    if (!m_linkPath.isEmpty()) QFile::remove(m_linkPath);
     m_emulator.connectionLost();
     m_reconnectAtS = trueTimeS() + trueSeconds;
     emit disconnected();

@@ -12,4 +12,7 @@ forbid(core "${core_links}" "Qt|VTK|vtk|[Ss]ql|armrehab_(devices|db|ui)")
 forbid(devices "${devices_links}" "Widgets|Gui|OpenGL|Charts|VTK|vtk|Sql|armrehab_(db|ui)")
 forbid(db "${db_links}" "Widgets|Gui|OpenGL|Charts|VTK|vtk|armrehab_(devices|ui)")
 forbid(appenv "${appenv_links}" "Widgets|Gui|VTK|vtk")
-forbid(cli "${cli_links}" "Widgets|Gui|OpenGL|Charts|VTK|vtk|armrehab_ui")
+# The CLI may paint (Qt Gui: the PDF report on QPdfWriter, offscreen) but
+# never loads widgets, OpenGL, charts, VTK or the window's libraries; the
+# report's renderer and the export logic are Gui/Core-only feature libraries.
+forbid(cli "${cli_links}" "Widgets|OpenGL|Charts|PrintSupport|VTK|vtk|armrehab_ui($|_(accounts|alerts|calibration|game|history|live|patients|plots|session|settings|view3d|report)$)")
