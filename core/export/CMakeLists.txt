@@ -9,4 +9,5 @@ target_sources(armrehab_core PRIVATE
   csv_export.h
   fhir_export.cpp
   fhir_export.h
+  text_file.h
 )

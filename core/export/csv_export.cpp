@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/export/csv_export.h"
 
+#include "core/export/text_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -41,36 +43,23 @@ void appendRomHeader(std::vector<std::string>& h) {
     }
 }
 
+/// One CSV file: the header at creation, then a row per write() (RFC 4180, CRLF).
 class CsvFile {
 public:
-    CsvFile(const std::filesystem::path& file, const std::vector<std::string>& header)
-        : m_path(file), m_out(file, std::ios::binary | std::ios::trunc) {
-        if (!m_out) throw std::runtime_error(file.string() + ": cannot create the file");
-        write(header);
-    }
+    CsvFile(const std::filesystem::path& file, const std::vector<std::string>& header) : m_file(file) { write(header); }
     void write(const std::vector<std::string>& fields) {
+        std::string& buf = m_file.buffer();
         for (std::size_t i = 0; i < fields.size(); ++i) {
-            if (i > 0) m_buf += ',';
-            m_buf += csvField(fields[i]);
+            if (i > 0) buf += ',';
+            buf += csvField(fields[i]);
         }
-        m_buf += "\r\n";
-        if (m_buf.size() > (1U << 16)) flush();
+        buf += "\r\n";
+        m_file.flushIfLarge();
     }
-    void close() {
-        flush();
-        m_out.close();
-        if (!m_out) throw std::runtime_error(m_path.string() + ": write error (disk full?)");
-    }
+    void close() { m_file.close(); }
 
 private:
-    void flush() {
-        m_out.write(m_buf.data(), static_cast<std::streamsize>(m_buf.size()));
-        if (!m_out) throw std::runtime_error(m_path.string() + ": write error (disk full?)");
-        m_buf.clear();
-    }
-    std::filesystem::path m_path;
-    std::ofstream m_out;
-    std::string m_buf;
+    BufferedTextFile m_file;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/export/opensim_export.h"
 
+#include "core/export/text_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -25,32 +27,6 @@ void appendFixed(std::string& out, double v, int decimals) {
     out += buf;
 }
 
-/// Buffered text output that reports failures with the file's name.
-class TextFile {
-public:
-    explicit TextFile(const std::filesystem::path& file) : m_path(file), m_out(file, std::ios::binary | std::ios::trunc) {
-        if (!m_out) throw std::runtime_error(file.string() + ": cannot create the file");
-    }
-    std::string& buffer() { return m_buf; }
-    void flushIfLarge() {
-        if (m_buf.size() > (1U << 16)) flush();
-    }
-    void close() {
-        flush();
-        m_out.close();
-        if (!m_out) throw std::runtime_error(m_path.string() + ": write error (disk full?)");
-    }
-
-private:
-    void flush() {
-        m_out.write(m_buf.data(), static_cast<std::streamsize>(m_buf.size()));
-        if (!m_out) throw std::runtime_error(m_path.string() + ": write error (disk full?)");
-        m_buf.clear();
-    }
-    std::filesystem::path m_path;
-    std::ofstream m_out;
-    std::string m_buf;
-};
 
 std::string sideSuffix(ArmSide side) { return side == ArmSide::Left ? "_l" : "_r"; }
 
@@ -129,7 +105,7 @@ std::array<std::string, 3> trcMarkerNames(ArmSide side) {
 
 std::size_t writeOpenSimMot(const std::filesystem::path& file, const ExportSession& session) {
     const ExportSeries& s = requireSeries(file, session);
-    TextFile f(file);
+    BufferedTextFile f(file);
     std::string& out = f.buffer();
     const auto& map = openSimCoordinateMap();
     out += file.stem().string() + "\nversion=1\nnRows=" + std::to_string(s.rows.size()) +
@@ -168,7 +144,7 @@ std::size_t writeOpenSimSto(const std::filesystem::path& file, const ExportSessi
         out += "time\t" + names[0] + '\t' + names[1] + '\n';
     };
     {
-        TextFile f(file);
+        BufferedTextFile f(file);
         std::string& out = f.buffer();
         header(out, s.dataRateHz);
         for (const auto& r : s.rows) {
@@ -187,7 +163,7 @@ std::size_t writeOpenSimSto(const std::filesystem::path& file, const ExportSessi
         f.close();
     }
     if (!calibrationFile.empty()) {
-        TextFile f(calibrationFile);
+        BufferedTextFile f(calibrationFile);
         std::string& out = f.buffer();
         header(out, s.dataRateHz);
         appendFixed(out, s.referenceTimeS, 6);
@@ -205,7 +181,7 @@ std::size_t writeOpenSimTrc(const std::filesystem::path& file, const ExportSessi
     const ExportSeries& s = requireSeries(file, session);
     const Eigen::Matrix3d R_G_r = openSimGroundFromRobot(s);
     const auto names = trcMarkerNames(session.side);
-    TextFile f(file);
+    BufferedTextFile f(file);
     std::string& out = f.buffer();
     std::string rate;
     appendFixed(rate, s.dataRateHz, 6);
