@@ -48,6 +48,32 @@ QString statusStyle(bool ok) {
     return ok ? QStringLiteral("color: #2e7d32; font-weight: bold;") : QStringLiteral("color: #c62828; font-weight: bold;");
 }
 
+/// The stillness meter and the countdown of a step that needs the sensors
+/// held still (gyroscope bias, reference pose): one form of two rows.
+struct StillnessCountdown {
+    QLabel* stillLabel = new QLabel;
+    QProgressBar* still = new QProgressBar;
+    QLabel* countLabel = new QLabel;
+    QLabel* count = new QLabel;
+
+    void addTo(QBoxLayout* body) {
+        still->setTextVisible(false);
+        count->setStyleSheet(QStringLiteral("font-size: 20pt; font-weight: bold;"));
+        auto* form = new QFormLayout;
+        form->addRow(stillLabel, still);
+        form->addRow(countLabel, count);
+        body->addLayout(form);
+    }
+    void retranslate() {
+        stillLabel->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Stillness:"));
+        countLabel->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Time left:"));
+    }
+    void show(double stillnessLevel, double remainingS) {
+        showStillness(still, stillnessLevel);
+        count->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(remainingS, 0, 'f', 1));
+    }
+};
+
 /// Base page: refreshes from the logic on every change; a line for link problems.
 class StepPage : public QWizardPage {
 public:
@@ -259,16 +285,7 @@ public:
     explicit GyroPage(CalibrationWizardLogic& logic) : StepPage(logic, WizardStep::GyroBias) {
         m_reuse = new QCheckBox;
         m_body->addWidget(m_reuse);
-        auto* form = new QFormLayout;
-        m_stillLabel = new QLabel;
-        m_still = new QProgressBar;
-        m_still->setTextVisible(false);
-        m_countLabel = new QLabel;
-        m_count = new QLabel;
-        m_count->setStyleSheet(QStringLiteral("font-size: 20pt; font-weight: bold;"));
-        form->addRow(m_stillLabel, m_still);
-        form->addRow(m_countLabel, m_count);
-        m_body->addLayout(form);
+        m_stillness.addTo(m_body);
         m_message = wrapLabel();
         m_result = wrapLabel();
         m_body->addWidget(m_message);
@@ -282,8 +299,7 @@ public:
     void retranslate() override {
         StepPage::retranslate();
         setSubTitle(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Put the shoulder sensor flat on the table and do not touch it until the countdown ends."));
-        m_stillLabel->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Stillness:"));
-        m_countLabel->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Time left:"));
+        m_stillness.retranslate();
         m_restart->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Measure again"));
     }
     void refresh() override {
@@ -297,8 +313,7 @@ public:
             const QSignalBlocker b(m_reuse);
             m_reuse->setChecked(m_logic.usingStoredSelfChecks());
         }
-        showStillness(m_still, g.stillnessLevel());
-        m_count->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(g.remainingS(), 0, 'f', 1));
+        m_stillness.show(g.stillnessLevel(), g.remainingS());
         m_message->setText(g.message());
         if (g.status() == GyroBiasStep::Status::Done) {
             const Eigen::Vector3d b = g.biasRadPerS() * 180.0 / std::numbers::pi;
@@ -316,8 +331,8 @@ public:
 
 private:
     QCheckBox* m_reuse;
-    QLabel *m_stillLabel, *m_countLabel, *m_count, *m_message, *m_result;
-    QProgressBar* m_still;
+    StillnessCountdown m_stillness;
+    QLabel *m_message, *m_result;
     QPushButton* m_restart;
 };
 
@@ -595,16 +610,7 @@ public:
     explicit ReferencePage(CalibrationWizardLogic& logic) : StepPage(logic, WizardStep::ReferencePose) {
         m_instructions = wrapLabel();
         m_body->addWidget(m_instructions);
-        auto* form = new QFormLayout;
-        m_stillLabel = new QLabel;
-        m_still = new QProgressBar;
-        m_still->setTextVisible(false);
-        m_countLabel = new QLabel;
-        m_count = new QLabel;
-        m_count->setStyleSheet(QStringLiteral("font-size: 20pt; font-weight: bold;"));
-        form->addRow(m_stillLabel, m_still);
-        form->addRow(m_countLabel, m_count);
-        m_body->addLayout(form);
+        m_stillness.addTo(m_body);
         m_message = wrapLabel();
         m_body->addWidget(m_message);
         m_figures = wrapLabel();
@@ -645,8 +651,7 @@ public:
         setSubTitle(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "The patient holds the reference posture still for 3 s: upper arm hanging slightly away from "
                        "the trunk, elbow at 90°, hand on the handle, thumb up."));
         m_instructions->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Support the arm if needed; the countdown starts when every sensor is still."));
-        m_stillLabel->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Stillness:"));
-        m_countLabel->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Time left:"));
+        m_stillness.retranslate();
         m_restart->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Start again"));
         m_gonio->setTitle(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "The patient cannot hold it: another posture, measured with a goniometer"));
         const char* names[5] = {QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizard", "Shoulder abduction"), QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizard", "Shoulder flexion"),
@@ -656,8 +661,7 @@ public:
     }
     void refresh() override {
         auto& r = m_logic.reference();
-        showStillness(m_still, r.stillnessLevel());
-        m_count->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(r.remainingS(), 0, 'f', 1));
+        m_stillness.show(r.stillnessLevel(), r.remainingS());
         m_message->setText(r.message());
         const bool passed = r.status() == ReferencePoseStep::Status::Passed;
         const bool failed = r.status() == ReferencePoseStep::Status::Failed;
@@ -673,8 +677,8 @@ public:
     }
 
 private:
-    QLabel *m_instructions, *m_stillLabel, *m_countLabel, *m_count, *m_message, *m_figures;
-    QProgressBar* m_still;
+    StillnessCountdown m_stillness;
+    QLabel *m_instructions, *m_message, *m_figures;
     QPushButton* m_restart;
     QGroupBox* m_gonio;
     std::array<QLabel*, 5> m_jointLabel{};
