@@ -2,6 +2,7 @@
 #include "ui/session/virtual_session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -47,10 +48,22 @@ VirtualSession simulateVirtualSession(const core::sim::Scenario& base, const std
         if (k == 0) {
             out.session = sim.session;
         } else {
-            shiftS = lastTime(out.session) + restS - exerciseStartS;
-            appendShifted(out.session.robot, sim.session.robot, exerciseStartS, shiftS);
-            appendShifted(out.session.armAcc, sim.session.armAcc, exerciseStartS, shiftS);
-            appendShifted(out.session.shoulderMarg, sim.session.shoulderMarg, exerciseStartS, shiftS);
+            // The rest is the last `restS` of this simulation's reference pose:
+            // the patient holds the reference posture, still, with the hand at
+            // the centre — where every trial of the simulator ends — so the
+            // streams go on without a seam, as real units stream between
+            // trials. (A gap here would make the shoulder filter re-converge
+            // through the first movement of the trial, whose ROM would then
+            // be missing.) A rest longer than the reference pose starts with a
+            // gap for the difference.
+            const double last = lastTime(out.session);
+            shiftS = last + restS - exerciseStartS;
+            const double restFromS = std::max(exerciseStartS - restS, sim.session.meta.referencePose.tStartS);
+            // Strictly after the previous trial's last sample on the session clock.
+            const double fromS = std::nextafter(std::max(restFromS, last - shiftS), std::numeric_limits<double>::infinity());
+            appendShifted(out.session.robot, sim.session.robot, fromS, shiftS);
+            appendShifted(out.session.armAcc, sim.session.armAcc, fromS, shiftS);
+            appendShifted(out.session.shoulderMarg, sim.session.shoulderMarg, fromS, shiftS);
         }
         VirtualTrial trial;
         trial.interval.tStartS = exerciseStartS + shiftS;

@@ -9,8 +9,10 @@
 // built from N simulations of the same patient (same seed, body, sensors and
 // timeline, so their calibration phases are identical): all of the first, and
 // from each further one only its exercise, moved on the session clock to
-// start `restS` after the previous trial ended. Between trials no stream has a
-// sample (the patient rests; the reconstruction bridges the gap). Each trial
+// start `restS` after the previous trial ended. The streams go on through the
+// rest, as real units do between trials: the rest is the end of that
+// simulation's reference pose (the patient holds the reference posture, still,
+// hand at the centre, where every simulated trial ends). Each trial
 // keeps its own ground truth, on the session clock. No Qt: plain C++ on core.
 
 #include "core/session/session_data.h"

@@ -85,9 +85,32 @@ private slots:
         for (std::size_t i = 1; i < v.session.robot.size(); ++i) QVERIFY(v.session.robot[i].t > v.session.robot[i - 1].t);
         for (std::size_t i = 1; i < v.session.shoulderMarg.size(); ++i)
             QVERIFY(v.session.shoulderMarg[i].t > v.session.shoulderMarg[i - 1].t);
-        // No sample inside the rest.
-        for (const auto& s : v.session.robot)
-            QVERIFY(!(s.t > v.trials[0].interval.tEndS && s.t < v.trials[1].interval.tStartS));
+        // The streams go on through the rest, as real units do between trials
+        // (a gap would make the shoulder filter re-converge through trial 2's
+        // first movement): no gap over 1.5 sample periods, and no jump of the
+        // handle or of the shoulder's gravity reading at the seams.
+        const auto maxGap = [](const auto& samples) {
+            double g = 0.0;
+            for (std::size_t i = 1; i < samples.size(); ++i) g = std::max(g, samples[i].t - samples[i - 1].t);
+            return g;
+        };
+        QVERIFY2(maxGap(v.session.robot) < 1.5 / 100.0, qPrintable(QString::number(maxGap(v.session.robot))));
+        QVERIFY2(maxGap(v.session.shoulderMarg) < 1.5 / 102.4, qPrintable(QString::number(maxGap(v.session.shoulderMarg))));
+        QVERIFY2(maxGap(v.session.armAcc) < 1.5 / 102.4, qPrintable(QString::number(maxGap(v.session.armAcc))));
+        double worstStepM = 0.0, worstAccStep = 0.0;
+        for (std::size_t i = 1; i < v.session.robot.size(); ++i) {
+            if (v.session.robot[i].t < v.trials[0].interval.tEndS || v.session.robot[i - 1].t > v.trials[1].interval.tStartS)
+                continue;
+            worstStepM = std::max(worstStepM, (v.session.robot[i].p_r_ee - v.session.robot[i - 1].p_r_ee).norm());
+        }
+        for (std::size_t i = 1; i < v.session.shoulderMarg.size(); ++i) {
+            const auto& a = v.session.shoulderMarg[i - 1];
+            const auto& b = v.session.shoulderMarg[i];
+            if (b.t < v.trials[0].interval.tEndS || a.t > v.trials[1].interval.tStartS) continue;
+            worstAccStep = std::max(worstAccStep, (b.accMPerS2 - a.accMPerS2).norm());
+        }
+        QVERIFY2(worstStepM < 0.001, qPrintable(QStringLiteral("handle jumps %1 m in the rest").arg(worstStepM)));
+        QVERIFY2(worstAccStep < 0.5, qPrintable(QStringLiteral("shoulder acc jumps %1 m/s2 in the rest").arg(worstAccStep)));
         // Each trial went to the targets asked for, in that order.
         QCOMPARE(v.trials[1].movements.size(), std::size_t(3));
         QCOMPARE(v.trials[1].movements[0].target, 5);
@@ -152,6 +175,16 @@ private slots:
                                                           .arg(static_cast<int>(j.joint) + 1)
                                                           .arg(j.rangeRad / kDeg)
                                                           .arg(truth[static_cast<int>(j.joint)] / kDeg)));
+            }
+            // Every movement has its ROM for every joint and its shoulder
+            // displacement (trial 2's first one too: nothing is left out as
+            // re-convergence after the rest).
+            QCOMPARE(r.movements.size(), std::size_t(6));
+            for (const db::MovementResult& m : r.movements) {
+                QVERIFY2(m.rom.size() == 5, qPrintable(QStringLiteral("trial %1 movement %2: %3 joint ranges")
+                                                           .arg(k + 1).arg(m.index + 1).arg(m.rom.size())));
+                QVERIFY2(m.maxShoulderDisplacementM.has_value(),
+                         qPrintable(QStringLiteral("trial %1 movement %2: no displacement").arg(k + 1).arg(m.index + 1)));
             }
             // Trial 1 is restrained (no compensation), trial 2 compensates.
             if (k == 0) QVERIFY(r.compensationEvents.empty());
