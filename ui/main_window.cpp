@@ -514,11 +514,16 @@ void MainWindow::showFrame(const ArmFrame& frame) {
     }
     const SettingsValues& levels = m_settings->values();
     const bool alert = frame.shoulderDisplacementM > levels.alertDisplacementM;
-    const auto deg = [&](int i) { return QString::number(frame.qRad[i] * 180.0 / M_PI, 'f', 0); };
+    // Whole degrees in the user's locale; a value that rounds to zero shows
+    // as 0, not "-0".
+    const QLocale locale;
+    const auto deg = [&](int i) {
+        return locale.toString(static_cast<int>(std::lround(frame.qRad[i] * 180.0 / M_PI)));
+    };
     m_statusLive->setText(tr("%8 · abduction %1° · flexion %2° · rotation %3° · elbow %4° · "
                              "pronation %5° · shoulder moved %6 cm%7")
                               .arg(deg(0), deg(1), deg(2), deg(3), deg(4))
-                              .arg(frame.shoulderDisplacementM * 100.0, 0, 'f', 1)
+                              .arg(locale.toString(frame.shoulderDisplacementM * 100.0, 'f', 1))
                               .arg(alert ? tr(" — trunk compensation!") : QString())
                               .arg(source));
     m_view3d->showFrame(frame);

@@ -41,6 +41,7 @@
 #include <QSet>
 #include <QSettings>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -284,6 +285,21 @@ private slots:
             QVERIFY(summary->headline().startsWith(
                 trSummary("%1 of %2 movements").arg(stored.movementsDetected).arg(24)));
             QCOMPARE(summary->compensationEventsShown(), static_cast<int>(stored.compensationEvents.size()));
+            // The movements table: one row per stored movement, each joint's
+            // range as stored (all five observed: the patient's sensors stream
+            // through the whole trial).
+            auto* table = summary->findChild<QTableWidget*>(QStringLiteral("summaryMovements"));
+            QVERIFY(table != nullptr);
+            QCOMPARE(table->rowCount(), static_cast<int>(stored.movements.size()));
+            QCOMPARE(table->columnCount(), 9);
+            for (int row = 0; row < table->rowCount(); ++row) {
+                const db::MovementResult& m = stored.movements[static_cast<std::size_t>(row)];
+                QCOMPARE(m.rom.size(), std::size_t(5));
+                for (const db::JointRange& j : m.rom) {
+                    QCOMPARE(table->item(row, 4 + static_cast<int>(j.joint))->text(),
+                             QLocale().toString(j.rangeRad * 180.0 / M_PI, 'f', 1));
+                }
+            }
             shoot(&window, QStringLiteral("session-summary-trial%1").arg(trial));
             page->nextTrialAction()->trigger();
         }

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <iterator>
 
 namespace armrehab::ui {
 namespace {
@@ -74,12 +75,14 @@ TrialSummaryWidget::TrialSummaryWidget(QWidget* parent) : QWidget(parent) {
     row->addWidget(m_mapHolder, 2);
     layout->addLayout(row, 2);
 
-    m_movements = new QTableWidget(0, 6, this);
+    m_movements = new QTableWidget(0, 4 + static_cast<int>(std::size(db::kAllJoints)), this);
     m_movements->setObjectName(QStringLiteral("summaryMovements"));
     m_movements->verticalHeader()->setVisible(false);
     m_movements->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // The first columns as wide as their contents, the five joints share the rest.
     m_movements->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_movements->horizontalHeader()->setStretchLastSection(true);
+    for (int c = 4; c < m_movements->columnCount(); ++c)
+        m_movements->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Stretch);
     layout->addWidget(m_movements, 3);
     retranslate();
 }
@@ -119,8 +122,11 @@ void TrialSummaryWidget::retranslate() {
                                                  : tr("Trial %1 — without trunk restraint"))
                                         .arg(m_trial));
     m_rom->setHorizontalHeaderLabels({tr("Joint"), tr("Range of motion (°)"), tr("Min … max (°)")});
+    // The range of each joint per movement, all five: a therapist compares
+    // movements towards different targets joint by joint.
     m_movements->setHorizontalHeaderLabels({tr("Movement"), tr("Target"), tr("Duration (s)"),
-                                            tr("Shoulder moved (cm)"), tr("Elbow ROM (°)"), tr("Abduction ROM (°)")});
+                                            tr("Shoulder moved (cm)"), tr("Abduction ROM (°)"), tr("Flexion ROM (°)"),
+                                            tr("Rotation ROM (°)"), tr("Elbow ROM (°)"), tr("Pronation ROM (°)")});
     if (!m_problem.isEmpty()) {
         m_headline->setText(tr("No results for this trial: %1").arg(m_problem));
         m_rom->clearContents();
@@ -158,10 +164,16 @@ void TrialSummaryWidget::retranslate() {
         cell(1, m.targetIndex ? QString::number(*m.targetIndex + 1) : QString());
         cell(2, m.tStartS && m.tEndS ? locale.toString(*m.tEndS - *m.tStartS, 'f', 1) : QString());
         cell(3, m.maxShoulderDisplacementM ? locale.toString(*m.maxShoulderDisplacementM * 100.0, 'f', 1) : QString());
-        const db::JointRange* elbow = findJoint(m.rom, db::Joint::ElbowFlexion);
-        const db::JointRange* abd = findJoint(m.rom, db::Joint::ShoulderAbduction);
-        cell(4, elbow ? degrees(elbow->rangeRad) : QString());
-        cell(5, abd ? degrees(abd->rangeRad) : QString());
+        int col = 4;
+        for (db::Joint joint : db::kAllJoints) {
+            const db::JointRange* r = findJoint(m.rom, joint);
+            cell(col, r ? degrees(r->rangeRad) : tr("—"));
+            if (!r) {
+                m_movements->item(i, col)->setToolTip(
+                    tr("Not observed in this movement: a sensor was missing or its readings were left out."));
+            }
+            ++col;
+        }
     }
     m_compensation->setText(m_events == 0 ? tr("No trunk compensation in this trial.")
                                           : tr("Trunk compensation: %n event(s).", nullptr, m_events));
