@@ -43,6 +43,7 @@ QVariant PatientListModel::data(const QModelIndex& index, int role) const {
     if (!validCell(index, m_rows.size(), ColumnCount)) return {};
     const PatientSummary& p = m_rows[static_cast<std::size_t>(index.row())];
     if (role == kIdRole) return p.id;
+    if (role == kActiveRole) return p.active;
     if (role != Qt::DisplayRole && role != kRawValueRole) return {};
     switch (index.column()) {
         case RecordNumber: return p.recordNumber;

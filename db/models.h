@@ -18,6 +18,8 @@ namespace armrehab::db {
 inline constexpr int kRawValueRole = Qt::UserRole;
 /// The database id of the row's patient / session / trial.
 inline constexpr int kIdRole = Qt::UserRole + 1;
+/// PatientListModel: whether the row's patient is active (bool), on every column.
+inline constexpr int kActiveRole = Qt::UserRole + 2;
 
 class PatientListModel : public QAbstractTableModel {
     Q_OBJECT

@@ -81,6 +81,34 @@ void validatePatient(const Patient& p) {
     if (p.dateOfBirth.isValid() && p.onsetDate.isValid() && p.onsetDate < p.dateOfBirth) {
         throw DatabaseError("patient onset date: expected a date after the date of birth, got an earlier one");
     }
+    // Compensation levels: physically possible values only; the workstation's
+    // tighter ranges are the editor's (ui/settings/app_settings.h).
+    for (const auto& [name, value] : {std::pair{"caution displacement", p.cautionDisplacementM},
+                                      std::pair{"alert displacement", p.alertDisplacementM}}) {
+        if (value && !(std::isfinite(*value) && *value > 0.0 && *value <= 0.5)) {
+            throw DatabaseError(QStringLiteral("patient %1: expected more than 0 and at most 0.5 m, got %2 m")
+                                    .arg(QLatin1String(name))
+                                    .arg(*value)
+                                    .toStdString());
+        }
+    }
+    if (p.cautionDisplacementM && p.alertDisplacementM && !(*p.alertDisplacementM > *p.cautionDisplacementM)) {
+        throw DatabaseError(QStringLiteral("patient alert displacement: expected more than the caution level "
+                                           "(%1 m), got %2 m")
+                                .arg(*p.cautionDisplacementM)
+                                .arg(*p.alertDisplacementM)
+                                .toStdString());
+    }
+    if (p.alertFraction && !(std::isfinite(*p.alertFraction) && *p.alertFraction > 0.0 && *p.alertFraction <= 1.0)) {
+        throw DatabaseError(QStringLiteral("patient alert fraction: expected more than 0 and at most 1, got %1")
+                                .arg(*p.alertFraction)
+                                .toStdString());
+    }
+}
+
+bool sameLevels(const Patient& a, const Patient& b) {
+    return a.cautionDisplacementM == b.cautionDisplacementM && a.alertDisplacementM == b.alertDisplacementM &&
+           a.alertFraction == b.alertFraction;
 }
 
 QString searchKeyOf(const Patient& p) {
@@ -99,7 +127,8 @@ QString containsPattern(const QString& word) {
 
 const QString kPatientColumns = QStringLiteral(
     "SELECT id, record_number, family_name, given_name, date_of_birth, sex, affected_side, dominant_side, "
-    "diagnosis, onset_date, notes, upper_arm_length_m, forearm_length_m FROM patients ");
+    "diagnosis, onset_date, notes, upper_arm_length_m, forearm_length_m, active, caution_displacement_m, "
+    "alert_displacement_m, alert_fraction FROM patients ");
 
 Patient readPatient(const QSqlQuery& q) {
     Patient p;
@@ -116,6 +145,10 @@ Patient readPatient(const QSqlQuery& q) {
     p.notes = q.value(10).toString();
     p.upperArmLengthM = optDouble(q.value(11));
     p.forearmLengthM = optDouble(q.value(12));
+    p.active = q.value(13).toInt() != 0;
+    p.cautionDisplacementM = optDouble(q.value(14));
+    p.alertDisplacementM = optDouble(q.value(15));
+    p.alertFraction = optDouble(q.value(16));
     return p;
 }
 
@@ -265,11 +298,13 @@ qint64 Repository::addPatient(const Patient& p) {
     const qint64 id = m_db.insert(
         QStringLiteral("INSERT INTO patients (record_number, family_name, given_name, date_of_birth, sex, "
                        "affected_side, dominant_side, diagnosis, onset_date, notes, upper_arm_length_m, "
-                       "forearm_length_m, created_at, updated_at, search_key) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"),
+                       "forearm_length_m, created_at, updated_at, search_key, active, caution_displacement_m, "
+                       "alert_displacement_m, alert_fraction) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"),
         {p.recordNumber, p.familyName, p.givenName, dateValue(p.dateOfBirth), p.sex, p.affectedSide, p.dominantSide,
          p.diagnosis, dateValue(p.onsetDate), p.notes, nullable(p.upperArmLengthM), nullable(p.forearmLengthM), now,
-         now, searchKeyOf(p)});
+         now, searchKeyOf(p), p.active ? 1 : 0, nullable(p.cautionDisplacementM), nullable(p.alertDisplacementM),
+         nullable(p.alertFraction)});
     audit(QStringLiteral("create"), QStringLiteral("patient"), id, id);
     tx.commit();
     return id;
@@ -295,21 +330,28 @@ std::optional<Patient> Repository::findPatientByRecordNumber(const QString& reco
 void Repository::updatePatient(const Patient& p) {
     validatePatient(p);
     Transaction tx(m_db);
+    const auto before = loadPatient(m_db, p.id);
+    if (!before) throw NotFoundError(QStringLiteral("no patient with id %1").arg(p.id).toStdString());
     const QSqlQuery q = m_db.exec(
         QStringLiteral("UPDATE patients SET record_number = ?, family_name = ?, given_name = ?, date_of_birth = ?, "
                        "sex = ?, affected_side = ?, dominant_side = ?, diagnosis = ?, onset_date = ?, notes = ?, "
-                       "upper_arm_length_m = ?, forearm_length_m = ?, updated_at = ?, search_key = ? WHERE id = ?"),
+                       "upper_arm_length_m = ?, forearm_length_m = ?, updated_at = ?, search_key = ?, "
+                       "caution_displacement_m = ?, alert_displacement_m = ?, alert_fraction = ? WHERE id = ?"),
         {p.recordNumber, p.familyName, p.givenName, dateValue(p.dateOfBirth), p.sex, p.affectedSide, p.dominantSide,
          p.diagnosis, dateValue(p.onsetDate), p.notes, nullable(p.upperArmLengthM), nullable(p.forearmLengthM),
-         nowUtcText(), searchKeyOf(p), p.id});
+         nowUtcText(), searchKeyOf(p), nullable(p.cautionDisplacementM), nullable(p.alertDisplacementM),
+         nullable(p.alertFraction), p.id});
     if (q.numRowsAffected() != 1) throw NotFoundError(QStringLiteral("no patient with id %1").arg(p.id).toStdString());
-    audit(QStringLiteral("update"), QStringLiteral("patient"), p.id, p.id);
+    // The levels change what alerts the therapist: the log says when they did
+    // (names of fields only, never values of the record).
+    audit(QStringLiteral("update"), QStringLiteral("patient"), p.id, p.id,
+          sameLevels(*before, p) ? QString() : QStringLiteral("compensation levels"));
     tx.commit();
 }
 
 std::vector<PatientSummary> Repository::searchPatients(const PatientFilter& filter) {
     QString sql = QStringLiteral(
-        "SELECT id, record_number, family_name, given_name, date_of_birth, affected_side, diagnosis "
+        "SELECT id, record_number, family_name, given_name, date_of_birth, affected_side, diagnosis, active "
         "FROM patients WHERE 1 = 1");
     std::vector<QVariant> params;
     const QStringList words = normaliseForSearch(filter.text).split(QLatin1Char(' '), Qt::SkipEmptyParts);
@@ -321,6 +363,10 @@ std::vector<PatientSummary> Repository::searchPatients(const PatientFilter& filt
         sql += QStringLiteral(" AND affected_side = ?");
         params.emplace_back(filter.affectedSide);
     }
+    if (filter.active) {
+        sql += QStringLiteral(" AND active = ?");
+        params.emplace_back(*filter.active ? 1 : 0);
+    }
     sql += QStringLiteral(" ORDER BY family_name, given_name, id LIMIT ?");
     params.emplace_back(std::max(0, filter.limit));
     std::vector<PatientSummary> out;
@@ -329,13 +375,28 @@ std::vector<PatientSummary> Repository::searchPatients(const PatientFilter& filt
         while (q.next()) {
             out.push_back({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(),
                            q.value(3).toString(), dateFromColumn(q.value(4)), q.value(5).toString(),
-                           q.value(6).toString()});
+                           q.value(6).toString(), q.value(7).toInt() != 0});
         }
     }
     // The search words may be names: the log records only how many rows were shown.
     audit(QStringLiteral("list"), QStringLiteral("patient"), std::nullopt, std::nullopt,
           QStringLiteral("%1 rows").arg(out.size()));
     return out;
+}
+
+bool Repository::setPatientActive(qint64 id, bool active) {
+    Transaction tx(m_db);
+    const auto p = loadPatient(m_db, id);
+    if (!p) throw NotFoundError(QStringLiteral("no patient with id %1").arg(id).toStdString());
+    if (p->active == active) {
+        tx.commit();  // nothing written; an enclosing transaction stays committable
+        return false;
+    }
+    m_db.exec(QStringLiteral("UPDATE patients SET active = ?, updated_at = ? WHERE id = ?"),
+              {active ? 1 : 0, nowUtcText(), id});
+    audit(active ? QStringLiteral("reactivate") : QStringLiteral("deactivate"), QStringLiteral("patient"), id, id);
+    tx.commit();
+    return true;
 }
 
 // --- sessions and trials ---------------------------------------------------------------
@@ -568,7 +629,11 @@ QJsonObject Repository::exportPatientJson(qint64 patientId) {
                                   {QStringLiteral("onset_date"), json(p->onsetDate)},
                                   {QStringLiteral("notes"), p->notes},
                                   {QStringLiteral("upper_arm_length_m"), json(p->upperArmLengthM)},
-                                  {QStringLiteral("forearm_length_m"), json(p->forearmLengthM)}};
+                                  {QStringLiteral("forearm_length_m"), json(p->forearmLengthM)},
+                                  {QStringLiteral("active"), p->active},
+                                  {QStringLiteral("caution_displacement_m"), json(p->cautionDisplacementM)},
+                                  {QStringLiteral("alert_displacement_m"), json(p->alertDisplacementM)},
+                                  {QStringLiteral("alert_fraction"), json(p->alertFraction)}};
     struct SessionRow {
         QJsonObject json;
         qint64 id;

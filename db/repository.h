@@ -41,6 +41,17 @@ struct Patient {
     QString notes;
     std::optional<double> upperArmLengthM;  ///< shoulder to elbow, m
     std::optional<double> forearmLengthM;   ///< elbow to wrist, m
+    /// Listed among the active patients. Inactive records (discharged, moved)
+    /// are kept with their history; only setPatientActive() changes this
+    /// (addPatient stores it, updatePatient leaves it as stored).
+    bool active = true;
+    // Trunk-compensation levels of this patient (clinical-reference.md:
+    // "all configurable per patient"); empty = the workstation's setting.
+    // Stored as given; the repository checks 0 < caution < alert ≤ 0.5 m and
+    // 0 < fraction ≤ 1 for the values that are set.
+    std::optional<double> cautionDisplacementM;  ///< shoulder displacement of the caution tier, m
+    std::optional<double> alertDisplacementM;    ///< displacement of the alert (Passon 2020: 0.10 m)
+    std::optional<double> alertFraction;         ///< share of a movement above the alert level (0.20), 0..1
 };
 
 struct PatientSummary {
@@ -51,6 +62,7 @@ struct PatientSummary {
     QDate dateOfBirth;
     QString affectedSide;
     QString diagnosis;
+    bool active = true;
 };
 
 struct PatientFilter {
@@ -59,6 +71,9 @@ struct PatientFilter {
     QString text;
     QString affectedSide;  ///< empty = any
     int limit = 500;       ///< at most this many rows, ordered by family then given name
+    /// Only active (true) or only inactive (false) patients; empty = both.
+    /// Last, so that the older {text, side, limit} initialisers keep their meaning.
+    std::optional<bool> active = std::nullopt;
 };
 
 struct SessionDevice {
@@ -151,6 +166,12 @@ public:
     std::optional<Patient> findPatientByRecordNumber(const QString& recordNumber);
     void updatePatient(const Patient& patient);
     std::vector<PatientSummary> searchPatients(const PatientFilter& filter);
+    /// Deactivates (false) or reactivates (true) a patient: audited as
+    /// "deactivate" / "reactivate". Therapists and administrators may (it
+    /// hides nothing for good and deletes nothing; erasure stays with
+    /// administrators). Setting the current state again changes and audits
+    /// nothing. @return whether the state changed. @throws NotFoundError.
+    bool setPatientActive(qint64 id, bool active);
 
     // --- sessions and trials ----------------------------------------------------------
     qint64 addSession(const Session& session);

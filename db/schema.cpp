@@ -228,6 +228,23 @@ const std::vector<Migration>& migrations() {
                             " CHECK (status IN ('complete', 'aborted'))"),
          },
          {}},
+        {7,
+         QStringLiteral("active patients; per-patient trunk-compensation levels"),
+         {
+             // Existing patients are active and use the workstation's levels
+             // (NULL = the global setting, ui/settings/app_settings.h).
+             QStringLiteral("ALTER TABLE patients ADD COLUMN active INTEGER NOT NULL DEFAULT 1"
+                            " CHECK (active IN (0, 1))"),
+             QStringLiteral("ALTER TABLE patients ADD COLUMN caution_displacement_m {REAL}"
+                            " CHECK (caution_displacement_m IS NULL OR caution_displacement_m > 0)"),
+             QStringLiteral("ALTER TABLE patients ADD COLUMN alert_displacement_m {REAL}"
+                            " CHECK (alert_displacement_m IS NULL OR alert_displacement_m > 0)"),
+             QStringLiteral("ALTER TABLE patients ADD COLUMN alert_fraction {REAL}"
+                            " CHECK (alert_fraction IS NULL OR (alert_fraction > 0 AND alert_fraction <= 1))"),
+             // The patient list shows the active patients by name.
+             QStringLiteral("CREATE INDEX idx_patients_active ON patients (active, family_name, given_name)"),
+         },
+         {}},
     };
     return kMigrations;
 }

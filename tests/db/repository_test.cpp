@@ -377,6 +377,128 @@ TEST_P(RepositoryTest, erase_removes_every_trace_of_the_patient_but_keeps_the_na
     }
 }
 
+// Issue 10: "per-patient settings" of the compensation levels. Stored as
+// given (nullable = the workstation's), read back exactly, refused with the
+// field named when impossible, and a change of them is named in the audit.
+TEST_P(RepositoryTest, per_patient_compensation_levels_round_trip_and_are_checked) {
+    const Database db = openMigrated();
+    Repository repo(db, therapist());
+    Patient p = makePatient("L-1", "Levels");
+    const qint64 id = repo.addPatient(p);
+    Patient stored = repo.patient(id);
+    EXPECT_FALSE(stored.cautionDisplacementM.has_value()) << "a new record uses the workstation's levels";
+    EXPECT_FALSE(stored.alertDisplacementM.has_value());
+    EXPECT_FALSE(stored.alertFraction.has_value());
+    EXPECT_TRUE(stored.active);
+
+    stored.cautionDisplacementM = 0.04;
+    stored.alertDisplacementM = 0.075;
+    stored.alertFraction = 0.35;
+    repo.updatePatient(stored);
+    Patient again = repo.patient(id);
+    ASSERT_TRUE(again.cautionDisplacementM && again.alertDisplacementM && again.alertFraction);
+    EXPECT_DOUBLE_EQ(*again.cautionDisplacementM, 0.04);
+    EXPECT_DOUBLE_EQ(*again.alertDisplacementM, 0.075);
+    EXPECT_DOUBLE_EQ(*again.alertFraction, 0.35);
+    // Only the alert level set: the caution stays the workstation's.
+    again.cautionDisplacementM.reset();
+    again.alertFraction.reset();
+    repo.updatePatient(again);
+    const Patient partial = repo.patient(id);
+    EXPECT_FALSE(partial.cautionDisplacementM.has_value());
+    ASSERT_TRUE(partial.alertDisplacementM.has_value());
+    EXPECT_DOUBLE_EQ(*partial.alertDisplacementM, 0.075);
+    EXPECT_FALSE(partial.alertFraction.has_value());
+    // An unrelated edit is an update without the levels in its details.
+    Patient renamed = partial;
+    renamed.diagnosis = QStringLiteral("ictus");
+    repo.updatePatient(renamed);
+
+    std::vector<QString> updateDetails;
+    for (const AuditEntry& e : readAudit(db, id)) {
+        if (e.action == QLatin1String("update")) updateDetails.push_back(e.details);
+    }
+    ASSERT_EQ(updateDetails.size(), 3u);
+    EXPECT_EQ(updateDetails[0], QStringLiteral("compensation levels"));
+    EXPECT_EQ(updateDetails[1], QStringLiteral("compensation levels"));
+    EXPECT_EQ(updateDetails[2], QString());
+
+    auto refused = [&](const Patient& bad, const char* expected) {
+        try {
+            repo.updatePatient(bad);
+            ADD_FAILURE() << "expected a refusal mentioning " << expected;
+        } catch (const DatabaseError& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+        }
+    };
+    Patient bad = renamed;
+    bad.cautionDisplacementM = 0.08;
+    bad.alertDisplacementM = 0.08;
+    refused(bad, "alert displacement: expected more than the caution level");
+    bad = renamed;
+    bad.alertDisplacementM = 0.9;
+    refused(bad, "alert displacement: expected more than 0 and at most 0.5 m, got 0.9 m");
+    bad = renamed;
+    bad.cautionDisplacementM = -0.01;
+    refused(bad, "caution displacement");
+    bad = renamed;
+    bad.alertFraction = 1.5;
+    refused(bad, "alert fraction: expected more than 0 and at most 1, got 1.5");
+    const Patient unchanged = repo.patient(id);
+    EXPECT_EQ(unchanged.alertDisplacementM, partial.alertDisplacementM) << "a refused update changes nothing";
+    // The database's own checks hold against writers that bypass the repository.
+    EXPECT_THROW(db.exec("UPDATE patients SET alert_fraction = 2 WHERE id = ?", {id}), DatabaseError);
+    EXPECT_THROW(db.exec("UPDATE patients SET active = 5 WHERE id = ?", {id}), DatabaseError);
+}
+
+TEST_P(RepositoryTest, deactivation_is_audited_kept_on_update_and_filters_the_search) {
+    const Database db = openMigrated();
+    Repository repo(db, therapist());
+    const qint64 a = repo.addPatient(makePatient("A-1", "Active"));
+    const qint64 b = repo.addPatient(makePatient("A-2", "Leaving"));
+    EXPECT_TRUE(repo.setPatientActive(b, false));
+    EXPECT_FALSE(repo.setPatientActive(b, false)) << "already inactive: nothing to do";
+    EXPECT_FALSE(repo.patient(b).active);
+    // An edit of the record never reactivates it by the way.
+    Patient edited = repo.patient(b);
+    edited.active = true;
+    edited.notes = QStringLiteral("moved to another clinic");
+    repo.updatePatient(edited);
+    EXPECT_FALSE(repo.patient(b).active);
+
+    PatientFilter onlyActive;
+    onlyActive.active = true;
+    const auto active = repo.searchPatients(onlyActive);
+    ASSERT_EQ(active.size(), 1u);
+    EXPECT_EQ(active[0].id, a);
+    EXPECT_TRUE(active[0].active);
+    PatientFilter onlyInactive;
+    onlyInactive.active = false;
+    const auto inactive = repo.searchPatients(onlyInactive);
+    ASSERT_EQ(inactive.size(), 1u);
+    EXPECT_EQ(inactive[0].id, b);
+    EXPECT_FALSE(inactive[0].active);
+    EXPECT_EQ(repo.searchPatients({}).size(), 2u) << "no filter: both";
+
+    // An administrator reactivates; both changes are in the patient's trail.
+    Repository adminRepo(db, admin());
+    EXPECT_TRUE(adminRepo.setPatientActive(b, true));
+    EXPECT_TRUE(repo.patient(b).active);
+    std::vector<std::pair<QString, QString>> changes;
+    for (const AuditEntry& e : adminRepo.auditTrail(b)) {
+        if (e.action == QLatin1String("deactivate") || e.action == QLatin1String("reactivate"))
+            changes.emplace_back(e.action, e.actor);
+    }
+    ASSERT_EQ(changes.size(), 2u);
+    EXPECT_EQ(changes[0], std::make_pair(QStringLiteral("deactivate"), QStringLiteral("therapist")));
+    EXPECT_EQ(changes[1], std::make_pair(QStringLiteral("reactivate"), QStringLiteral("admin")));
+    EXPECT_THROW(repo.setPatientActive(9999, false), NotFoundError);
+    // The export carries the state and the levels.
+    const QJsonObject exported = adminRepo.exportPatientJson(b).value("patient").toObject();
+    EXPECT_TRUE(exported.value("active").toBool());
+    EXPECT_TRUE(exported.value("alert_displacement_m").isNull());
+}
+
 TEST_P(RepositoryTest, nested_transactions_are_all_or_nothing) {
     const Database db = openMigrated();
     Repository repo(db, therapist());

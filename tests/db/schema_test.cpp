@@ -6,6 +6,7 @@
 
 #include "test_support.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QSqlQuery>
@@ -89,6 +90,13 @@ void seed(const Database& db, int version) {
         // rows seeded above by raw SQL get it as the application would have.
         db.exec("UPDATE patients SET search_key = ? WHERE id = 1", {normaliseForSearch(QString::fromUtf8("MRN-1 O'Brien José"))});
         db.exec("UPDATE patients SET search_key = ? WHERE id = 2", {normaliseForSearch(QString::fromUtf8("MRN-2 李 小龙"))});
+    } else if (version == 6) {
+        db.exec("INSERT INTO trials (id, session_id, trial_index, trunk_restraint, exercise_kind, planned_movements, "
+                "status) VALUES (2, 1, 1, 0, 'roulette', 24, 'aborted')");
+    } else if (version == 7) {
+        db.exec("UPDATE patients SET caution_displacement_m = 0.04, alert_displacement_m = 0.08, alert_fraction = 0.3 "
+                "WHERE id = 1");
+        db.exec("UPDATE patients SET active = 0 WHERE id = 2");
     }
 }
 
@@ -102,7 +110,7 @@ void expectSeededRows(const Database& db, int seededUpTo) {
     EXPECT_EQ(count(db, "sessions"), seededUpTo >= 2 ? 1 : 0);
     EXPECT_EQ(count(db, "sensor_pairings"), seededUpTo >= 2 ? 1 : 0);
     EXPECT_EQ(count(db, "calibrations"), seededUpTo >= 2 ? 1 : 0);
-    EXPECT_EQ(count(db, "trials"), seededUpTo >= 2 ? 1 : 0);
+    EXPECT_EQ(count(db, "trials"), seededUpTo >= 6 ? 2 : (seededUpTo >= 2 ? 1 : 0));
     EXPECT_EQ(count(db, "joint_rom"), seededUpTo >= 3 ? 1 : 0);
     EXPECT_EQ(count(db, "compensation_events"), seededUpTo >= 3 ? 1 : 0);
     EXPECT_EQ(count(db, "fugl_meyer_ue"), seededUpTo >= 4 ? 1 : 0);
@@ -115,6 +123,18 @@ void expectSeededRows(const Database& db, int seededUpTo) {
     EXPECT_EQ(p.dateOfBirth, QDate(1950, 5, 1));
     ASSERT_TRUE(p.upperArmLengthM.has_value());
     EXPECT_DOUBLE_EQ(*p.upperArmLengthM, 0.31);
+    // Version 7: rows from before it are active and use the workstation's levels.
+    EXPECT_TRUE(p.active);
+    EXPECT_TRUE(repo.patient(2).active);
+    EXPECT_FALSE(p.cautionDisplacementM.has_value());
+    EXPECT_FALSE(p.alertDisplacementM.has_value());
+    EXPECT_FALSE(p.alertFraction.has_value());
+    if (seededUpTo >= 6) {
+        const auto trials = repo.sessionTrials(1);
+        ASSERT_EQ(trials.size(), 2u);
+        EXPECT_EQ(trials[0].status, QStringLiteral("complete"));
+        EXPECT_EQ(trials[1].status, QStringLiteral("aborted"));
+    }
     // The version-5 data step filled the search key of rows that existed before it.
     const auto found = repo.searchPatients({QStringLiteral("jose obrien"), {}, 10});
     EXPECT_TRUE(found.empty()) << "the apostrophe is part of the name";
@@ -287,6 +307,70 @@ TEST_P(SchemaTest, a_failed_migration_leaves_the_old_version) {
     EXPECT_EQ(report.fromVersion, 2);
     EXPECT_EQ(schemaVersion(db), latestSchemaVersion());
     expectSeededRows(db, 2);
+}
+
+bool columnExists(const Database& db, const char* table, const char* column) {
+    try {
+        (void)db.exec(QStringLiteral("SELECT %1 FROM %2 WHERE 1 = 0").arg(QLatin1String(column), QLatin1String(table)));
+        return true;
+    } catch (const DatabaseError&) {
+        return false;
+    }
+}
+
+// Migration 7 (active patients, per-patient compensation levels) adds four
+// columns and then an index. An index of that name already there (a foreign
+// one) makes the last statement fail after the four columns were added: all
+// of it must be rolled back (version 6, no new column, every row), the
+// backup taken before holds version 6, and the migration succeeds once the
+// obstacle is gone, with the old rows active and on the global levels.
+TEST_P(SchemaTest, a_failed_migration_7_rolls_back_its_columns_and_then_succeeds) {
+    const ConnectionSpec s = extraSpec(QStringLiteral("bad7"));
+    const Database db = Database::open(s);
+    MigrationOptions to6;
+    to6.targetVersion = 6;
+    migrate(db, to6);
+    for (int v = 1; v <= 6; ++v) seed(db, v);
+    db.exec("CREATE INDEX idx_patients_active ON patients (record_number)");
+    MigrationOptions latest;
+    latest.backupDir = tempPath(QStringLiteral("backups-bad7"));
+    try {
+        migrate(db, latest);
+        FAIL() << "expected DatabaseError from migration 7";
+    } catch (const DatabaseError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("migration to schema version 7"), std::string::npos) << what;
+        EXPECT_NE(what.find("rolled back"), std::string::npos) << what;
+    }
+    EXPECT_EQ(schemaVersion(db), 6);
+    for (const char* column : {"active", "caution_displacement_m", "alert_displacement_m", "alert_fraction"}) {
+        EXPECT_FALSE(columnExists(db, "patients", column)) << column << " survived the rolled-back migration";
+    }
+    EXPECT_EQ(count(db, "patients"), 2);
+    const QDir backups(latest.backupDir);
+    const QStringList files = backups.entryList(QDir::Files);
+    ASSERT_EQ(files.size(), 1) << "one backup, taken before the failed attempt";
+    EXPECT_TRUE(files[0].contains(QStringLiteral("-v6-"))) << files[0].toStdString();
+    if (engine() == Engine::Sqlite) {
+        const Database backup = Database::openSqlite(backups.absoluteFilePath(files[0]));
+        EXPECT_EQ(schemaVersion(backup), 6);
+        EXPECT_FALSE(columnExists(backup, "patients", "active"));
+    }
+
+    db.exec("DROP INDEX idx_patients_active");
+    const MigrationReport report = migrate(db, latest);
+    EXPECT_EQ(report.fromVersion, 6);
+    EXPECT_EQ(schemaVersion(db), latestSchemaVersion());
+    expectSeededRows(db, 6);
+    // Version 7's own data: stored and read back through the repository.
+    seed(db, 7);
+    Repository repo(db, admin());
+    const Patient p = repo.patient(1);
+    ASSERT_TRUE(p.cautionDisplacementM && p.alertDisplacementM && p.alertFraction);
+    EXPECT_DOUBLE_EQ(*p.cautionDisplacementM, 0.04);
+    EXPECT_DOUBLE_EQ(*p.alertDisplacementM, 0.08);
+    EXPECT_DOUBLE_EQ(*p.alertFraction, 0.3);
+    EXPECT_FALSE(repo.patient(2).active);
 }
 
 TEST_P(SchemaTest, on_demand_backup_is_a_private_consistent_copy) {
