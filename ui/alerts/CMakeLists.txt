@@ -6,6 +6,8 @@ add_library(armrehab_ui_alerts STATIC
   alert_sound.h
   compensation_banner.cpp
   compensation_banner.h
+  compensation_levels.cpp
+  compensation_levels.h
   compensation_map.cpp
   compensation_map.h
   compensation_monitor.cpp

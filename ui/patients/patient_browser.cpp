@@ -4,6 +4,7 @@
 #include "db/schema.h"
 
 #include <QCollator>
+#include <QColor>
 #include <QDate>
 #include <QLocale>
 
@@ -97,11 +98,26 @@ void PatientFilterProxy::setAffectedSide(const QString& code) {
     invalidateFilter();
 }
 
+void PatientFilterProxy::setActiveFilter(ActiveFilter filter) {
+    if (filter == m_active) return;
+    m_active = filter;
+    invalidateFilter();
+}
+
+bool PatientFilterProxy::isActiveAt(int proxyRow) const {
+    return data(index(proxyRow, 0), db::kActiveRole).toBool();
+}
+
 qint64 PatientFilterProxy::patientIdAt(int proxyRow) const {
     return data(index(proxyRow, 0), db::kIdRole).toLongLong();
 }
 
 QVariant PatientFilterProxy::data(const QModelIndex& index, int role) const {
+    const bool inactive = !QSortFilterProxyModel::data(index, db::kActiveRole).toBool();
+    if (inactive && role == Qt::ForegroundRole) return QColor(0x70, 0x70, 0x70);
+    if (inactive && role == Qt::DisplayRole && index.column() == db::PatientListModel::FamilyName) {
+        return tr("%1 (inactive)").arg(QSortFilterProxyModel::data(index, role).toString());
+    }
     if (role == Qt::DisplayRole && index.column() == db::PatientListModel::AffectedSide) {
         return PatientChoices::label(QSortFilterProxyModel::data(index, db::kRawValueRole).toString());
     }
@@ -130,6 +146,10 @@ bool PatientFilterProxy::filterAcceptsRow(int sourceRow, const QModelIndex& sour
     const QAbstractItemModel* m = sourceModel();
     auto text = [&](int column) { return m->index(sourceRow, column, sourceParent).data(db::kRawValueRole).toString(); };
     if (!m_affectedSide.isEmpty() && text(db::PatientListModel::AffectedSide) != m_affectedSide) return false;
+    if (m_active != ActiveFilter::All) {
+        const bool active = m->index(sourceRow, 0, sourceParent).data(db::kActiveRole).toBool();
+        if (active != (m_active == ActiveFilter::Active)) return false;
+    }
     if (m_words.isEmpty()) return true;
     const QString haystack = db::normaliseForSearch(text(db::PatientListModel::RecordNumber) + QLatin1Char(' ') +
                                                     text(db::PatientListModel::FamilyName) + QLatin1Char(' ') +
@@ -165,7 +185,10 @@ bool PatientFilterProxy::lessThan(const QModelIndex& left, const QModelIndex& ri
 // --- PatientBrowser ------------------------------------------------------------------------------
 
 PatientBrowser::PatientBrowser(db::Repository& repository, QObject* parent)
-    : QObject(parent), m_model(new db::PatientListModel(repository, this)), m_proxy(new PatientFilterProxy(this)) {
+    : QObject(parent),
+      m_model(new db::PatientListModel(repository, this)),
+      m_proxy(new PatientFilterProxy(this)),
+      m_repository(repository) {
     m_proxy->setSourceModel(m_model);
     refresh();
 }
@@ -185,6 +208,25 @@ void PatientBrowser::setSearchText(const QString& text) {
 void PatientBrowser::setAffectedSide(const QString& code) {
     m_proxy->setAffectedSide(code);
     emit countsChanged(visibleCount(), totalCount());
+}
+
+void PatientBrowser::setActiveFilter(ActiveFilter filter) {
+    m_proxy->setActiveFilter(filter);
+    emit countsChanged(visibleCount(), totalCount());
+}
+
+bool PatientBrowser::setPatientActive(qint64 patientId, bool active) {
+    try {
+        m_repository.setPatientActive(patientId, active);
+    } catch (const db::DatabaseError& e) {
+        m_lastError = active ? tr("The patient could not be reactivated: %1").arg(QString::fromUtf8(e.what()))
+                             : tr("The patient could not be deactivated: %1").arg(QString::fromUtf8(e.what()));
+        return false;
+    }
+    m_lastError.clear();
+    refresh();
+    emit patientActiveChanged(patientId, active);
+    return true;
 }
 
 int PatientBrowser::totalCount() const { return m_model->rowCount(); }

@@ -4,10 +4,10 @@
 // (one audited load) behind PatientFilterProxy, which searches as the user
 // types — record number and names, ignoring case and accents ("jose" finds
 // "José", "MUNOZ" finds "Muñoz"), every word must match — filters by affected
-// side and sorts by any column (names by the user's locale).
-//
-// The database has no "active patient" flag (db/schema.cpp), so there is no
-// active filter; see the hacct report.
+// side and by active/inactive (active only by default: discharged patients
+// keep their records but leave the daily list), and sorts by any column
+// (names by the user's locale). Deactivating and reactivating a patient goes
+// through the audited Repository (therapists and administrators may).
 
 #include "db/models.h"
 #include "db/repository.h"
@@ -37,6 +37,9 @@ QString patientDateText(const QDate& date);
 /// That display format, for date edits.
 QString patientDateFormat();
 
+/// Which patients the list shows.
+enum class ActiveFilter { Active, Inactive, All };
+
 class PatientFilterProxy : public QSortFilterProxyModel {
     Q_OBJECT
 public:
@@ -49,11 +52,17 @@ public:
     /// Stored code ("left", "right", "both", "none", "unknown"); empty = any.
     void setAffectedSide(const QString& code);
     QString affectedSide() const { return m_affectedSide; }
+    /// Default ActiveFilter::Active.
+    void setActiveFilter(ActiveFilter filter);
+    ActiveFilter activeFilter() const { return m_active; }
 
     /// The patient id of a proxy row.
     qint64 patientIdAt(int proxyRow) const;
+    /// Whether the patient of a proxy row is active.
+    bool isActiveAt(int proxyRow) const;
 
     /// Affected side shown translated ("Left"), dates in the user's locale,
+    /// an inactive patient's family name marked "(inactive)" and greyed,
     /// everything else as the source.
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
     /// Column titles in the user's language.
@@ -67,6 +76,7 @@ private:
     QString m_searchText;
     QStringList m_words;  ///< normalised
     QString m_affectedSide;
+    ActiveFilter m_active = ActiveFilter::Active;
 };
 
 class PatientBrowser : public QObject {
@@ -81,6 +91,12 @@ public:
     void refresh();
     void setSearchText(const QString& text);
     void setAffectedSide(const QString& code);
+    void setActiveFilter(ActiveFilter filter);
+
+    /// Deactivates or reactivates `patientId` (audited as the repository's
+    /// actor) and reloads. @return false with lastError() when refused.
+    bool setPatientActive(qint64 patientId, bool active);
+    QString lastError() const { return m_lastError; }
 
     /// Patients in the database (up to the load limit) and shown after the filter.
     int totalCount() const;
@@ -94,10 +110,14 @@ public:
 signals:
     /// After a reload or a change of search/filter.
     void countsChanged(int visible, int total);
+    /// A patient was deactivated (active = false) or reactivated.
+    void patientActiveChanged(qint64 patientId, bool active);
 
 private:
     db::PatientListModel* m_model;
     PatientFilterProxy* m_proxy;
+    db::Repository& m_repository;
+    QString m_lastError;
 };
 
 }  // namespace armrehab::ui

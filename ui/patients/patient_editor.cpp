@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/patients/patient_editor.h"
 
+#include "ui/settings/app_settings.h"
+
 #include "core/session/session_io.h"
 
 #include <QLocale>
@@ -47,7 +49,8 @@ using Field = PatientEditor::Field;
 
 constexpr Field kAllFields[] = {Field::RecordNumber, Field::FamilyName, Field::GivenName,  Field::DateOfBirth,
                                 Field::Sex,          Field::AffectedSide, Field::DominantSide, Field::Diagnosis,
-                                Field::OnsetDate,    Field::UpperArmCm, Field::ForearmCm,    Field::Notes};
+                                Field::OnsetDate,    Field::UpperArmCm, Field::ForearmCm,    Field::Notes,
+                                Field::CautionCm,    Field::AlertCm,    Field::AlertPercent};
 
 bool isDateField(Field f) { return f == Field::DateOfBirth || f == Field::OnsetDate; }
 
@@ -57,6 +60,14 @@ QString cmText(const std::optional<double>& metres) {
 }
 
 QString cmLimit(double cm) { return QLocale().toString(cm, 'f', 0); }
+
+/// A stored level as the field shows it: cm or % with one decimal, trailing ".0" dropped.
+QString levelText(const std::optional<double>& v, double scale) {
+    if (!v) return {};
+    const double shown = std::round(*v * scale * 10.0) / 10.0;
+    return QLocale().toString(shown, 'f', std::abs(shown - std::round(shown)) < 1e-9 ? 0 : 1);
+}
+
 
 const QDate kEarliestDate(1900, 1, 1);
 
@@ -82,6 +93,9 @@ QString PatientEditor::fieldLabel(Field field) {
         case Field::UpperArmCm: return tr("upper arm length");
         case Field::ForearmCm: return tr("forearm length");
         case Field::Notes: return tr("notes");
+        case Field::CautionCm: return tr("caution level");
+        case Field::AlertCm: return tr("alert level");
+        case Field::AlertPercent: return tr("alert share of a movement");
     }
     return {};
 }
@@ -90,6 +104,12 @@ double PatientEditor::minUpperArmCm() { return core::kMinUpperArmLengthM * 100.0
 double PatientEditor::maxUpperArmCm() { return core::kMaxUpperArmLengthM * 100.0; }
 double PatientEditor::minForearmCm() { return core::kMinForearmLengthM * 100.0; }
 double PatientEditor::maxForearmCm() { return core::kMaxForearmLengthM * 100.0; }
+double PatientEditor::minCautionCm() { return SettingsLimits::kMinCautionM * 100.0; }
+double PatientEditor::maxCautionCm() { return SettingsLimits::kMaxCautionM * 100.0; }
+double PatientEditor::minAlertCm() { return SettingsLimits::kMinAlertM * 100.0; }
+double PatientEditor::maxAlertCm() { return SettingsLimits::kMaxAlertM * 100.0; }
+double PatientEditor::minAlertPercent() { return SettingsLimits::kMinAlertFraction * 100.0; }
+double PatientEditor::maxAlertPercent() { return SettingsLimits::kMaxAlertFraction * 100.0; }
 
 std::optional<double> PatientEditor::parseCm(const QString& text) {
     const QString t = text.trimmed();
@@ -114,6 +134,10 @@ void PatientEditor::setAll(const db::Patient& p) {
     m_values[Field::UpperArmCm] = cmText(p.upperArmLengthM);
     m_values[Field::ForearmCm] = cmText(p.forearmLengthM);
     m_values[Field::Notes] = p.notes;
+    m_values[Field::CautionCm] = levelText(p.cautionDisplacementM, 100.0);
+    m_values[Field::AlertCm] = levelText(p.alertDisplacementM, 100.0);
+    m_values[Field::AlertPercent] = levelText(p.alertFraction, 100.0);
+    m_stored = p;
     m_patientId = p.id;
     m_saveError.clear();
     m_duplicateRecordNumber.clear();
@@ -172,6 +196,68 @@ QString PatientEditor::lengthProblem(Field field, double minCm, double maxCm) co
     return {};
 }
 
+void PatientEditor::setWorkstationLevels(const CompensationLevels& levels) {
+    if (levels == m_workstation) return;
+    m_workstation = levels;
+    emit stateChanged();
+}
+
+/// A level typed in the field, in the stored unit (m or fraction), if it parses and is in range.
+static std::optional<double> parsedLevel(const QString& text, double lo, double hi, double scale) {
+    const auto v = PatientEditor::parseCm(text);
+    if (!v || *v < lo - 1e-9 || *v > hi + 1e-9) return std::nullopt;
+    return *v / scale;
+}
+
+EffectiveCompensationLevels PatientEditor::effectiveLevels() const {
+    db::Patient p;
+    p.cautionDisplacementM = parsedLevel(value(Field::CautionCm).toString(), minCautionCm(), maxCautionCm(), 100.0);
+    p.alertDisplacementM = parsedLevel(value(Field::AlertCm).toString(), minAlertCm(), maxAlertCm(), 100.0);
+    p.alertFraction = parsedLevel(value(Field::AlertPercent).toString(), minAlertPercent(), maxAlertPercent(), 100.0);
+    return effectiveCompensationLevels(p, m_workstation);
+}
+
+QString PatientEditor::levelProblem(Field field) const {
+    const QString text = value(field).toString();
+    if (text.trimmed().isEmpty()) return {};
+    const auto v = parseCm(text);
+    const bool percent = field == Field::AlertPercent;
+    const double lo = field == Field::CautionCm ? minCautionCm() : field == Field::AlertCm ? minAlertCm() : minAlertPercent();
+    const double hi = field == Field::CautionCm ? maxCautionCm() : field == Field::AlertCm ? maxAlertCm() : maxAlertPercent();
+    if (!v) {
+        return percent ? tr("Enter a number in %, e.g. %1.").arg(QLocale().toString(20))
+                       : tr("Enter a number in cm, e.g. %1.").arg(QLocale().toString(7.5, 'f', 1));
+    }
+    if (*v < lo - 1e-9 || *v > hi + 1e-9) {
+        return percent ? tr("Expected between %1 and %2 %, got %3 %.")
+                             .arg(cmLimit(lo), cmLimit(hi), QLocale().toString(*v, 'f', 1))
+                       : tr("Expected between %1 and %2 cm, got %3 cm.")
+                             .arg(cmLimit(lo), cmLimit(hi), QLocale().toString(*v, 'f', 1));
+    }
+    if (percent) return {};
+    // The pair that will apply must keep caution < alert: the patient's value
+    // where set, the workstation's otherwise. The message goes to the field
+    // the user set (the alert one when both are set).
+    const auto caution = parsedLevel(value(Field::CautionCm).toString(), minCautionCm(), maxCautionCm(), 100.0);
+    const auto alert = parsedLevel(value(Field::AlertCm).toString(), minAlertCm(), maxAlertCm(), 100.0);
+    const QString alertText = value(Field::AlertCm).toString().trimmed();
+    if (field == Field::AlertCm) {
+        const double c = caution.value_or(m_workstation.cautionM);
+        if (!(*alert > c + 1e-12)) {
+            return caution ? tr("The alert level must be above the caution level (%1 cm).")
+                                 .arg(QLocale().toString(c * 100.0, 'f', 1))
+                           : tr("The alert level must be above the workstation's caution level (%1 cm).")
+                                 .arg(QLocale().toString(c * 100.0, 'f', 1));
+        }
+    } else if (field == Field::CautionCm && alertText.isEmpty()) {
+        if (!(m_workstation.alertM > *caution + 1e-12)) {
+            return tr("The caution level must be below the workstation's alert level (%1 cm).")
+                .arg(QLocale().toString(m_workstation.alertM * 100.0, 'f', 1));
+        }
+    }
+    return {};
+}
+
 QString PatientEditor::problem(Field field) const {
     const QDate today = m_today();
     switch (field) {
@@ -204,6 +290,9 @@ QString PatientEditor::problem(Field field) const {
         }
         case Field::UpperArmCm: return lengthProblem(field, minUpperArmCm(), maxUpperArmCm());
         case Field::ForearmCm: return lengthProblem(field, minForearmCm(), maxForearmCm());
+        case Field::CautionCm:
+        case Field::AlertCm:
+        case Field::AlertPercent: return levelProblem(field);
         default: return {};
     }
 }
@@ -232,6 +321,10 @@ db::Patient PatientEditor::draft() const {
     p.notes = value(Field::Notes).toString();
     if (const auto cm = parseCm(value(Field::UpperArmCm).toString())) p.upperArmLengthM = *cm / 100.0;
     if (const auto cm = parseCm(value(Field::ForearmCm).toString())) p.forearmLengthM = *cm / 100.0;
+    if (const auto v = parseCm(value(Field::CautionCm).toString())) p.cautionDisplacementM = *v / 100.0;
+    if (const auto v = parseCm(value(Field::AlertCm).toString())) p.alertDisplacementM = *v / 100.0;
+    if (const auto v = parseCm(value(Field::AlertPercent).toString())) p.alertFraction = *v / 100.0;
+    p.active = m_stored.active;
     return p;
 }
 
@@ -265,6 +358,8 @@ bool PatientEditor::save() {
     }
     m_saveError.clear();
     m_duplicateRecordNumber.clear();
+    m_stored = p;
+    m_stored.id = m_patientId;
     m_undo.setClean();
     emit stateChanged();
     emit saved(m_patientId);

@@ -11,6 +11,15 @@
 // (core/session/session_io.h: upper arm (15, 60) cm, forearm (12, 50) cm),
 // the same the session format enforces, so a record that saves also makes a
 // valid recording.
+//
+// The patient's trunk-compensation levels (caution and alert displacement,
+// cm; alert share of a movement, %) are optional: empty = the workstation's
+// setting (setWorkstationLevels()). Their ranges are the settings' own
+// (ui/settings/app_settings.h, SettingsLimits), and the levels that will
+// apply — the patient's where set, the workstation's otherwise — must keep
+// the caution below the alert (ui/alerts/compensation_levels.h).
+
+#include "ui/alerts/compensation_levels.h"
 
 #include "db/repository.h"
 
@@ -31,10 +40,11 @@ class PatientEditor : public QObject {
 public:
     /// The record's fields. Values: QString for text, choice codes and the
     /// two lengths (text as typed, cm, in the user's locale), QDate for dates
-    /// (invalid = unknown).
+    /// (invalid = unknown). CautionCm, AlertCm (cm) and AlertPercent (%)
+    /// are text as typed; empty = the workstation's level.
     enum class Field {
         RecordNumber, FamilyName, GivenName, DateOfBirth, Sex, AffectedSide, DominantSide, Diagnosis, OnsetDate,
-        UpperArmCm, ForearmCm, Notes
+        UpperArmCm, ForearmCm, Notes, CautionCm, AlertCm, AlertPercent
     };
     Q_ENUM(Field)
 
@@ -70,6 +80,17 @@ public:
 
     /// The record as it would be stored (lengths in metres). Only meaningful when valid.
     db::Patient draft() const;
+    /// The record as last loaded or saved (what the database holds; a new
+    /// record: blank). The session uses these levels, not unsaved edits.
+    const db::Patient& stored() const { return m_stored; }
+
+    /// The workstation's levels the empty fields stand for (validation and
+    /// the fields' placeholders). Emits stateChanged().
+    void setWorkstationLevels(const CompensationLevels& levels);
+    const CompensationLevels& workstationLevels() const { return m_workstation; }
+    /// The levels that would apply with the record as edited (the patient's
+    /// where set and valid, else the workstation's).
+    EffectiveCompensationLevels effectiveLevels() const;
 
     /// Saves through the repository (add or update, audited with the actor).
     /// On failure saveError() (and, for a duplicate record number, the field's problem).
@@ -85,6 +106,13 @@ public:
     static double maxUpperArmCm();
     static double minForearmCm();
     static double maxForearmCm();
+    /// Ranges of the compensation fields (inclusive), the settings' limits.
+    static double minCautionCm();
+    static double maxCautionCm();
+    static double minAlertCm();
+    static double maxAlertCm();
+    static double minAlertPercent();
+    static double maxAlertPercent();
 
 signals:
     /// A field's value changed (edit, undo, redo, load).
@@ -99,6 +127,7 @@ private:
     void applyValue(Field field, const QVariant& value);
     void setAll(const db::Patient& p);
     QString lengthProblem(Field field, double minCm, double maxCm) const;
+    QString levelProblem(Field field) const;
 
     db::Repository& m_repository;
     std::function<QDate()> m_today;
@@ -109,6 +138,8 @@ private:
     QString m_loadError;
     QString m_saveError;
     QString m_duplicateRecordNumber;  ///< refused by the database at the last save
+    db::Patient m_stored;
+    CompensationLevels m_workstation;
 };
 
 }  // namespace armrehab::ui

@@ -17,6 +17,7 @@
 #include <QLocale>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QStackedWidget>
 #include <QTableView>
 #include <QToolButton>
@@ -114,6 +115,27 @@ PatientListWidget::PatientListWidget(PatientBrowser& browser, QWidget* parent) :
         m_side->addItem(tr("Affected: %1").arg(PatientChoices::label(code)), code);
     }
 
+    m_active = new QComboBox(this);
+    m_active->setObjectName(QStringLiteral("activeFilter"));
+    m_active->setAccessibleName(tr("Active patients filter"));
+    m_active->addItem(tr("Active patients"), static_cast<int>(ActiveFilter::Active));
+    m_active->addItem(tr("Inactive patients"), static_cast<int>(ActiveFilter::Inactive));
+    m_active->addItem(tr("All patients"), static_cast<int>(ActiveFilter::All));
+    m_active->setCurrentIndex(m_active->findData(static_cast<int>(m_browser.model()->activeFilter())));
+
+    m_toggleActive = new QAction(tr("&Deactivate patient"), this);
+    m_toggleActive->setObjectName(QStringLiteral("actionToggleActive"));
+    m_toggleActive->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
+    m_toggleActive->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    addAction(m_toggleActive);
+    auto* toggleButton = new QToolButton(this);
+    toggleButton->setObjectName(QStringLiteral("toggleActiveButton"));
+    toggleButton->setDefaultAction(m_toggleActive);
+    toggleButton->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_notice = new QLabel(this);
+    m_notice->setObjectName(QStringLiteral("patientNotice"));
+    m_notice->setWordWrap(true);
+
     m_newPatient = new QAction(tr("&New patient…"), this);
     m_newPatient->setObjectName(QStringLiteral("actionNewPatient"));
     m_newPatient->setShortcut(QKeySequence::New);
@@ -149,7 +171,11 @@ PatientListWidget::PatientListWidget(PatientBrowser& browser, QWidget* parent) :
     listLayout->setContentsMargins(0, 0, 0, 0);
     listLayout->addWidget(m_table, 1);
     listLayout->addWidget(m_noMatch);
-    listLayout->addWidget(m_count);
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(m_count, 1);
+    bottom->addWidget(toggleButton);
+    listLayout->addLayout(bottom);
+    listLayout->addWidget(m_notice);
 
     auto* emptyPage = new QWidget(this);
     emptyPage->setObjectName(QStringLiteral("emptyState"));
@@ -175,18 +201,23 @@ PatientListWidget::PatientListWidget(PatientBrowser& browser, QWidget* parent) :
     auto* top = new QHBoxLayout;
     top->addWidget(m_search, 1);
     top->addWidget(m_side);
+    top->addWidget(m_active);
     top->addWidget(newButton);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(m_pages, 1);
     setTabOrder(m_search, m_side);
-    setTabOrder(m_side, newButton);
+    setTabOrder(m_side, m_active);
+    setTabOrder(m_active, newButton);
     setTabOrder(newButton, m_table);
 
     connect(m_search, &QLineEdit::textChanged, &m_browser, &PatientBrowser::setSearchText);
     connect(m_side, &QComboBox::currentIndexChanged, this,
             [this] { m_browser.setAffectedSide(m_side->currentData().toString()); });
+    connect(m_active, &QComboBox::currentIndexChanged, this,
+            [this] { m_browser.setActiveFilter(static_cast<ActiveFilter>(m_active->currentData().toInt())); });
     connect(&m_browser, &PatientBrowser::countsChanged, this, &PatientListWidget::updateState);
+    connect(m_toggleActive, &QAction::triggered, this, &PatientListWidget::toggleActive);
     connect(m_find, &QAction::triggered, this, [this] {
         m_search->setFocus(Qt::ShortcutFocusReason);
         m_search->selectAll();
@@ -196,8 +227,10 @@ PatientListWidget::PatientListWidget(PatientBrowser& browser, QWidget* parent) :
     connect(m_table, &QTableView::activated, this, [this](const QModelIndex& index) {
         emit patientActivated(m_browser.model()->patientIdAt(index.row()));
     });
-    connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-            [this] { emit currentPatientChanged(currentPatientId()); });
+    connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this] {
+        updateToggleAction();
+        emit currentPatientChanged(currentPatientId());
+    });
     // Enter in the search field opens the only (or first) match.
     connect(m_search, &QLineEdit::returnPressed, this, [this] {
         if (m_browser.visibleCount() > 0) emit patientActivated(m_browser.model()->patientIdAt(0));
@@ -217,18 +250,54 @@ void PatientListWidget::updateState() {
     m_pages->setCurrentIndex(empty ? 1 : 0);
     m_search->setEnabled(!empty);
     m_side->setEnabled(!empty);
+    m_active->setEnabled(!empty);
+    updateToggleAction();
     const int visible = m_browser.visibleCount();
     const int total = m_browser.totalCount();
     m_count->setText(visible == total ? tr("%1 patients").arg(total) : tr("%1 of %2 patients").arg(visible).arg(total));
     const bool noMatch = !empty && visible == 0;
     m_noMatch->setVisible(noMatch);
     if (noMatch) {
-        m_noMatch->setText(m_search->text().trimmed().isEmpty()
+        const bool onlyInactiveLeft = m_browser.model()->activeFilter() == ActiveFilter::Active &&
+                                      m_search->text().trimmed().isEmpty() && m_side->currentIndex() <= 0;
+        m_noMatch->setText(onlyInactiveLeft ? tr("No active patient. Choose “Inactive patients” or “All patients” to see the others.")
+                           : m_search->text().trimmed().isEmpty()
                                ? tr("No patient matches the filter.")
                                : tr("No patient matches “%1”. Check the spelling, or create a new patient (%2).")
                                      .arg(m_search->text().trimmed(),
                                           QKeySequence(QKeySequence::New).toString(QKeySequence::NativeText)));
     }
+}
+
+void PatientListWidget::updateToggleAction() {
+    const QModelIndex current = m_table->selectionModel()->currentIndex();
+    const bool any = current.isValid();
+    const bool active = !any || m_browser.model()->isActiveAt(current.row());
+    m_toggleActive->setEnabled(any);
+    m_toggleActive->setText(active ? tr("&Deactivate patient") : tr("&Reactivate patient"));
+    m_toggleActive->setStatusTip(active ? tr("Hide the patient from the active list; the record and history stay")
+                                        : tr("Show the patient in the active list again"));
+}
+
+void PatientListWidget::toggleActive() {
+    const QModelIndex current = m_table->selectionModel()->currentIndex();
+    if (!current.isValid()) return;
+    const int row = current.row();
+    const qint64 id = m_browser.model()->patientIdAt(row);
+    const bool active = m_browser.model()->isActiveAt(row);
+    const QString name = m_browser.model()->index(row, db::PatientListModel::GivenName).data().toString() +
+                         QLatin1Char(' ') +
+                         m_browser.model()->data(m_browser.model()->index(row, db::PatientListModel::FamilyName),
+                                                 db::kRawValueRole).toString();
+    if (!m_browser.setPatientActive(id, !active)) {
+        m_notice->setText(m_browser.lastError());
+        m_notice->setStyleSheet(QStringLiteral("color: #b00020;"));
+        return;
+    }
+    m_notice->setStyleSheet(QString());
+    m_notice->setText(active ? tr("%1 was deactivated: the record and its sessions are kept. "
+                                  "Find it under “Inactive patients”.").arg(name.trimmed())
+                             : tr("%1 is active again.").arg(name.trimmed()));
 }
 
 // --- PatientEditorWidget ----------------------------------------------------------------------------
@@ -293,6 +362,9 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
     QDateEdit* onset = date(Field::OnsetDate, "onsetDate");
     QLineEdit* upperArm = line(Field::UpperArmCm, "upperArmCm");
     QLineEdit* forearm = line(Field::ForearmCm, "forearmCm");
+    QLineEdit* caution = line(Field::CautionCm, "cautionCm");
+    QLineEdit* alert = line(Field::AlertCm, "alertCm");
+    QLineEdit* alertShare = line(Field::AlertPercent, "alertPercent");
     auto* notes = new QPlainTextEdit(this);
     notes->setObjectName(QStringLiteral("notes"));
     notes->setTabChangesFocus(true);
@@ -329,6 +401,9 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
                                 this);
         return hint;
     };
+    auto percentHint = [this](double lo, double hi) {
+        return new QLabel(tr("% (%1–%2)").arg(QLocale().toString(lo, 'f', 0), QLocale().toString(hi, 'f', 0)), this);
+    };
     upperArm->setPlaceholderText(tr("acromion to elbow"));
     forearm->setPlaceholderText(tr("elbow to wrist"));
 
@@ -348,6 +423,28 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
     form->addRow(tr("Forearm leng&th:"),
                  withMessage(Field::ForearmCm, forearm,
                              rangeHint(PatientEditor::minForearmCm(), PatientEditor::maxForearmCm())));
+    // The patient's own trunk-compensation levels (issue 10: per-patient
+    // settings); empty fields stand for the workstation's, shown as placeholders.
+    m_levelsHeading = new QLabel(this);
+    m_levelsHeading->setObjectName(QStringLiteral("levelsHeading"));
+    m_levelsHeading->setWordWrap(true);
+    QFont headingFont = m_levelsHeading->font();
+    headingFont.setBold(true);
+    m_levelsHeading->setFont(headingFont);
+    m_levelsHeading->setText(tr("Trunk-compensation levels (empty: the workstation's)"));
+    form->addRow(m_levelsHeading);
+    form->addRow(tr("&Caution level:"),
+                 withMessage(Field::CautionCm, caution,
+                             rangeHint(PatientEditor::minCautionCm(), PatientEditor::maxCautionCm())));
+    form->addRow(tr("A&lert level:"),
+                 withMessage(Field::AlertCm, alert, rangeHint(PatientEditor::minAlertCm(), PatientEditor::maxAlertCm())));
+    form->addRow(tr("Alert when abo&ve it for:"),
+                 withMessage(Field::AlertPercent, alertShare,
+                             percentHint(PatientEditor::minAlertPercent(), PatientEditor::maxAlertPercent())));
+    m_levelsSummary = new QLabel(this);
+    m_levelsSummary->setObjectName(QStringLiteral("levelsSummary"));
+    m_levelsSummary->setWordWrap(true);
+    form->addRow(m_levelsSummary);
     form->addRow(tr("&Notes:"), withMessage(Field::Notes, notes));
 
     QUndoStack* stack = m_editor.undoStack();
@@ -388,17 +485,31 @@ PatientEditorWidget::PatientEditorWidget(PatientEditor& editor, QWidget* parent)
     buttons->addWidget(redoButton);
     buttons->addStretch(1);
     buttons->addWidget(m_save);
+    // The fields scroll (title, status and buttons stay): with the
+    // compensation levels the record is taller than the patient page of a
+    // 1366×768 screen.
+    auto* formHost = new QWidget(this);
+    formHost->setObjectName(QStringLiteral("editorFields"));
+    auto* formBox = new QVBoxLayout(formHost);
+    formBox->setContentsMargins(0, 0, 0, 0);
+    formBox->addLayout(form);
+    formBox->addStretch(1);
+    m_scroll = new QScrollArea(this);
+    m_scroll->setObjectName(QStringLiteral("editorScroll"));
+    m_scroll->setWidget(formHost);
+    m_scroll->setWidgetResizable(true);
+    m_scroll->setFrameShape(QFrame::NoFrame);
+    m_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_title);
-    layout->addLayout(form);
+    layout->addWidget(m_scroll, 1);
     layout->addWidget(m_status);
     layout->addLayout(buttons);
-    layout->addStretch(1);
     // Room for the longest messages next to the fields (Spanish), in font units.
     setMinimumWidth(fontMetrics().averageCharWidth() * 80);
 
     QWidget* order[] = {record, family, given, birth, sex, affected, dominant, diagnosis, onset, upperArm, forearm,
-                        notes, m_save};
+                        caution, alert, alertShare, notes, m_save};
     for (std::size_t i = 0; i + 1 < std::size(order); ++i) setTabOrder(order[i], order[i + 1]);
 
     connect(&m_editor, &PatientEditor::fieldChanged, this, &PatientEditorWidget::showValue);
@@ -486,7 +597,28 @@ void PatientEditorWidget::updateState() {
         status = tr("Saved.");
     }
     m_status->setText(status);
+    updateLevels();
     m_status->setStyleSheet(m_editor.saveError().isEmpty() ? QString() : QStringLiteral("color: #b00020;"));
+}
+
+void PatientEditorWidget::updateLevels() {
+    const QLocale locale;
+    const auto cm = [&locale](double m) { return locale.toString(m * 100.0, 'f', 1); };
+    const CompensationLevels& ws = m_editor.workstationLevels();
+    static_cast<QLineEdit*>(m_fields.at(Field::CautionCm))->setPlaceholderText(tr("workstation: %1").arg(cm(ws.cautionM)));
+    static_cast<QLineEdit*>(m_fields.at(Field::AlertCm))->setPlaceholderText(tr("workstation: %1").arg(cm(ws.alertM)));
+    static_cast<QLineEdit*>(m_fields.at(Field::AlertPercent))
+        ->setPlaceholderText(tr("workstation: %1").arg(locale.toString(ws.alertFraction * 100.0, 'f', 0)));
+    const EffectiveCompensationLevels e = m_editor.effectiveLevels();
+    const auto from = [](bool patient) { return patient ? tr("this patient") : tr("workstation"); };
+    // clinical-reference.md: the caution tier is a therapist's choice, not
+    // evidence-based for stroke; the alert rule is Passon et al. 2020.
+    m_levelsSummary->setText(tr("Sessions of this patient use: caution %1 cm (%2), alert %3 cm (%4) for more than "
+                                "%5 % of a movement (%6). The caution tier is not evidence-based for stroke.")
+                                 .arg(cm(e.levels.cautionM), from(e.cautionFromPatient), cm(e.levels.alertM),
+                                      from(e.alertFromPatient),
+                                      locale.toString(e.levels.alertFraction * 100.0, 'f', 0),
+                                      from(e.fractionFromPatient)));
 }
 
 // --- SessionHistoryWidget ---------------------------------------------------------------------------

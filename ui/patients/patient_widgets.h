@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The patients feature's widgets; each only shows its logic.
-//  * PatientListWidget: search (Ctrl+F), affected-side filter, sortable table,
-//    New patient (Ctrl+N); "Create the first patient" on an empty database.
+//  * PatientListWidget: search (Ctrl+F), affected-side and active filters
+//    (active patients by default), sortable table, New patient (Ctrl+N),
+//    Deactivate / Reactivate the current patient; "Create the first patient"
+//    on an empty database.
 //  * PatientEditorWidget: the record editor with the message next to each
 //    field, Save (Ctrl+S) disabled while invalid, Undo (Ctrl+Z) / Redo
 //    (Ctrl+Shift+Z, Ctrl+Y) of field edits.
@@ -25,6 +27,7 @@ class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
 class QPushButton;
+class QScrollArea;
 class QStackedWidget;
 class QTableView;
 
@@ -37,6 +40,13 @@ public:
 
     QLineEdit* searchField() const { return m_search; }
     QComboBox* sideFilter() const { return m_side; }
+    /// Active / inactive / all patients (data: int of ActiveFilter).
+    QComboBox* activeFilter() const { return m_active; }
+    /// Deactivates the current patient, or reactivates an inactive one
+    /// (its text says which).
+    QAction* toggleActiveAction() const { return m_toggleActive; }
+    /// The last deactivation/reactivation message ("… deactivated").
+    QLabel* noticeLabel() const { return m_notice; }
     QTableView* table() const { return m_table; }
     QAction* newPatientAction() const { return m_newPatient; }
     QAction* findAction() const { return m_find; }
@@ -54,10 +64,15 @@ signals:
 
 private:
     void updateState();
+    void updateToggleAction();
+    void toggleActive();
 
     PatientBrowser& m_browser;
     QLineEdit* m_search = nullptr;
     QComboBox* m_side = nullptr;
+    QComboBox* m_active = nullptr;
+    QAction* m_toggleActive = nullptr;
+    QLabel* m_notice = nullptr;
     QTableView* m_table = nullptr;
     QStackedWidget* m_pages = nullptr;
     QPushButton* m_createFirst = nullptr;
@@ -79,6 +94,10 @@ public:
     QAction* undoAction() const { return m_undoAction; }
     QAction* redoAction() const { return m_redoAction; }
     QLabel* statusLabel() const { return m_status; }
+    /// "Sessions of this patient use: caution … (this patient / workstation) …".
+    QLabel* levelsSummary() const { return m_levelsSummary; }
+    /// The fields' scroll area (title, status and buttons are outside it).
+    QScrollArea* fieldsScrollArea() const { return m_scroll; }
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -86,6 +105,7 @@ protected:
 private:
     void showValue(PatientEditor::Field field, const QVariant& value);
     void updateState();
+    void updateLevels();
     void addChoice(QComboBox* combo, const QStringList& codes);
 
     PatientEditor& m_editor;
@@ -97,6 +117,9 @@ private:
     QAction* m_redoAction = nullptr;
     QLabel* m_status = nullptr;
     QLabel* m_title = nullptr;
+    QLabel* m_levelsHeading = nullptr;
+    QLabel* m_levelsSummary = nullptr;
+    QScrollArea* m_scroll = nullptr;
     bool m_updating = false;
 };
 

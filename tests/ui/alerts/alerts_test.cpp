@@ -8,6 +8,7 @@
 
 #include "ui/alerts/alert_sound.h"
 #include "ui/alerts/compensation_banner.h"
+#include "ui/alerts/compensation_levels.h"
 #include "ui/alerts/compensation_map.h"
 #include "ui/alerts/compensation_monitor.h"
 
@@ -122,6 +123,104 @@ private slots:
                                     .arg(expected[i].second)
                                     .arg(levelName(rec.levels[i].first))
                                     .arg(rec.levels[i].second)));
+        }
+    }
+
+    // Issue 10: the levels come from the patient where set, else from the
+    // workstation; a combination without caution < alert falls back to the
+    // workstation's pair and says so.
+    void effectiveLevelsTakeThePatientsWhereSet() {
+        const ui::CompensationLevels global{0.05, 0.10, 0.20};
+        db::Patient none;
+        const auto g = ui::effectiveCompensationLevels(none, global);
+        QVERIFY(g.levels == global);
+        QVERIFY(!g.anyFromPatient());
+        QVERIFY(g.conflict.isEmpty());
+
+        db::Patient alertOnly;
+        alertOnly.alertDisplacementM = 0.07;
+        const auto a = ui::effectiveCompensationLevels(alertOnly, global);
+        QVERIFY((a.levels == ui::CompensationLevels{0.05, 0.07, 0.20}));
+        QVERIFY(a.alertFromPatient && !a.cautionFromPatient && !a.fractionFromPatient);
+
+        db::Patient all;
+        all.cautionDisplacementM = 0.03;
+        all.alertDisplacementM = 0.06;
+        all.alertFraction = 0.4;
+        const auto p = ui::effectiveCompensationLevels(all, global);
+        QVERIFY((p.levels == ui::CompensationLevels{0.03, 0.06, 0.4}));
+        QVERIFY(p.cautionFromPatient && p.alertFromPatient && p.fractionFromPatient);
+
+        // The patient's caution (8 cm) is not below a workstation alert of 7 cm.
+        db::Patient conflicting;
+        conflicting.cautionDisplacementM = 0.08;
+        conflicting.alertFraction = 0.3;
+        const auto c = ui::effectiveCompensationLevels(conflicting, ui::CompensationLevels{0.05, 0.07, 0.20});
+        QVERIFY((c.levels == ui::CompensationLevels{0.05, 0.07, 0.3}));
+        QVERIFY(!c.cautionFromPatient && !c.alertFromPatient && c.fractionFromPatient);
+        QVERIFY2(c.conflict.contains(QStringLiteral("8.0 cm")), qPrintable(c.conflict));
+    }
+
+    // The monitor of a session with the patient's levels (3 / 7 cm, hysteresis
+    // 1 cm, 0.5 s): on the 1 cm/s ramp the analytic crossings move from the
+    // workstation's 5.5 / 10.5 / 21 / 26 s to 3.5 / 7.5 / 24 / 28 s.
+    void theMonitorUsesThePatientsLevels() {
+        db::Patient patient;
+        patient.cautionDisplacementM = 0.03;
+        patient.alertDisplacementM = 0.07;
+        const auto levels = ui::effectiveCompensationLevels(patient, {0.05, 0.10, 0.20}).levels;
+        ui::CompensationMonitor monitor(ui::monitorParams(levels));
+        QCOMPARE(monitor.params().cautionM, 0.03);
+        QCOMPARE(monitor.params().alertM, 0.07);
+        QCOMPARE(monitor.params().hysteresisM, 0.01);
+        Recorder rec(monitor);
+        feed(monitor, 0.0, 30.0, ramp);
+        const std::vector<std::pair<AlertLevel, double>> expected = {
+            {AlertLevel::Caution, 3.5}, {AlertLevel::Alert, 7.5}, {AlertLevel::Caution, 24.0}, {AlertLevel::Normal, 28.0}};
+        QCOMPARE(rec.levels.size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+            QVERIFY2(rec.levels[i].first == expected[i].first &&
+                         std::abs(rec.levels[i].second - expected[i].second) <= kDt + 1e-6,
+                     qPrintable(QStringLiteral("change %1: expected %2 at %3 s, got %4 at %5 s")
+                                    .arg(i)
+                                    .arg(levelName(expected[i].first))
+                                    .arg(expected[i].second)
+                                    .arg(levelName(rec.levels[i].first))
+                                    .arg(rec.levels[i].second)));
+        }
+        // A caution of 1.5 cm still gets a valid monitor: the hysteresis shrinks below it.
+        db::Patient low;
+        low.cautionDisplacementM = 0.015;
+        const auto lowParams = ui::monitorParams(ui::effectiveCompensationLevels(low, {0.05, 0.10, 0.20}).levels);
+        QVERIFY(lowParams.hysteresisM < lowParams.cautionM);
+        ui::CompensationMonitor lowMonitor(lowParams);  // would throw on hysteresis ≥ caution
+    }
+
+    // The patient's share of a movement decides its classification: on the
+    // ramp as one 30 s movement, above 7 cm on (7, 23) s = 53 % and above 3 cm
+    // on (3, 27) s = 80 %. With 20 % (workstation) it is an alert; with the
+    // patient's 60 % only a caution.
+    void theMovementRuleUsesThePatientsShare() {
+        for (const double share : {0.20, 0.60}) {
+            db::Patient patient;
+            patient.cautionDisplacementM = 0.03;
+            patient.alertDisplacementM = 0.07;
+            if (share != 0.20) patient.alertFraction = share;
+            ui::CompensationMonitor monitor(
+                ui::monitorParams(ui::effectiveCompensationLevels(patient, {0.05, 0.10, 0.20}).levels));
+            Recorder rec(monitor);
+            monitor.addFrame(frameAt(0.0, 0.0));
+            monitor.setMovement(0, 2);
+            feed(monitor, kDt, 30.0, ramp);
+            monitor.setMovement({}, {});
+            QCOMPARE(rec.movements.size(), std::size_t{1});
+            const ui::MovementAssessment& a = rec.movements.front();
+            QVERIFY2(std::abs(a.fractionAboveAlert - 16.0 / 30.0) < 2 * kDt / 30.0 &&
+                         std::abs(a.fractionAboveCaution - 24.0 / 30.0) < 2 * kDt / 30.0,
+                     qPrintable(QStringLiteral("expected 0.533 / 0.800, got %1 / %2")
+                                    .arg(a.fractionAboveAlert)
+                                    .arg(a.fractionAboveCaution)));
+            QCOMPARE(levelName(a.ruleLevel), share == 0.20 ? QStringLiteral("Alert") : QStringLiteral("Caution"));
         }
     }
 

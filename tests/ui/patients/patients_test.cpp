@@ -27,12 +27,14 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimeZone>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -486,6 +488,178 @@ private slots:
         QCOMPARE(activated.at(1).at(0).toLongLong(), newer);
     }
 
+    // Issue 10: per-patient caution/alert levels in the record editor, with
+    // the settings' ranges, alert above caution (the workstation's value
+    // standing in for an empty field), undo/redo, and an audited save in metres.
+    void per_patient_levels_are_checked_next_to_the_fields_undone_and_saved() {
+        Clinic c;
+        const qint64 id = c.add(QStringLiteral("HC-1"), QStringLiteral("Pérez"), QStringLiteral("Ana"),
+                                QStringLiteral("left"));
+        PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
+        editor.setWorkstationLevels({0.05, 0.10, 0.20});
+        PatientEditorWidget widget(editor);
+        widget.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&widget));
+        QVERIFY(editor.load(id));
+        auto* caution = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::CautionCm));
+        auto* alert = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::AlertCm));
+        auto* share = qobject_cast<QLineEdit*>(widget.fieldWidget(Field::AlertPercent));
+        QVERIFY(caution && alert && share);
+        // Empty fields show what they stand for.
+        QVERIFY2(caution->placeholderText().contains(QStringLiteral("5.0")), qPrintable(caution->placeholderText()));
+        QVERIFY(alert->placeholderText().contains(QStringLiteral("10.0")));
+        QVERIFY(widget.levelsSummary()->text().contains(QStringLiteral("workstation")));
+
+        auto messageOf = [&](Field f) { return widget.messageLabel(f)->isHidden() ? QString() : widget.messageLabel(f)->text(); };
+        replaceText(caution, QStringLiteral("8"));
+        replaceText(alert, QStringLiteral("6"));
+        QVERIFY2(messageOf(Field::AlertCm).contains(QStringLiteral("above the caution level (8.0 cm)")),
+                 qPrintable(messageOf(Field::AlertCm)));
+        QVERIFY(messageOf(Field::CautionCm).isEmpty());
+        QVERIFY(!widget.saveButton()->isEnabled());
+        replaceText(alert, QStringLiteral("12"));
+        QVERIFY(messageOf(Field::AlertCm).isEmpty());
+        QVERIFY(widget.saveButton()->isEnabled());
+        // Only a caution: it must stay below the workstation's alert (10 cm).
+        replaceText(alert, QString());
+        replaceText(caution, QStringLiteral("10"));
+        QVERIFY2(messageOf(Field::CautionCm).contains(QStringLiteral("workstation's alert level (10.0 cm)")),
+                 qPrintable(messageOf(Field::CautionCm)));
+        QVERIFY(!widget.saveButton()->isEnabled());
+        // Only an alert: above the workstation's caution (5 cm).
+        replaceText(caution, QString());
+        replaceText(alert, QStringLiteral("5"));
+        QVERIFY(messageOf(Field::AlertCm).contains(QStringLiteral("workstation's caution level (5.0 cm)")));
+        // The settings' ranges, inclusive: caution 1–30 cm, alert 2–40 cm, share 5–100 %.
+        replaceText(alert, QStringLiteral("40.5"));
+        QVERIFY(messageOf(Field::AlertCm).contains(QStringLiteral("between 2 and 40 cm")));
+        replaceText(alert, QStringLiteral("40"));
+        QVERIFY(messageOf(Field::AlertCm).isEmpty());
+        replaceText(caution, QStringLiteral("0.5"));
+        QVERIFY(messageOf(Field::CautionCm).contains(QStringLiteral("between 1 and 30 cm")));
+        replaceText(caution, QStringLiteral("1"));
+        QVERIFY(messageOf(Field::CautionCm).isEmpty());
+        replaceText(share, QStringLiteral("150"));
+        QVERIFY2(messageOf(Field::AlertPercent).contains(QStringLiteral("between 5 and 100 %")),
+                 qPrintable(messageOf(Field::AlertPercent)));
+        replaceText(share, QStringLiteral("abc"));
+        QVERIFY(messageOf(Field::AlertPercent).contains(QStringLiteral("Enter a number in %")));
+
+        // The edit to keep: caution 4, alert 7.5, 30 %. Then one more change, undone.
+        replaceText(caution, QStringLiteral("4"));
+        replaceText(alert, QStringLiteral("7.5"));
+        replaceText(share, QStringLiteral("30"));
+        QVERIFY(editor.isValid());
+        QVERIFY(widget.levelsSummary()->text().contains(QStringLiteral("caution 4.0 cm (this patient)")));
+        replaceText(alert, QStringLiteral("9"));
+        QTest::keySequence(alert, QKeySequence::Undo);
+        QCOMPARE(alert->text(), QStringLiteral("7.5"));
+        QVERIFY2(widget.redoAction()->text().contains(QStringLiteral("alert level")), qPrintable(widget.redoAction()->text()));
+        QTest::keyClick(alert, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(alert->text(), QStringLiteral("9"));
+        QTest::keySequence(alert, QKeySequence::Undo);
+        QCOMPARE(editor.value(Field::AlertCm).toString(), QStringLiteral("7.5"));
+
+        QTest::keySequence(&widget, QKeySequence::Save);
+        db::Repository reader(*c.database, c.therapist);
+        const db::Patient p = reader.patient(id);
+        QVERIFY(p.cautionDisplacementM && std::abs(*p.cautionDisplacementM - 0.04) < 1e-12);
+        QVERIFY(p.alertDisplacementM && std::abs(*p.alertDisplacementM - 0.075) < 1e-12);
+        QVERIFY(p.alertFraction && std::abs(*p.alertFraction - 0.30) < 1e-12);
+        QVERIFY(editor.stored().alertDisplacementM == p.alertDisplacementM);
+        const auto updated = c.audit(QStringLiteral("update"), id);
+        QCOMPARE(updated.size(), std::size_t(1));
+        QCOMPARE(updated[0].details, QStringLiteral("compensation levels"));
+        QCOMPARE(updated[0].actor, QStringLiteral("mgarcia"));
+        // Reloaded, the fields show the stored levels in the user's units.
+        QVERIFY(editor.load(id));
+        QCOMPARE(caution->text(), QStringLiteral("4"));
+        QCOMPARE(alert->text(), QStringLiteral("7.5"));
+        QCOMPARE(share->text(), QStringLiteral("30"));
+        // Emptied again: the workstation's levels, stored as NULL.
+        replaceText(caution, QString());
+        replaceText(alert, QString());
+        replaceText(share, QString());
+        QVERIFY(editor.save());
+        const db::Patient cleared = reader.patient(id);
+        QVERIFY(!cleared.cautionDisplacementM && !cleared.alertDisplacementM && !cleared.alertFraction);
+        // With these rows the record is taller than the patient page of a
+        // 1366×768 screen (≈ 620 px under the menu, tabs and status bar):
+        // the fields scroll, the editor itself still fits.
+        QVERIFY2(widget.minimumSizeHint().height() <= 768 - 150,
+                 qPrintable(QStringLiteral("the editor needs %1 px of height").arg(widget.minimumSizeHint().height())));
+        QVERIFY(widget.fieldsScrollArea()->widget()->isAncestorOf(caution));
+    }
+
+    // Issue 10: the list's "active" filter (active patients by default) and
+    // deactivation / reactivation of the current patient, audited with the
+    // logged-in therapist; an administrator may too.
+    void the_list_shows_active_patients_and_deactivation_is_audited() {
+        Clinic c;
+        c.addSeveral();
+        PatientBrowser browser(*c.repository);
+        QAbstractItemModelTester tester(browser.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        PatientListWidget list(browser);
+        list.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&list));
+        QCOMPARE(static_cast<ActiveFilter>(list.activeFilter()->currentData().toInt()), ActiveFilter::Active);
+        QCOMPARE(browser.visibleCount(), 5);
+        QVERIFY(!list.toggleActiveAction()->isEnabled());  // no current patient yet
+
+        const qint64 ortega = c.repository->findPatientByRecordNumber(QStringLiteral("HC-7"))->id;
+        list.searchField()->setText(QStringLiteral("ortega"));
+        list.table()->selectRow(0);
+        QCOMPARE(list.currentPatientId(), ortega);
+        QVERIFY(list.toggleActiveAction()->text().contains(QStringLiteral("Deactivate")));
+        list.table()->setFocus();
+        QTest::keyClick(list.table(), Qt::Key_D, Qt::ControlModifier | Qt::ShiftModifier);
+        QVERIFY2(list.noticeLabel()->text().contains(QStringLiteral("deactivated")), qPrintable(list.noticeLabel()->text()));
+        QCOMPARE(browser.visibleCount(), 0);  // searched for her, but she is no longer active
+        list.searchField()->clear();
+        QCOMPARE(shownFamilies(list), QStringList({QStringLiteral("Álvarez"), QStringLiteral("García"),
+                                                   QStringLiteral("Muñoz"), QStringLiteral("O'Brien")}));
+        QVERIFY(list.countLabel()->text().contains(QStringLiteral("4 of 5")));
+        db::Repository reader(*c.database, c.therapist);
+        QVERIFY(!reader.patient(ortega).active);
+
+        QComboBox* filter = list.activeFilter();
+        filter->setCurrentIndex(filter->findData(static_cast<int>(ActiveFilter::Inactive)));
+        QCOMPARE(browser.visibleCount(), 1);
+        QCOMPARE(list.table()->model()->index(0, db::PatientListModel::FamilyName).data().toString(),
+                 QStringLiteral("Ortega (inactive)"));
+        filter->setCurrentIndex(filter->findData(static_cast<int>(ActiveFilter::All)));
+        QCOMPARE(browser.visibleCount(), 5);
+        // Sorting still uses the stored name: "Ortega (inactive)" sorts as Ortega.
+        QCOMPARE(shownFamilies(list).last(), QStringLiteral("Ortega (inactive)"));
+        // Filters combine: the left side among all patients.
+        list.sideFilter()->setCurrentIndex(list.sideFilter()->findData(QStringLiteral("left")));
+        QCOMPARE(browser.visibleCount(), 2);
+        list.sideFilter()->setCurrentIndex(0);
+
+        list.table()->selectRow(4);
+        QCOMPARE(list.currentPatientId(), ortega);
+        QVERIFY(list.toggleActiveAction()->text().contains(QStringLiteral("Reactivate")));
+        list.toggleActiveAction()->trigger();
+        QVERIFY(reader.patient(ortega).active);
+        QVERIFY(list.noticeLabel()->text().contains(QStringLiteral("active again")));
+
+        const auto deactivated = c.audit(QStringLiteral("deactivate"), ortega);
+        const auto reactivated = c.audit(QStringLiteral("reactivate"), ortega);
+        QCOMPARE(deactivated.size(), std::size_t(1));
+        QCOMPARE(reactivated.size(), std::size_t(1));
+        QCOMPARE(deactivated[0].actor, QStringLiteral("mgarcia"));
+        QCOMPARE(deactivated[0].userId, c.therapist.userId);
+
+        // An administrator's list deactivates as well (the role's rights: both may).
+        db::Repository adminRepo(*c.database, {1, QStringLiteral("admin"), db::Role::Administrator});
+        PatientBrowser adminBrowser(adminRepo);
+        QVERIFY(adminBrowser.setPatientActive(ortega, false));
+        QCOMPARE(c.audit(QStringLiteral("deactivate"), ortega).back().actor, QStringLiteral("admin"));
+        // A patient that does not exist: refused with a message, nothing else changes.
+        QVERIFY(!adminBrowser.setPatientActive(99999, false));
+        QVERIFY(adminBrowser.lastError().contains(QStringLiteral("no patient")));
+    }
+
     void screenshots() {
         for (const QString& language : {QStringLiteral("en"), QStringLiteral("es")}) {
             ScopedLanguage scoped(language);
@@ -508,6 +682,15 @@ private slots:
                 QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-") + language).isEmpty());
                 list.searchField()->setText(QStringLiteral("jose"));
                 QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-search-") + language).isEmpty());
+                list.searchField()->clear();
+                // One patient deactivated, the list showing all: the inactive one marked.
+                QVERIFY(browser.setPatientActive(c.repository->findPatientByRecordNumber(QStringLiteral("HC-7"))->id, false));
+                list.activeFilter()->setCurrentIndex(list.activeFilter()->findData(static_cast<int>(ActiveFilter::All)));
+                list.table()->selectRow(4);
+                QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-all-") + language).isEmpty());
+                list.activeFilter()->setCurrentIndex(list.activeFilter()->findData(static_cast<int>(ActiveFilter::Active)));
+                QVERIFY(!saveScreenshot(&list, QStringLiteral("patients-list-active-") + language).isEmpty());
+                QVERIFY(browser.setPatientActive(c.repository->findPatientByRecordNumber(QStringLiteral("HC-7"))->id, true));
             }
             const qint64 id = c.repository->findPatientByRecordNumber(QStringLiteral("HC-2"))->id;
             {
@@ -525,6 +708,23 @@ private slots:
                 QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-") + language).isEmpty());
                 editor.edit(Field::UpperArmCm, QStringLiteral("75"));
                 QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-invalid-") + language).isEmpty());
+                editor.undoStack()->undo();
+                editor.edit(Field::CautionCm, QStringLiteral("4"));
+                editor.edit(Field::AlertCm, QStringLiteral("7.5"));
+                editor.edit(Field::AlertPercent, QStringLiteral("30"));
+                QVERIFY(editor.save());
+                // Tall enough to show every field without scrolling, for review.
+                const auto showAll = [&widget] {
+                    QCoreApplication::processEvents();  // pending layout requests (messages shown)
+                    widget.resize(std::max(widget.width(), widget.fontMetrics().averageCharWidth() * 84),
+                                  widget.fieldsScrollArea()->widget()->sizeHint().height() +
+                                      widget.fontMetrics().height() * 8);
+                };
+                showAll();
+                QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-levels-") + language).isEmpty());
+                editor.edit(Field::AlertCm, QStringLiteral("3"));
+                showAll();
+                QVERIFY(!saveScreenshot(&widget, QStringLiteral("patients-editor-levels-invalid-") + language).isEmpty());
             }
             {
                 PatientEditor editor(*c.repository, [] { return QDate(2026, 3, 2); });
