@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 namespace armrehab::ui {
 namespace {
@@ -145,13 +146,53 @@ HistoryLogic::HistoryLogic(db::Repository& repository, QObject* parent)
 
 HistoryLogic::~HistoryLogic() = default;
 
+std::pair<QDate, QDate> historyPeriodRange(HistoryPeriod preset, const QDate& today) {
+    switch (preset) {
+        case HistoryPeriod::Last30Days: return {today.addDays(-30), today};
+        case HistoryPeriod::Last3Months: return {today.addMonths(-3), today};
+        case HistoryPeriod::All:
+        case HistoryPeriod::Custom: break;
+    }
+    return {QDate(), QDate()};
+}
+
+QString historyPeriodName(HistoryPeriod period) {
+    switch (period) {
+        case HistoryPeriod::Last30Days: return HistoryLogic::tr("Last 30 days");
+        case HistoryPeriod::Last3Months: return HistoryLogic::tr("Last 3 months");
+        case HistoryPeriod::All: return HistoryLogic::tr("All sessions");
+        case HistoryPeriod::Custom: return HistoryLogic::tr("Custom period");
+    }
+    return {};
+}
+
+void HistoryLogic::setToday(std::function<QDate()> today) {
+    m_today = today ? std::move(today) : std::function<QDate()>(&QDate::currentDate);
+}
+
+void HistoryLogic::setPeriodPreset(HistoryPeriod preset) {
+    if (preset == HistoryPeriod::Custom) return;  // a custom period comes with its dates (setPeriod)
+    m_preset = preset;
+    std::tie(m_from, m_to) = historyPeriodRange(preset, m_today());
+    reload();
+}
+
 void HistoryLogic::setPatient(qint64 patientId) {
     m_patientId = patientId;
     m_undo.clear();
+    // A preset follows the calendar: "last 30 days" of today, not of the day it was chosen.
+    if (m_preset != HistoryPeriod::Custom) std::tie(m_from, m_to) = historyPeriodRange(m_preset, m_today());
     reload();
 }
 
 void HistoryLogic::setPeriod(const QDate& from, const QDate& to) {
+    if (from.isValid() && to.isValid() && from > to) {
+        emit errorOccurred(tr("The period starts (%1) after it ends (%2).")
+                               .arg(QLocale().toString(from, QLocale::ShortFormat),
+                                    QLocale().toString(to, QLocale::ShortFormat)));
+        return;
+    }
+    m_preset = HistoryPeriod::Custom;
     m_from = from;
     m_to = to;
     reload();

@@ -9,11 +9,13 @@
 #include "ui/history/progress_data.h"
 
 #include <QAbstractTableModel>
+#include <QDate>
 #include <QObject>
 #include <QUndoStack>
 
 #include <functional>
 #include <memory>
+#include <utility>
 
 namespace armrehab::ui {
 
@@ -44,6 +46,14 @@ private:
 /// One of the ROM series of a joint.
 enum class RomSeries { Free, Restrained, Unaffected };
 
+/// The period picker's choices. The presets end today and start on the same
+/// calendar day 30 days / 3 months earlier (both ends inclusive); All is open
+/// at both ends; Custom is whatever setPeriod() was given.
+enum class HistoryPeriod { Last30Days, Last3Months, All, Custom };
+
+/// The dates of a preset relative to `today` (invalid dates = open; Custom: both invalid).
+std::pair<QDate, QDate> historyPeriodRange(HistoryPeriod preset, const QDate& today);
+
 class HistoryLogic : public QObject {
     Q_OBJECT
 public:
@@ -54,7 +64,16 @@ public:
     void setPatient(qint64 patientId);
     [[nodiscard]] qint64 patientId() const { return m_patientId; }
     /// The period (inclusive dates; invalid = open at that end) and reload.
+    /// The preset becomes Custom. A start after the end is refused
+    /// (errorOccurred, nothing changes).
     void setPeriod(const QDate& from, const QDate& to);
+    /// One of the presets (not Custom), relative to today(); kept when the
+    /// patient changes (then recomputed for the current day). Default All.
+    void setPeriodPreset(HistoryPeriod preset);
+    [[nodiscard]] HistoryPeriod periodPreset() const { return m_preset; }
+    /// The day the presets count back from (tests fix it). Default QDate::currentDate.
+    void setToday(std::function<QDate()> today);
+    [[nodiscard]] QDate today() const { return m_today(); }
     [[nodiscard]] QDate periodFrom() const { return m_from; }
     [[nodiscard]] QDate periodTo() const { return m_to; }
     void setParams(const ProgressParams& params);
@@ -108,6 +127,8 @@ private:
     qint64 m_patientId = 0;
     QDate m_from;
     QDate m_to;
+    HistoryPeriod m_preset = HistoryPeriod::All;
+    std::function<QDate()> m_today = &QDate::currentDate;
     ProgressParams m_params;
     ProgressData m_data;
     bool m_loaded = false;
@@ -117,5 +138,7 @@ private:
 
 /// Translated clinical name of joint q1..q5 (0-based index).
 QString historyJointName(int jointIndex);
+/// Translated name of a period choice ("Last 30 days").
+QString historyPeriodName(HistoryPeriod period);
 
 }  // namespace armrehab::ui

@@ -7,6 +7,7 @@
 #include <QAreaSeries>
 #include <QBarCategoryAxis>
 #include <QBarSet>
+#include <QCalendarWidget>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -20,6 +21,9 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStackedBarSeries>
 #include <QTableView>
@@ -44,7 +48,8 @@ const QColor kFma(0x2E, 0x7D, 0x32);
 QChartView* makeView(QWidget* parent) {
     auto* chart = new QChart;
     chart->setMargins(QMargins(4, 4, 4, 4));
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    // Title and legend are labels of the view (wrapping, never elided).
+    chart->legend()->hide();
     auto* view = new QChartView(chart, parent);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumSize(view->fontMetrics().height() * 26, view->fontMetrics().height() * 13);
@@ -89,6 +94,36 @@ int nearestIndex(const QLineSeries* series, const QPointF& at) {
     return best;
 }
 
+/// The locale's numeric day and month without the year ("M/d", "d/M"):
+/// Qt Charts elides category labels wider than a bar ("2 …" for "2 Mar" in
+/// the patient page), and the hover gives the full date.
+QString dayMonthFormat() {
+    QString f = QLocale().dateFormat(QLocale::ShortFormat);
+    f.remove(QRegularExpression(QStringLiteral("[^dM]*y+[^dM]*")));
+    return f.isEmpty() ? QStringLiteral("d/M") : f;
+}
+
+QLabel* makeWrappingLabel(QWidget* parent, const char* name) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(QLatin1String(name));
+    label->setWordWrap(true);
+    label->setTextFormat(Qt::RichText);
+    label->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+    return label;
+}
+
+/// A chart with its title above and legend below, as one grid cell.
+QWidget* chartCell(QWidget* parent, QLabel* title, QChartView* view, QLabel* legend) {
+    auto* cell = new QWidget(parent);
+    auto* v = new QVBoxLayout(cell);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(2);
+    v->addWidget(title);
+    v->addWidget(view, 1);
+    v->addWidget(legend);
+    return cell;
+}
+
 }  // namespace
 
 HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent), m_logic(logic) {
@@ -114,6 +149,69 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_romView = makeView(this);
     m_compView = makeView(this);
     m_fmaView = makeView(this);
+    const char* titleNames[] = {"romTitle", "compensationTitle", "fuglMeyerTitle"};
+    const char* legendNames[] = {"romLegend", "compensationLegend", "fuglMeyerLegend"};
+    for (int i = 0; i < 3; ++i) {
+        m_titles[i] = makeWrappingLabel(this, titleNames[i]);
+        QFont f = m_titles[i]->font();
+        f.setBold(true);
+        m_titles[i]->setFont(f);
+        m_titles[i]->setAlignment(Qt::AlignHCenter);
+        m_legends[i] = makeWrappingLabel(this, legendNames[i]);
+    }
+
+    // The period picker.
+    m_periodLabel = new QLabel(this);
+    m_periodBox = new QComboBox(this);
+    m_periodBox->setObjectName(QStringLiteral("periodPreset"));
+    for (HistoryPeriod p : {HistoryPeriod::Last30Days, HistoryPeriod::Last3Months, HistoryPeriod::All,
+                            HistoryPeriod::Custom}) {
+        m_periodBox->addItem(historyPeriodName(p), static_cast<int>(p));
+    }
+    m_periodLabel->setBuddy(m_periodBox);
+    m_fromLabel = new QLabel(this);
+    m_toLabel = new QLabel(this);
+    m_periodFrom = new QDateEdit(this);
+    m_periodFrom->setObjectName(QStringLiteral("periodFrom"));
+    m_periodTo = new QDateEdit(this);
+    m_periodTo->setObjectName(QStringLiteral("periodTo"));
+    for (QDateEdit* e : {m_periodFrom, m_periodTo}) {
+        e->setCalendarPopup(true);
+        e->setDisplayFormat(QLocale().dateFormat(QLocale::ShortFormat).contains(QStringLiteral("yyyy"))
+                                ? QLocale().dateFormat(QLocale::ShortFormat)
+                                : QLocale().dateFormat(QLocale::ShortFormat).replace(QStringLiteral("yy"),
+                                                                                     QStringLiteral("yyyy")));
+        e->setDateRange(QDate(1999, 12, 31), QDate(2100, 12, 31));
+    }
+    // The start's minimum stands for "open" (All sessions: from the first one).
+    m_periodFrom->setSpecialValueText(tr("first session"));
+    m_fromLabel->setBuddy(m_periodFrom);
+    m_toLabel->setBuddy(m_periodTo);
+    m_periodProblem = new QLabel(this);
+    m_periodProblem->setObjectName(QStringLiteral("periodProblem"));
+    m_periodProblem->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_periodProblem->setWordWrap(true);
+    m_periodProblem->setVisible(false);
+    connect(m_periodBox, &QComboBox::activated, this, [this](int) {
+        const auto preset = static_cast<HistoryPeriod>(m_periodBox->currentData().toInt());
+        if (preset == HistoryPeriod::Custom) {
+            applyCustomPeriod();
+        } else {
+            m_periodProblem->setVisible(false);
+            m_logic.setPeriodPreset(preset);
+        }
+    });
+    // Typed dates apply when the edit is finished (Enter, leaving the field),
+    // not at every keystroke (each load is an audited read); a day picked in
+    // the calendar applies at once.
+    for (QDateEdit* e : {m_periodFrom, m_periodTo}) {
+        connect(e, &QDateEdit::editingFinished, this, [this] {
+            if (!m_showingPeriod) applyCustomPeriod();
+        });
+        connect(e->calendarWidget(), &QCalendarWidget::clicked, this, [this] {
+            if (!m_showingPeriod) applyCustomPeriod();
+        });
+    }
     m_change = new QLabel(this);
     m_change->setWordWrap(true);
     m_change->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -144,6 +242,15 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     top->addWidget(m_title, 1);
     top->addWidget(m_jointLabel);
     top->addWidget(m_jointBox);
+    auto* period = new QHBoxLayout;
+    period->addWidget(m_periodLabel);
+    period->addWidget(m_periodBox);
+    period->addWidget(m_fromLabel);
+    period->addWidget(m_periodFrom);
+    period->addWidget(m_toLabel);
+    period->addWidget(m_periodTo);
+    period->addWidget(m_periodProblem, 1);
+    period->addStretch(0);
 
 
     auto* fmaEdit = new QHBoxLayout;
@@ -160,11 +267,11 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     // Row 0: the joint's ROM and the change text; row 1: compensation per
     // session and per direction; row 2: Fugl-Meyer chart and editor.
     auto* grid = new QGridLayout;
-    grid->addWidget(m_romView, 0, 0);
+    grid->addWidget(chartCell(this, m_titles[0], m_romView, m_legends[0]), 0, 0);
     grid->addWidget(m_change, 0, 1);
-    grid->addWidget(m_compView, 1, 0);
+    grid->addWidget(chartCell(this, m_titles[1], m_compView, m_legends[1]), 1, 0);
     grid->addWidget(m_map, 1, 1);
-    grid->addWidget(m_fmaView, 2, 0);
+    grid->addWidget(chartCell(this, m_titles[2], m_fmaView, m_legends[2]), 2, 0);
     grid->addLayout(fmaBox, 2, 1);
     grid->setColumnStretch(0, 3);
     grid->setColumnStretch(1, 2);
@@ -172,9 +279,25 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     grid->setRowStretch(1, 2);
     grid->setRowStretch(2, 2);
 
+    // The charts scroll vertically under the fixed title and period rows: three
+    // rows of charts are taller than the patient page of a 1366×768 screen.
+    auto* gridHost = new QWidget(this);
+    gridHost->setObjectName(QStringLiteral("historyCharts"));
+    gridHost->setLayout(grid);
+    grid->setContentsMargins(0, 0, 0, 0);
+    m_scroll = new QScrollArea(this);
+    m_scroll->setObjectName(QStringLiteral("historyScroll"));
+    m_scroll->setWidget(gridHost);
+    m_scroll->setWidgetResizable(true);
+    m_scroll->setFrameShape(QFrame::NoFrame);
+    m_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
-    layout->addLayout(grid, 1);
+    layout->addLayout(period);
+    layout->addWidget(m_scroll, 1);
+    // The charts' width is what the content needs; the scroll area only scrolls up and down.
+    setMinimumWidth(gridHost->minimumSizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width() +
+                    layout->contentsMargins().left() + layout->contentsMargins().right());
 
     connect(&m_logic, &HistoryLogic::dataChanged, this, &HistoryView::refresh);
     retranslate();
@@ -201,7 +324,52 @@ void HistoryView::setJoint(int jointIndex) {
     buildRomChart();
 }
 
+QLabel* HistoryView::chartTitle(Chart chart) const { return m_titles[static_cast<int>(chart)]; }
+QLabel* HistoryView::chartLegend(Chart chart) const { return m_legends[static_cast<int>(chart)]; }
+QStringList HistoryView::legendEntries(Chart chart) const { return m_legendEntries[static_cast<int>(chart)]; }
+
+void HistoryView::setLegend(Chart chart, const std::vector<LegendEntry>& entries) {
+    QStringList names;
+    QStringList html;
+    for (const LegendEntry& e : entries) {
+        names << e.name;
+        // The symbol and the first word stay together; the rest wraps freely.
+        html << QStringLiteral("<span style=\"color:%1\">%2</span>&nbsp;%3")
+                    .arg(e.colour.name(), e.symbol, e.name.toHtmlEscaped());
+    }
+    m_legendEntries[static_cast<int>(chart)] = names;
+    m_legends[static_cast<int>(chart)]->setText(html.join(QStringLiteral(" &nbsp;&nbsp; ")));
+}
+
+void HistoryView::showPeriod() {
+    // Show the logic's period without re-applying it.
+    m_showingPeriod = true;
+    const HistoryPeriod preset = m_logic.periodPreset();
+    m_periodBox->setCurrentIndex(m_periodBox->findData(static_cast<int>(preset)));
+    const QDate from = m_logic.periodFrom();
+    const QDate to = m_logic.periodTo();
+    m_periodFrom->setDate(from.isValid() ? from : m_periodFrom->minimumDate());
+    m_periodTo->setDate(to.isValid() ? to : m_logic.today());
+    m_showingPeriod = false;
+}
+
+void HistoryView::applyCustomPeriod() {
+    const QDate from = m_periodFrom->date() == m_periodFrom->minimumDate() ? QDate() : m_periodFrom->date();
+    const QDate to = m_periodTo->date();
+    if (from.isValid() && from > to) {
+        m_periodProblem->setText(tr("The start is after the end."));
+        m_periodProblem->setVisible(true);
+        return;
+    }
+    m_periodProblem->setVisible(false);
+    if (m_logic.periodPreset() == HistoryPeriod::Custom && from == m_logic.periodFrom() && to == m_logic.periodTo()) {
+        return;
+    }
+    m_logic.setPeriod(from, to);
+}
+
 void HistoryView::refresh() {
+    showPeriod();
     const ProgressData& d = m_logic.data();
     if (m_logic.hasPatient()) {
         m_title->setText(tr("Progress of %1, %2").arg(d.patient.familyName, d.patient.givenName));
@@ -239,7 +407,7 @@ void HistoryView::buildRomChart() {
     m_free = m_restrained = m_unaffected = nullptr;
     const ProgressData& d = m_logic.data();
     const JointProgress& jp = d.joints[static_cast<std::size_t>(m_joint)];
-    chart->setTitle(tr("%1: range of motion per session").arg(historyJointName(m_joint)));
+    m_titles[0]->setText(tr("%1: range of motion per session").arg(historyJointName(m_joint)).toHtmlEscaped());
     qint64 x0 = d.from.isValid() ? QDateTime(d.from, QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 0;
     qint64 x1 = d.to.isValid() ? QDateTime(d.to.addDays(1), QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 86400000;
     auto* axisX = new QDateTimeAxis;
@@ -301,6 +469,12 @@ void HistoryView::buildRomChart() {
         s->attachAxis(axisX);
         s->attachAxis(axisY);
     }
+    std::vector<LegendEntry> legend{{kFree, QStringLiteral("━━"), tr("Without trunk restraint")},
+                                    {kRestrained, QStringLiteral("╍╍"), tr("With trunk restraint")},
+                                    {kUnaffected, QStringLiteral("┈┈"), tr("Unaffected side")},
+                                    {kBand.darker(115), QStringLiteral("■"), band->name()}};
+    if (!base.empty()) legend.push_back({kMdc.darker(115), QStringLiteral("■"), tr("Baseline ± MDC")});
+    setLegend(Chart::Rom, legend);
     axisY->setRange(std::max(0.0, std::floor((lo - 10.0) / 10.0) * 10.0), std::ceil((hi + 10.0) / 10.0) * 10.0);
     axisY->applyNiceNumbers();
     QString text = m_logic.changeSummary(m_joint) + QLatin1Char('\n') + m_logic.mdcStatement(m_joint);
@@ -316,7 +490,7 @@ void HistoryView::buildCompensationChart() {
         delete a;
     }
     const ProgressData& d = m_logic.data();
-    chart->setTitle(tr("Compensation events per session"));
+    m_titles[1]->setText(tr("Compensation events per session").toHtmlEscaped());
     auto* cautions = new QBarSet(tr("Cautions"));
     auto* alerts = new QBarSet(tr("Alerts (≥ %1 cm)").arg(QLocale().toString(d.params.alertM * 100.0, 'f', 0)));
     cautions->setColor(QColor(0xFF, 0xE0, 0x82));
@@ -327,7 +501,7 @@ void HistoryView::buildCompensationChart() {
         *cautions << (s.compensationEvents - s.compensationAlerts);
         *alerts << s.compensationAlerts;
         maxN = std::max(maxN, s.compensationEvents);
-        categories << QLocale().toString(s.startedAt.toLocalTime().date(), QStringLiteral("d MMM"));
+        categories << QLocale().toString(s.startedAt.toLocalTime().date(), dayMonthFormat());
     }
     auto* series = new QStackedBarSeries;
     series->append(cautions);
@@ -344,6 +518,8 @@ void HistoryView::buildCompensationChart() {
     chart->addAxis(axisY, Qt::AlignLeft);
     series->attachAxis(axisX);
     series->attachAxis(axisY);
+    setLegend(Chart::Compensation, {{cautions->color(), QStringLiteral("■"), cautions->label()},
+                                    {alerts->color(), QStringLiteral("■"), alerts->label()}});
     for (QBarSet* set : {cautions, alerts}) {
         connect(set, &QBarSet::hovered, this, [this](bool state, int index) {
             showHover(m_logic.compensationPointText(index), state);
@@ -365,7 +541,7 @@ void HistoryView::buildFuglMeyerChart() {
     }
     m_fmaLine = nullptr;
     const ProgressData& d = m_logic.data();
-    chart->setTitle(tr("Fugl-Meyer (FMA-UE motor)"));
+    m_titles[2]->setText(tr("Fugl-Meyer (FMA-UE motor)").toHtmlEscaped());
     auto* line = new QLineSeries;
     line->setName(tr("FMA-UE motor score"));
     line->setPen(QPen(kFma, 2.0));
@@ -387,6 +563,9 @@ void HistoryView::buildFuglMeyerChart() {
     }
     chart->addSeries(line);
     m_fmaLine = line;
+    std::vector<LegendEntry> legend{{kFma, QStringLiteral("━━"), line->name()}};
+    if (!d.fuglMeyer.empty()) legend.push_back({kMdc.darker(115), QStringLiteral("■"), tr("Baseline ± MDC")});
+    setLegend(Chart::FuglMeyer, legend);
     auto* axisX = new QDateTimeAxis;
     axisX->setFormat(QStringLiteral("d MMM"));
     axisX->setRange(QDateTime::fromMSecsSinceEpoch(x0), QDateTime::fromMSecsSinceEpoch(x1));
@@ -431,6 +610,13 @@ void HistoryView::removeScore() {
 
 void HistoryView::retranslate() {
     m_jointLabel->setText(tr("&Joint:"));
+    m_periodLabel->setText(tr("&Period:"));
+    m_fromLabel->setText(tr("&From:"));
+    m_toLabel->setText(tr("&To:"));
+    m_periodFrom->setSpecialValueText(tr("first session"));
+    for (int i = 0; i < m_periodBox->count(); ++i)
+        m_periodBox->setItemText(i, historyPeriodName(static_cast<HistoryPeriod>(m_periodBox->itemData(i).toInt())));
+    m_periodBox->setToolTip(tr("Sessions and scores shown: a recent period, all of them, or the dates chosen"));
     for (int j = 0; j < kJointCount; ++j) m_jointBox->setItemText(j, historyJointName(j));
     m_fmaAdd->setText(tr("&Add score"));
     m_fmaAdd->setToolTip(tr("Store the Fugl-Meyer score for the chosen date (undo with Ctrl+Z)"));

@@ -7,10 +7,20 @@
 // scores with their editor. It only shows HistoryLogic: hover shows a
 // point's values, a click on a point or bar asks the logic to open that
 // session (HistoryLogic::sessionActivated).
+//
+// A period picker above the charts (presets: last 30 days, last 3 months,
+// all sessions; or from/to dates) sets the logic's period. The charts'
+// titles and legends are wrapping labels of the widget, not Qt Charts' own:
+// in the patient page of a 1366×768 screen Qt Charts elides them ("Without
+// trunk res…"), more so in Spanish.
 
 #include "ui/history/history_logic.h"
 
+#include <QColor>
+#include <QStringList>
 #include <QWidget>
+
+#include <vector>
 
 class QAction;
 class QChart;
@@ -20,6 +30,7 @@ class QDateEdit;
 class QLabel;
 class QLineSeries;
 class QPushButton;
+class QScrollArea;
 class QSpinBox;
 class QTableView;
 
@@ -49,6 +60,20 @@ public:
     [[nodiscard]] QAction* redoAction() const { return m_redo; }
     /// The text of the last hover (also shown as the tooltip); empty after leaving a point.
     [[nodiscard]] QString hoverText() const { return m_hoverText; }
+    /// The charts, for the title and legend accessors.
+    enum class Chart { Rom, Compensation, FuglMeyer };
+    [[nodiscard]] QLabel* chartTitle(Chart chart) const;
+    [[nodiscard]] QLabel* chartLegend(Chart chart) const;
+    /// The legend's entries (series names) as shown, in order.
+    [[nodiscard]] QStringList legendEntries(Chart chart) const;
+    /// Period picker: the preset box (data: int of HistoryPeriod) and the dates.
+    [[nodiscard]] QComboBox* periodBox() const { return m_periodBox; }
+    [[nodiscard]] QDateEdit* periodFrom() const { return m_periodFrom; }
+    [[nodiscard]] QDateEdit* periodTo() const { return m_periodTo; }
+    /// "The start is after the end." next to the dates (hidden when fine).
+    [[nodiscard]] QLabel* periodProblem() const { return m_periodProblem; }
+    /// The charts' scroll area (the title and period rows stay above it).
+    [[nodiscard]] QScrollArea* chartsScrollArea() const { return m_scroll; }
 
 public slots:
     void refresh();
@@ -64,6 +89,14 @@ private:
     void showHover(const QString& text, bool state);
     void addScore();
     void removeScore();
+    void showPeriod();
+    void applyCustomPeriod();
+    struct LegendEntry {
+        QColor colour;
+        QString symbol;  ///< a line style or a filled square
+        QString name;
+    };
+    void setLegend(Chart chart, const std::vector<LegendEntry>& entries);
 
     HistoryLogic& m_logic;
     int m_joint = 1;  // shoulder flexion first: the most asked-for
@@ -88,6 +121,18 @@ private:
     QLineSeries* m_unaffected = nullptr;
     QLineSeries* m_fmaLine = nullptr;
     QString m_hoverText;
+    QLabel* m_titles[3] = {nullptr, nullptr, nullptr};
+    QLabel* m_legends[3] = {nullptr, nullptr, nullptr};
+    QStringList m_legendEntries[3];
+    QLabel* m_periodLabel = nullptr;
+    QComboBox* m_periodBox = nullptr;
+    QLabel* m_fromLabel = nullptr;
+    QLabel* m_toLabel = nullptr;
+    QDateEdit* m_periodFrom = nullptr;
+    QDateEdit* m_periodTo = nullptr;
+    QLabel* m_periodProblem = nullptr;
+    QScrollArea* m_scroll = nullptr;
+    bool m_showingPeriod = false;
 };
 
 }  // namespace armrehab::ui

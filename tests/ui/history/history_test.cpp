@@ -11,7 +11,14 @@
 #include "ui/history/history_logic.h"
 #include "ui/history/history_view.h"
 
+#include <QBarCategoryAxis>
+#include <QChart>
+#include <QFontMetricsF>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QLabel>
 #include <QLineSeries>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -202,6 +209,146 @@ private slots:
         QCOMPARE(opened.at(0).at(0).toLongLong(), logic.data().joints[3].free[2].sessionId);
     }
 
+    // Issue 10 follow-up: the period picker's presets count back from today
+    // (fixed here) and select the seeded sessions by their dates; the date
+    // fields set a custom period; a reversed one is refused next to them.
+    void the_period_picker_selects_sessions_by_preset_and_by_dates() {
+        ui::HistoryLogic logic(*m_repo);
+        logic.setToday([] { return QDate(2026, 4, 6); });  // the day of the last seeded session
+        ui::HistoryView view(logic);
+        logic.setPatient(m_patient);
+        QCOMPARE(logic.periodPreset(), ui::HistoryPeriod::All);
+        QCOMPARE(static_cast<int>(logic.data().sessions.size()), ReportSeed::kAffectedSessions + 1);
+        auto choose = [&view](ui::HistoryPeriod p) {
+            QComboBox* box = view.periodBox();
+            box->setCurrentIndex(box->findData(static_cast<int>(p)));
+            emit box->activated(box->currentIndex());
+        };
+        // Last 30 days of 6 Apr: from 7 Mar — sessions of 9, 16, 23, 30 Mar and 6 Apr, and the unaffected arm's of 19 Mar.
+        choose(ui::HistoryPeriod::Last30Days);
+        QCOMPARE(logic.periodFrom(), QDate(2026, 3, 7));
+        QCOMPARE(logic.periodTo(), QDate(2026, 4, 6));
+        int expected = 0;
+        for (int i = 0; i < ReportSeed::kAffectedSessions; ++i) expected += ReportSeed::sessionDay(i) >= QDate(2026, 3, 7);
+        expected += ReportSeed::unaffectedDay() >= QDate(2026, 3, 7);
+        QCOMPARE(expected, 6);
+        QCOMPARE(static_cast<int>(logic.data().sessions.size()), expected);
+        QCOMPARE(view.romLine(ui::RomSeries::Free)->count(), ReportSeed::kAffectedSessions - 1);
+        QCOMPARE(view.periodFrom()->date(), QDate(2026, 3, 7));
+        QCOMPARE(view.periodTo()->date(), QDate(2026, 4, 6));
+        // Fugl-Meyer scores of 3 Mar, 21 Mar and 8 Apr: only 21 Mar is in the period.
+        QCOMPARE(static_cast<int>(logic.data().fuglMeyer.size()), 1);
+        choose(ui::HistoryPeriod::Last3Months);
+        QCOMPARE(logic.periodFrom(), QDate(2026, 1, 6));
+        QCOMPARE(static_cast<int>(logic.data().sessions.size()), ReportSeed::kAffectedSessions + 1);
+        choose(ui::HistoryPeriod::All);
+        QVERIFY(!logic.periodFrom().isValid() && !logic.periodTo().isValid());
+        QCOMPARE(view.periodFrom()->date(), view.periodFrom()->minimumDate());  // shown as "first session"
+        QCOMPARE(static_cast<int>(logic.data().fuglMeyer.size()), 3);
+
+        // Dates typed in the fields: 16–23 Mar holds the sessions of 16 and 23 Mar and the unaffected one of 19 Mar.
+        view.periodFrom()->setDate(ReportSeed::sessionDay(2));
+        QTest::keyClick(view.periodFrom(), Qt::Key_Return);
+        view.periodTo()->setDate(ReportSeed::sessionDay(3));
+        QTest::keyClick(view.periodTo(), Qt::Key_Return);
+        QCOMPARE(logic.periodPreset(), ui::HistoryPeriod::Custom);
+        QCOMPARE(static_cast<ui::HistoryPeriod>(view.periodBox()->currentData().toInt()), ui::HistoryPeriod::Custom);
+        QCOMPARE(logic.periodFrom(), ReportSeed::sessionDay(2));
+        QCOMPARE(logic.periodTo(), ReportSeed::sessionDay(3));
+        QCOMPARE(static_cast<int>(logic.data().sessions.size()), 3);
+        QVERIFY(view.periodProblem()->isHidden());
+        // A start after the end: said next to the dates; the period shown stays.
+        view.periodFrom()->setDate(ReportSeed::sessionDay(4));
+        QTest::keyClick(view.periodFrom(), Qt::Key_Return);
+        QVERIFY(!view.periodProblem()->isHidden());
+        QVERIFY(view.periodProblem()->text().contains(QStringLiteral("after the end")));
+        QCOMPARE(logic.periodFrom(), ReportSeed::sessionDay(2));
+        QCOMPARE(static_cast<int>(logic.data().sessions.size()), 3);
+        // The logic refuses it too, without a reload.
+        QSignalSpy errors(&logic, &ui::HistoryLogic::errorOccurred);
+        logic.setPeriod(QDate(2026, 4, 1), QDate(2026, 3, 1));
+        QCOMPARE(errors.count(), 1);
+        QCOMPARE(logic.periodFrom(), ReportSeed::sessionDay(2));
+
+        // A preset follows the calendar: chosen, then the patient shown on a later day.
+        choose(ui::HistoryPeriod::Last30Days);
+        logic.setToday([] { return QDate(2026, 6, 20); });
+        logic.setPatient(m_patient);
+        QCOMPARE(logic.periodFrom(), QDate(2026, 5, 21));
+        QVERIFY(logic.data().sessions.empty());
+    }
+
+    // At 1366×768 the patient page gives the Progress tab about 3/5 of the
+    // width (the list takes the rest) and what is left of the height under
+    // the menu, tabs and status bar: every chart's title and legend are shown
+    // in full there (wrapped, not elided or clipped), in English and Spanish.
+    void titles_and_legends_are_whole_in_the_patient_page_of_a_1366x768_screen() {
+        for (const QString& language : {QStringLiteral("en"), QStringLiteral("es")}) {
+            const QLocale before;
+            test::ScopedLanguage scoped(language);
+            if (language == QLatin1String("es")) QLocale::setDefault(QLocale(QStringLiteral("es")));
+            ui::HistoryLogic logic(*m_repo);
+            ui::HistoryView view(logic);
+            logic.setPatient(m_patient);
+            const QSize page(1366 * 3 / 5 - 20, 768 - 150);
+            view.resize(page);
+            view.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&view));
+            QVERIFY2(view.width() <= page.width() && view.height() <= page.height(),
+                     qPrintable(QStringLiteral("%1: the view needs %2×%3 px, the page has %4×%5")
+                                    .arg(language)
+                                    .arg(view.width())
+                                    .arg(view.height())
+                                    .arg(page.width())
+                                    .arg(page.height())));
+            // The charts scroll up and down, never sideways.
+            QScrollArea* scroll = view.chartsScrollArea();
+            QVERIFY(scroll->widget()->width() <= scroll->viewport()->width());
+            using C = ui::HistoryView::Chart;
+            for (const C chart : {C::Rom, C::Compensation, C::FuglMeyer}) {
+                const QString name = QStringLiteral("%1 chart %2").arg(language).arg(static_cast<int>(chart));
+                QChart* qchart = chart == C::Rom ? view.romChart() : chart == C::Compensation ? view.compensationChart()
+                                                                                             : view.fuglMeyerChart();
+                QVERIFY2(!qchart->legend()->isVisible(), qPrintable(name + ": Qt Charts' own legend elides; it must be hidden"));
+                QVERIFY2(qchart->title().isEmpty(), qPrintable(name + ": Qt Charts' own title elides"));
+                for (QLabel* label : {view.chartTitle(chart), view.chartLegend(chart)}) {
+                    QVERIFY(label->wordWrap());
+                    QVERIFY2(label->isVisible() && label->width() > 0, qPrintable(name));
+                    QVERIFY2(label->heightForWidth(label->width()) <= label->height(),
+                             qPrintable(QStringLiteral("%1: %2 needs %3 px of height at %4 px, has %5")
+                                            .arg(name, label->objectName())
+                                            .arg(label->heightForWidth(label->width()))
+                                            .arg(label->width())
+                                            .arg(label->height())));
+                    QVERIFY2(label->geometry().right() <= label->parentWidget()->width(), qPrintable(name));
+                }
+                // Every series in the chart has its entry, spelled out.
+                const QStringList entries = view.legendEntries(chart);
+                QVERIFY(!entries.isEmpty());
+                for (QAbstractSeries* series : qchart->series()) {
+                    if (series->name().isEmpty()) continue;
+                    QVERIFY2(entries.contains(series->name()), qPrintable(name + ": no entry for " + series->name()));
+                }
+                const QString shown = view.chartLegend(chart)->text();
+                for (const QString& e : entries) QVERIFY2(shown.contains(e.toHtmlEscaped()), qPrintable(name + ": " + e));
+            }
+            // The session dates under the compensation bars fit their bars (Qt Charts elides wider ones).
+            auto* categories = qobject_cast<QBarCategoryAxis*>(view.compensationChart()->axes(Qt::Horizontal).value(0));
+            QVERIFY(categories != nullptr && categories->count() == ReportSeed::kAffectedSessions + 1);
+            const QFontMetricsF metrics(categories->labelsFont());
+            const double perBar = view.compensationChart()->plotArea().width() / categories->count();
+            for (const QString& c : categories->categories()) {
+                QVERIFY2(metrics.horizontalAdvance(c) < perBar,
+                         qPrintable(QStringLiteral("%1: '%2' needs %3 px, a bar has %4").arg(language, c).arg(metrics.horizontalAdvance(c)).arg(perBar)));
+            }
+            QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-patient-page-") + language).isEmpty());
+            // Scrolled down to the Fugl-Meyer row: its legend is there in full as well.
+            scroll->ensureWidgetVisible(view.chartLegend(C::FuglMeyer));
+            QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-patient-page-scrolled-") + language).isEmpty());
+            QLocale::setDefault(before);
+        }
+    }
+
     void screenshots_in_english_and_spanish() {
         ui::HistoryLogic logic(*m_repo);
         ui::HistoryView view(logic);
@@ -209,11 +356,16 @@ private slots:
         view.resize(1400, 1000);
         view.show();
         QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-en")).isEmpty());
+        logic.setToday([] { return QDate(2026, 4, 6); });
+        logic.setPeriodPreset(ui::HistoryPeriod::Last30Days);
+        QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-last-30-days-en")).isEmpty());
         {
             const QLocale before;
             test::ScopedLanguage es(QStringLiteral("es"));
             QLocale::setDefault(QLocale(QStringLiteral("es")));
             logic.reload();
+            QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-last-30-days-es")).isEmpty());
+            logic.setPeriodPreset(ui::HistoryPeriod::All);
             QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-es")).isEmpty());
             QLocale::setDefault(before);
         }
