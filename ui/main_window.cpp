@@ -215,7 +215,7 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     });
     connect(m_runner, &SessionRunner::trialStored, this, [this](const TrialRecord& record) {
         CompensationMap map;
-        if (record.analysis) map.addTrialResults(record.analysis->results, m_settings->values().alertDisplacementM);
+        if (record.analysis) map.addTrialResults(record.analysis->results, m_compensationLevels.alertM);
         m_map->setMap(map);
     });
     connect(m_runner, &SessionRunner::problem, this,
@@ -311,6 +311,8 @@ void MainWindow::buildPatientViews(db::Repository& repository) {
         m_progressLogic->reload();
         m_sessionPage->setPatient(id, name, p.upperArmLengthM.value_or(0.30), p.forearmLengthM.value_or(0.25),
                                   p.affectedSide);
+        m_levelsPatient = m_editor->stored();
+        applyCompensationLevels();
         m_startForPatient->setEnabled(true);
         updatePatientActions();
     };
@@ -334,6 +336,7 @@ void MainWindow::buildPatientViews(db::Repository& repository) {
         }
     });
     m_browser->refresh();
+    applyCompensationLevels();  // the new editor's placeholders: the settings' levels
 }
 
 void MainWindow::destroyPatientViews() {
@@ -397,6 +400,8 @@ void MainWindow::onLoggedIn() {
 
 void MainWindow::onLoggedOut() {
     clearLogRedactions();
+    m_levelsPatient = db::Patient{};  // no patient in focus: the settings' levels
+    applyCompensationLevels();
     m_player->stop();
     m_statusUser->setText(tr("Nobody logged in"));
     m_pages->setCurrentWidget(m_lockedNotice);
@@ -404,16 +409,7 @@ void MainWindow::onLoggedOut() {
 
 void MainWindow::applySettings(const SettingsValues& values) {
     m_accounts->setIdleLockMinutes(values.idleLockMinutes);
-    CompensationMonitor::Params params = m_monitor->params();
-    params.cautionM = values.cautionDisplacementM;
-    params.alertM = values.alertDisplacementM;
-    params.ruleFraction = values.alertFractionOfMovement;
-    try {
-        m_monitor->setParams(params);
-    } catch (const std::invalid_argument& e) {
-        qWarning("compensation levels: %s", e.what());
-    }
-    m_banner->setLevels(values.cautionDisplacementM, values.alertDisplacementM);
+    applyCompensationLevels();
     m_sound->setEnabled(values.soundEnabled);
     // The game for the patient: full screen on a second monitor when one is
     // attached (and the setting allows it), otherwise beside the 3D view.
@@ -429,8 +425,23 @@ void MainWindow::applySettings(const SettingsValues& values) {
         delete m_gameWindow;
         m_gameWindow = nullptr;
     }
-    m_sessionPage->setCompensationLevels(values.cautionDisplacementM, values.alertDisplacementM);
-    m_plots->model().setDisplacementLevels(values.cautionDisplacementM, values.alertDisplacementM);
+}
+
+void MainWindow::applyCompensationLevels() {
+    const SettingsValues& v = m_settings->values();
+    const CompensationLevels global{v.cautionDisplacementM, v.alertDisplacementM, v.alertFractionOfMovement};
+    if (m_editor != nullptr) m_editor->setWorkstationLevels(global);
+    const EffectiveCompensationLevels e = effectiveCompensationLevels(m_levelsPatient, global);
+    if (!e.conflict.isEmpty()) statusBar()->showMessage(e.conflict, 15000);
+    m_compensationLevels = e.levels;
+    try {
+        m_monitor->setParams(monitorParams(e.levels, m_monitor->params()));
+    } catch (const std::invalid_argument& ex) {
+        qWarning("compensation levels: %s", ex.what());
+    }
+    m_banner->setLevels(e.levels.cautionM, e.levels.alertM);
+    m_sessionPage->setCompensationLevels(e.levels.cautionM, e.levels.alertM, e.levels.alertFraction);
+    m_plots->model().setDisplacementLevels(e.levels.cautionM, e.levels.alertM);
 }
 
 void MainWindow::openSettings() {
@@ -512,8 +523,8 @@ void MainWindow::showFrame(const ArmFrame& frame) {
         m_statusLive->setText(tr("%1: a sensor is missing").arg(source));
         return;
     }
-    const SettingsValues& levels = m_settings->values();
-    const bool alert = frame.shoulderDisplacementM > levels.alertDisplacementM;
+    const CompensationLevels& levels = m_compensationLevels;
+    const bool alert = frame.shoulderDisplacementM > levels.alertM;
     // Whole degrees in the user's locale; a value that rounds to zero shows
     // as 0, not "-0".
     const QLocale locale;
@@ -531,7 +542,7 @@ void MainWindow::showFrame(const ArmFrame& frame) {
     // own: colour the arm from the displacement directly.
     if (!m_runner->isActive()) {
         m_view3d->setCompensationLevel(alert ? ArmScene::Compensation::Alert
-                                             : (frame.shoulderDisplacementM > levels.cautionDisplacementM
+                                             : (frame.shoulderDisplacementM > levels.cautionM
                                                     ? ArmScene::Compensation::Caution
                                                     : ArmScene::Compensation::None));
     }

@@ -10,6 +10,8 @@
 // Features live in ui/<feature>/ (a logic object and the widgets that show
 // it); this window only puts them together and routes signals.
 
+#include "ui/alerts/compensation_levels.h"
+
 #include "db/audit.h"
 
 #include <QMainWindow>
@@ -121,6 +123,9 @@ private:
     void buildPatientViews(db::Repository& repository);
     void destroyPatientViews();
     void applySettings(const SettingsValues& values);
+    /// The patient in focus's levels where set, the settings' otherwise, to
+    /// the monitor, banner, plots and the next session.
+    void applyCompensationLevels();
     void openSettings();
     void retranslate();
     /// Installs `languageCode`'s translations now (the settings' language):
@@ -166,6 +171,8 @@ private:
     SimulatedPatientPlayer* m_player = nullptr;
     DeviceSessionPlayer* m_live = nullptr;  // set: frames come from real devices
     bool m_demoWanted = true;
+    db::Patient m_levelsPatient;             ///< the patient in focus, as stored (their levels)
+    CompensationLevels m_compensationLevels;  ///< what applies now
     std::vector<std::pair<QObject*, const char*>> m_translatable;  ///< menus and actions, English source
 };
 

@@ -290,9 +290,10 @@ void SessionPage::setPatient(qint64 patientId, const QString& displayName, doubl
     retranslate();
 }
 
-void SessionPage::setCompensationLevels(double cautionM, double alertM) {
+void SessionPage::setCompensationLevels(double cautionM, double alertM, double fraction) {
     m_cautionM = cautionM;
     m_alertM = alertM;
+    m_fraction = fraction;
 }
 
 SessionPlan SessionPage::planFromForm() const {
@@ -309,6 +310,8 @@ SessionPlan SessionPage::planFromForm() const {
     plan.sessionsDirectory = m_sessionsDirectory;
     plan.compensation.cautionDisplacementM = m_cautionM;
     plan.compensation.alertDisplacementM = m_alertM;
+    plan.compensation.alertFraction = m_fraction;
+    plan.compensation.cautionFraction = m_fraction;
     plan.seed = static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
     return plan;
 }

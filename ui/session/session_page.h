@@ -45,8 +45,10 @@ public:
                     const QString& affectedSide);
     /// Where new recordings go (the data folder's sessions/).
     void setSessionsDirectory(const QString& dir) { m_sessionsDirectory = dir; }
-    /// The caution/alert levels for the next session (settings, per patient).
-    void setCompensationLevels(double cautionM, double alertM);
+    /// The caution/alert levels for the next session (settings, per patient:
+    /// ui/alerts/compensation_levels.h) and the share of a movement above a
+    /// level that makes it compensatory (both tiers, as the live monitor).
+    void setCompensationLevels(double cautionM, double alertM, double fraction = 0.20);
     /// Puts `widget` (3D view, game, plots) in the live area; the page owns it.
     void setLiveArea(QWidget* widget);
 
@@ -87,6 +89,7 @@ private:
     QString m_sessionsDirectory;
     double m_cautionM = 0.05;
     double m_alertM = 0.10;
+    double m_fraction = 0.20;
 
     QStackedWidget* m_stack = nullptr;  // setup | session
     // setup
