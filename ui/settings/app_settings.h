@@ -7,9 +7,11 @@
 // features observe it (the alerts read the levels, the accounts the idle
 // time, the game its screen).
 //
-// The compensation levels are app-wide: the clinic database has no per-patient
-// threshold field yet (docs: clinical-reference.md recommends per-patient
-// levels; see the accounts/patients API note).
+// The compensation levels here are the workstation's: a patient's record may
+// set their own (db::Patient, edited in the patient editor within
+// SettingsLimits), which replace these for that patient's sessions
+// (ui/alerts/compensation_levels.h, clinical-reference.md: "all configurable
+// per patient").
 
 #include <QObject>
 #include <QSettings>

@@ -126,7 +126,7 @@ SettingsDialog::SettingsDialog(AppSettings& settings, QWidget* parent) : QDialog
     compensationForm->addRow(tr("Alert when above it for &more than:"),
                              withMessage(m_alertFraction, m_alertFractionError, compensation));
     m_scopeNote = new QLabel(tr("Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). "
-                                "These levels apply to every patient."),
+                                "They apply to every patient whose record does not set levels of their own."),
                              compensation);
     m_scopeNote->setObjectName(QStringLiteral("scopeNote"));
     m_scopeNote->setWordWrap(true);
