@@ -16,7 +16,6 @@
 #include "ui/patients/patient_widgets.h"
 #include "ui/settings/app_settings.h"
 
-#include <QSettings>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -28,7 +27,6 @@ class PatientLevelsWindowTest : public QObject {
 
 private slots:
     void the_monitor_uses_the_chosen_patients_levels() {
-        QSettings().setValue(QStringLiteral("simulation/enabled"), false);  // no demo patient streaming
         QTemporaryDir dir;
         db::Database database =
             db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
@@ -50,6 +48,12 @@ private slots:
         window.resize(1366, 768);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
+        // The test-mode settings are shared by every test program: put back what was there.
+        struct Restore {
+            ui::AppSettings* settings;
+            ui::SettingsValues before;
+            ~Restore() { settings->apply(before); }
+        } restore{window.settings(), window.settings()->values()};
         ui::SettingsValues values = window.settings()->values();
         values.cautionDisplacementM = 0.05;
         values.alertDisplacementM = 0.10;
