@@ -160,6 +160,13 @@
     </message>
 </context>
 <context>
+    <name>armrehab::ui::CompensationLevels</name>
+    <message>
+        <source>The patient&apos;s compensation levels (caution %1 cm, alert %2 cm) do not fit the workstation&apos;s; using the workstation&apos;s caution %3 cm and alert %4 cm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::CompensationMapWidget</name>
     <message>
         <source>Target %1</source>
@@ -600,6 +607,26 @@
         <source>Delete Fugl-Meyer score</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Last 30 days</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last 3 months</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Custom period</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The period starts (%1) after it ends (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::HistoryView</name>
@@ -717,6 +744,30 @@
     </message>
     <message>
         <source>Redo the last undone Fugl-Meyer change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>first session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The start is after the end.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Period:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;From:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions and scores shown: a recent period, all of them, or the dates chosen</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1033,6 +1084,17 @@ Log in to see patients and run sessions.</source>
     </message>
 </context>
 <context>
+    <name>armrehab::ui::PatientBrowser</name>
+    <message>
+        <source>The patient could not be reactivated: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient could not be deactivated: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::PatientChoices</name>
     <message>
         <source>Female</source>
@@ -1173,6 +1235,38 @@ Log in to see patients and run sessions.</source>
         <source>The record could not be saved: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>caution level</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alert level</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alert share of a movement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a number in %, e.g. %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expected between %1 and %2 %, got %3 %.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The alert level must be above the caution level (%1 cm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The alert level must be above the workstation&apos;s caution level (%1 cm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The caution level must be below the workstation&apos;s alert level (%1 cm).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::PatientEditorWidget</name>
@@ -1288,6 +1382,42 @@ Log in to see patients and run sessions.</source>
         <source>Saved.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>% (%1–%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trunk-compensation levels (empty: the workstation&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Caution level:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A&amp;lert level:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alert when abo&amp;ve it for:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>workstation: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>workstation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions of this patient use: caution %1 cm (%2), alert %3 cm (%4) for more than %5 % of a movement (%6). The caution tier is not evidence-based for stroke.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::PatientFilterProxy</name>
@@ -1313,6 +1443,10 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>Diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (inactive)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1380,6 +1514,50 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>No patient matches “%1”. Check the spelling, or create a new patient (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Active patients filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Active patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inactive patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Deactivate patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No active patient. Choose “Inactive patients” or “All patients” to see the others.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Reactivate patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hide the patient from the active list; the record and history stay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the patient in the active list again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was deactivated: the record and its sessions are kept. Find it under “Inactive patients”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is active again.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2321,10 +2499,6 @@ Log in to see patients and run sessions.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). These levels apply to every patient.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Feedback and game</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2338,6 +2512,10 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>The new language applies as soon as the settings are saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). They apply to every patient whose record does not set levels of their own.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2452,6 +2630,26 @@ Log in to see patients and run sessions.</source>
             <numerusform></numerusform>
             <numerusform></numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Flexion ROM (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rotation ROM (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pronation ROM (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not observed in this movement: a sensor was missing or its readings were left out.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -160,6 +160,13 @@
         </message>
     </context>
     <context>
+        <name>armrehab::ui::CompensationLevels</name>
+        <message>
+            <source>The patient's compensation levels (caution %1 cm, alert %2 cm) do not fit the workstation's; using the workstation's caution %3 cm and alert %4 cm.</source>
+            <translation>Los niveles de compensación del paciente (precaución %1 cm, alerta %2 cm) no encajan con los del puesto; se usan los del puesto: precaución %3 cm y alerta %4 cm.</translation>
+        </message>
+    </context>
+    <context>
         <name>armrehab::ui::CompensationMapWidget</name>
         <message>
             <source>Target %1</source>
@@ -602,6 +609,26 @@
             <source>Delete Fugl-Meyer score</source>
             <translation>Eliminar puntuación Fugl-Meyer</translation>
         </message>
+        <message>
+            <source>Last 30 days</source>
+            <translation>Últimos 30 días</translation>
+        </message>
+        <message>
+            <source>Last 3 months</source>
+            <translation>Últimos 3 meses</translation>
+        </message>
+        <message>
+            <source>All sessions</source>
+            <translation>Todas las sesiones</translation>
+        </message>
+        <message>
+            <source>Custom period</source>
+            <translation>Periodo personalizado</translation>
+        </message>
+        <message>
+            <source>The period starts (%1) after it ends (%2).</source>
+            <translation>El periodo empieza (%1) después de terminar (%2).</translation>
+        </message>
     </context>
     <context>
         <name>armrehab::ui::HistoryView</name>
@@ -720,6 +747,30 @@
         <message>
             <source>Redo the last undone Fugl-Meyer change</source>
             <translation>Rehacer el último cambio de Fugl-Meyer deshecho</translation>
+        </message>
+        <message>
+            <source>first session</source>
+            <translation>primera sesión</translation>
+        </message>
+        <message>
+            <source>The start is after the end.</source>
+            <translation>El inicio es posterior al final.</translation>
+        </message>
+        <message>
+            <source>&amp;Period:</source>
+            <translation>&amp;Periodo:</translation>
+        </message>
+        <message>
+            <source>&amp;From:</source>
+            <translation>&amp;Desde:</translation>
+        </message>
+        <message>
+            <source>&amp;To:</source>
+            <translation>&amp;Hasta:</translation>
+        </message>
+        <message>
+            <source>Sessions and scores shown: a recent period, all of them, or the dates chosen</source>
+            <translation>Sesiones y puntuaciones mostradas: un periodo reciente, todas o las fechas elegidas</translation>
         </message>
     </context>
     <context>
@@ -1036,6 +1087,17 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         </message>
     </context>
     <context>
+        <name>armrehab::ui::PatientBrowser</name>
+        <message>
+            <source>The patient could not be reactivated: %1</source>
+            <translation>No se pudo reactivar al paciente: %1</translation>
+        </message>
+        <message>
+            <source>The patient could not be deactivated: %1</source>
+            <translation>No se pudo desactivar al paciente: %1</translation>
+        </message>
+    </context>
+    <context>
         <name>armrehab::ui::PatientChoices</name>
         <message>
             <source>Female</source>
@@ -1176,6 +1238,38 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <source>The record could not be saved: %1</source>
             <translation>No se pudo guardar la ficha: %1</translation>
         </message>
+        <message>
+            <source>caution level</source>
+            <translation>nivel de precaución</translation>
+        </message>
+        <message>
+            <source>alert level</source>
+            <translation>nivel de alerta</translation>
+        </message>
+        <message>
+            <source>alert share of a movement</source>
+            <translation>parte del movimiento para alertar</translation>
+        </message>
+        <message>
+            <source>Enter a number in %, e.g. %1.</source>
+            <translation>Introduzca un número en %, p. ej. %1.</translation>
+        </message>
+        <message>
+            <source>Expected between %1 and %2 %, got %3 %.</source>
+            <translation>Se esperaba entre %1 y %2 %; se indicó %3 %.</translation>
+        </message>
+        <message>
+            <source>The alert level must be above the caution level (%1 cm).</source>
+            <translation>El nivel de alerta debe ser mayor que el de precaución (%1 cm).</translation>
+        </message>
+        <message>
+            <source>The alert level must be above the workstation's caution level (%1 cm).</source>
+            <translation>El nivel de alerta debe ser mayor que el de precaución del puesto (%1 cm).</translation>
+        </message>
+        <message>
+            <source>The caution level must be below the workstation's alert level (%1 cm).</source>
+            <translation>El nivel de precaución debe ser menor que el de alerta del puesto (%1 cm).</translation>
+        </message>
     </context>
     <context>
         <name>armrehab::ui::PatientEditorWidget</name>
@@ -1291,6 +1385,42 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <source>Saved.</source>
             <translation>Guardado.</translation>
         </message>
+        <message>
+            <source>% (%1–%2)</source>
+            <translation>% (%1–%2)</translation>
+        </message>
+        <message>
+            <source>Trunk-compensation levels (empty: the workstation's)</source>
+            <translation>Niveles de compensación de tronco (vacío: los del puesto)</translation>
+        </message>
+        <message>
+            <source>&amp;Caution level:</source>
+            <translation>Nivel de &amp;precaución:</translation>
+        </message>
+        <message>
+            <source>A&amp;lert level:</source>
+            <translation>Nivel de a&amp;lerta:</translation>
+        </message>
+        <message>
+            <source>Alert when abo&amp;ve it for:</source>
+            <translation>Alertar si lo s&amp;upera durante:</translation>
+        </message>
+        <message>
+            <source>workstation: %1</source>
+            <translation>puesto: %1</translation>
+        </message>
+        <message>
+            <source>this patient</source>
+            <translation>este paciente</translation>
+        </message>
+        <message>
+            <source>workstation</source>
+            <translation>puesto</translation>
+        </message>
+        <message>
+            <source>Sessions of this patient use: caution %1 cm (%2), alert %3 cm (%4) for more than %5 % of a movement (%6). The caution tier is not evidence-based for stroke.</source>
+            <translation>Las sesiones de este paciente usan: precaución %1 cm (%2), alerta %3 cm (%4) durante más del %5 % de un movimiento (%6). El nivel de precaución no tiene evidencia específica en ictus.</translation>
+        </message>
     </context>
     <context>
         <name>armrehab::ui::PatientFilterProxy</name>
@@ -1317,6 +1447,10 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>Diagnosis</source>
             <translation>Diagnóstico</translation>
+        </message>
+        <message>
+            <source>%1 (inactive)</source>
+            <translation>%1 (inactivo)</translation>
         </message>
     </context>
     <context>
@@ -1384,6 +1518,50 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>No patient matches “%1”. Check the spelling, or create a new patient (%2).</source>
             <translation>Ningún paciente coincide con «%1». Revise la ortografía o cree un paciente nuevo (%2).</translation>
+        </message>
+        <message>
+            <source>Active patients filter</source>
+            <translation>Filtro de pacientes activos</translation>
+        </message>
+        <message>
+            <source>Active patients</source>
+            <translation>Pacientes activos</translation>
+        </message>
+        <message>
+            <source>Inactive patients</source>
+            <translation>Pacientes inactivos</translation>
+        </message>
+        <message>
+            <source>All patients</source>
+            <translation>Todos los pacientes</translation>
+        </message>
+        <message>
+            <source>&amp;Deactivate patient</source>
+            <translation>&amp;Desactivar paciente</translation>
+        </message>
+        <message>
+            <source>No active patient. Choose “Inactive patients” or “All patients” to see the others.</source>
+            <translation>Ningún paciente activo. Elija «Pacientes inactivos» o «Todos los pacientes» para ver los demás.</translation>
+        </message>
+        <message>
+            <source>&amp;Reactivate patient</source>
+            <translation>&amp;Reactivar paciente</translation>
+        </message>
+        <message>
+            <source>Hide the patient from the active list; the record and history stay</source>
+            <translation>Quitar al paciente de la lista de activos; la historia y las sesiones se conservan</translation>
+        </message>
+        <message>
+            <source>Show the patient in the active list again</source>
+            <translation>Volver a mostrar al paciente en la lista de activos</translation>
+        </message>
+        <message>
+            <source>%1 was deactivated: the record and its sessions are kept. Find it under “Inactive patients”.</source>
+            <translation>%1 se ha desactivado: la historia y sus sesiones se conservan. Está en «Pacientes inactivos».</translation>
+        </message>
+        <message>
+            <source>%1 is active again.</source>
+            <translation>%1 vuelve a estar activo.</translation>
         </message>
     </context>
     <context>
@@ -2324,10 +2502,6 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <translation>Alertar si lo supera durante &amp;más del:</translation>
         </message>
         <message>
-            <source>Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). These levels apply to every patient.</source>
-            <translation>Valores por defecto: alerta por encima de 10 cm durante más del 20 % de un movimiento (Passon 2020). Estos niveles se aplican a todos los pacientes.</translation>
-        </message>
-        <message>
             <source>Feedback and game</source>
             <translation>Avisos y juego</translation>
         </message>
@@ -2342,6 +2516,10 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>The new language applies as soon as the settings are saved.</source>
             <translation>El nuevo idioma se aplica en cuanto se guardan los ajustes.</translation>
+        </message>
+        <message>
+            <source>Defaults: alert above 10 cm for more than 20 % of a movement (Passon 2020). They apply to every patient whose record does not set levels of their own.</source>
+            <translation>Valores por defecto: alerta por encima de 10 cm durante más del 20 % de un movimiento (Passon 2020). Se aplican a todos los pacientes cuya historia no fije niveles propios.</translation>
         </message>
     </context>
     <context>
@@ -2455,6 +2633,26 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
                 <numerusform>Compensación del tronco: %n evento.</numerusform>
                 <numerusform>Compensación del tronco: %n eventos.</numerusform>
             </translation>
+        </message>
+        <message>
+            <source>Flexion ROM (°)</source>
+            <translation>ROM de flexión (°)</translation>
+        </message>
+        <message>
+            <source>Rotation ROM (°)</source>
+            <translation>ROM de rotación (°)</translation>
+        </message>
+        <message>
+            <source>Pronation ROM (°)</source>
+            <translation>ROM de pronación (°)</translation>
+        </message>
+        <message>
+            <source>—</source>
+            <translation>—</translation>
+        </message>
+        <message>
+            <source>Not observed in this movement: a sensor was missing or its readings were left out.</source>
+            <translation>No observado en este movimiento: faltaba un sensor o sus lecturas se descartaron.</translation>
         </message>
     </context>
     <context>
