@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // GoogleTest entry point for test executables that use Qt Core services.
+#include "isolated_home.h"
+
 #include <QCoreApplication>
 #include <QStandardPaths>
 
@@ -7,6 +9,7 @@
 
 int main(int argc, char** argv) {
     // Keep tests away from the user's real data, settings and logs.
+    armrehab::test::isolateTestHome();
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication app(argc, argv);
     ::testing::InitGoogleTest(&argc, argv);

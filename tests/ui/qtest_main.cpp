@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "qtest_main.h"
 
+#include "../common/isolated_home.h"
 #include "ui/app_environment.h"
 #include "ui/view3d/gl_support.h"
 
@@ -13,6 +14,7 @@
 namespace armrehab::test {
 
 int runQtTest(int argc, char** argv, QObject* (*makeTest)()) {
+    armrehab::test::isolateTestHome();
     ui::setApplicationIdentity("armrehab-test");
     ui::preInitializeGraphics();
     QStandardPaths::setTestModeEnabled(true);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widget_test_support.h"
 
+#include "../../common/isolated_home.h"
 #include "ui/app_environment.h"
 
 #include <QApplication>
@@ -15,6 +16,7 @@
 namespace armrehab::test {
 
 int runWidgetQtTest(int argc, char** argv, QObject* (*makeTest)()) {
+    armrehab::test::isolateTestHome();
     ui::setApplicationIdentity("armrehab-test");
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
