@@ -60,6 +60,10 @@ LiveSession::~LiveSession() {
 }
 
 double LiveSession::sessionTimeS() const {
+    if (m_setup.clock) {
+        const LiveDeviceSource* src = m_clockSource.load();
+        return src ? src->sessionTimeS() : m_setup.startTimeS;
+    }
     const std::int64_t origin = m_originNs.load();
     return m_setup.startTimeS + (origin != 0 ? static_cast<double>(steadyNowNs() - origin) * 1e-9 : 0.0);
 }
@@ -77,6 +81,7 @@ bool LiveSession::startSession() {
         return false;
     }
     m_recording.reset();
+    m_clockSource.store(nullptr);
     m_source.reset();
     m_manager = std::make_unique<DeviceManager>();
     m_manager->setBatteryPollMs(m_setup.batteryPollMs);
@@ -105,6 +110,8 @@ bool LiveSession::startSession() {
     m_source = std::make_unique<LiveDeviceSource>(*m_manager);
     m_source->setMeta(m_setup.meta);
     m_source->setStartTimeS(m_setup.startTimeS);
+    if (m_setup.clock) m_source->setClock(m_setup.clock);
+    m_clockSource.store(m_source.get());
     std::fill(std::begin(m_lastSampleS), std::end(m_lastSampleS), -1.0);
     m_lastEventS = -1e300;
     LiveDeviceSource* src = m_source.get();
@@ -156,6 +163,19 @@ void LiveSession::stop() {
     }
     if (m_source) m_source->stop();
     emitSnapshot();
+}
+
+bool LiveSession::updateMeta(const core::SessionMeta& meta, QString* error) {
+    m_setup.meta = meta;
+    if (m_source) m_source->setMeta(meta);
+    if (!m_recording || m_recording->isFinished()) return true;
+    try {
+        m_recording->updateMeta(meta);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    return true;
 }
 
 void LiveSession::pauseRecording() {
@@ -271,6 +291,15 @@ void LiveSessionThread::start() {
 void LiveSessionThread::stop() {
     if (!m_thread.isRunning()) return;
     QMetaObject::invokeMethod(m_session, [s = m_session] { s->stop(); }, Qt::BlockingQueuedConnection);
+}
+
+bool LiveSessionThread::updateMeta(const core::SessionMeta& meta, QString* error) {
+    bool ok = false;
+    QString why;
+    QMetaObject::invokeMethod(
+        m_session, [&, s = m_session] { ok = s->updateMeta(meta, &why); }, Qt::BlockingQueuedConnection);
+    if (error) *error = why;
+    return ok;
 }
 
 void LiveSessionThread::pauseRecording() {

@@ -36,6 +36,7 @@
 #include <QTimer>
 
 #include <atomic>
+#include <functional>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -58,6 +59,10 @@ struct LiveSessionSetup {
     double startTimeS = 0.0;            ///< session time at start() (shared epoch with other tools), s
     int snapshotPeriodMs = 500;         ///< period of linkSnapshot()
     int batteryPollMs = 60000;          ///< battery poll period of the sensors (protocol notes: 60 s)
+    /// The clock the session clock counts (seconds, monotonic, thread-safe: it is
+    /// read in the session's thread), e.g. wall time × speed for emulators that
+    /// run faster than real time. Empty: the steady clock.
+    std::function<double()> clock;
 };
 
 /// One device's link, as the status area shows it.
@@ -115,6 +120,13 @@ public:
     /// Finishes the recording ("complete") and disconnects every link. Idempotent.
     void stop() override;
 
+    /// The session's facts once the calibration wizard has produced them (dock
+    /// and reference-pose intervals on the session clock, mounting, subject,
+    /// marg_calibration): replaces meta.json of the recording (still
+    /// "running") and what meta() returns. Returns false, with the reason in
+    /// `error`, when meta.json cannot be written (the previous one stays).
+    bool updateMeta(const core::SessionMeta& meta, QString* error = nullptr);
+
     /// Pauses / resumes the recording of the sample streams (the links keep
     /// streaming, the live view goes on); see SessionRecording::setPaused.
     void pauseRecording();
@@ -162,7 +174,8 @@ private:
     QString m_error;
     double m_lastSampleS[3] = {-1.0, -1.0, -1.0};  // session time of each device's last sample
     double m_lastEventS = -1e300;
-    std::atomic<std::int64_t> m_originNs{0};  // the source's clock origin, for sessionTimeS() from any thread
+    std::atomic<std::int64_t> m_originNs{0};
+    std::atomic<const LiveDeviceSource*> m_clockSource{nullptr};  // setup.clock: the source counts it  // the source's clock origin, for sessionTimeS() from any thread
 };
 
 /// A LiveSession in its own thread, for the GUI: construction and destruction,
@@ -186,6 +199,8 @@ public:
     void stop();
     void pauseRecording();
     void resumeRecording();
+    /// LiveSession::updateMeta in the device thread; waits for it (a file write).
+    bool updateMeta(const core::SessionMeta& meta, QString* error = nullptr);
     /// Queued to the device thread; an event that breaks the contract is reported by problem().
     void appendEvent(double t, const QString& kind, int target, int trial);
     /// Session time now, s (thread-safe).

@@ -23,6 +23,7 @@
 #include "ui/patients/patient_widgets.h"
 #include "ui/session/session_summary_dialog.h"
 #include "ui/session/session_page.h"
+#include "ui/calibration/calibration_wizard_logic.h"
 #include "ui/session/session_runner.h"
 #include "ui/session/trial_summary_widget.h"
 #include "ui/session/virtual_session.h"
@@ -44,6 +45,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWizard>
 
 #include <cmath>
 
@@ -269,6 +271,31 @@ private slots:
                                    300000) &&
                    runner->phase() == phase;
         };
+        // The calibration wizard opens on the session page; the therapist goes
+        // through its pages as each allows (the virtual patient does what the
+        // page asks: the unit at rest, turned by hand for a whole turn, docked,
+        // carried to the shoulder, the reference pose) and finishes it.
+        QVERIFY2(waitFor(SessionPhase::Calibrating), qPrintable(runner->lastProblem()));
+        auto* wizard = qobject_cast<QWizard*>(page->calibrationWizard());
+        QVERIFY(wizard != nullptr && wizard->isVisible());
+        for (int step = 0; step < 7; ++step) {
+            const int id = wizard->currentId();
+            const double t0 = runner->progress().sessionTimeS;
+            const double dwell = id == int(ui::calibration::WizardStep::MagCalibration) ? 20.0
+                                 : id == int(ui::calibration::WizardStep::Placement)    ? 4.5
+                                                                                        : 0.0;
+            QVERIFY2(QTest::qWaitFor([&] { return wizard->currentPage()->isComplete() &&
+                                                  runner->progress().sessionTimeS >= t0 + dwell; }, 120000),
+                     qPrintable(runner->calibration()->blockingReason()));
+            if (step == 2) shoot(wizard, QStringLiteral("session-calibration-wizard-magnetometer"));
+            wizard->next();
+            QVERIFY(wizard->currentId() != id);
+        }
+        QCOMPARE(wizard->currentId(), int(ui::calibration::WizardStep::Summary));
+        QVERIFY(wizard->currentPage()->isComplete());
+        shoot(wizard, QStringLiteral("session-calibration-wizard-summary"));
+        wizard->accept();
+        QVERIFY2(runner->calibratedByWizard(), qPrintable(wizard->windowTitle()));
         for (int trial = 1; trial <= 2; ++trial) {
             QVERIFY2(waitFor(SessionPhase::ReadyForTrial), qPrintable(runner->lastProblem()));
             page->startTrialAction()->trigger();

@@ -13,7 +13,8 @@
 namespace armrehab::ui::calibration {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("armrehab::ui::calibration::Steps", text); }
+constexpr const char* kRefCtx = "armrehab::ui::calibration::ReferencePoseStep";
+constexpr const char* kLenCtx = "armrehab::ui::calibration::SegmentLengthStep";
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
@@ -31,6 +32,12 @@ void requirePositive(double v, const char* name) {
 }
 
 }  // namespace
+
+QString GyroBiasStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::GyroBiasStep", t); }
+QString MagCalibrationStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::MagCalibrationStep", t); }
+QString DockStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::DockStep", t); }
+QString SegmentLengthStep::tr(const char* t) { return QCoreApplication::translate(kLenCtx, t); }
+QString ReferencePoseStep::tr(const char* t) { return QCoreApplication::translate(kRefCtx, t); }
 
 // --- StillnessMeter -------------------------------------------------------------------
 void StillnessMeter::add(double t, const Eigen::Vector3d& v) {
@@ -367,7 +374,7 @@ void SegmentLengthStep::addRobot(const core::RobotSample& s) {
 
 bool SegmentLengthStep::captureLandmark(Landmark which) {
     if (m_robot.size() < 3) {
-        m_captureMessage = tr("No handle position from the robot: check that the robot is connected.");
+        m_captureMessage = TrMessage(kLenCtx, QT_TR_NOOP("No handle position from the robot: check that the robot is connected."));
         return false;
     }
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -377,12 +384,12 @@ bool SegmentLengthStep::captureLandmark(Landmark which) {
     for (const auto& s : m_robot) sq += (s.p_r_ee - mean).squaredNorm();
     const double spread = std::sqrt(sq / static_cast<double>(m_robot.size()));
     if (spread > m_p.captureMaxSpreadM) {
-        m_captureMessage = tr("The handle moved (%1 mm): hold its tip on the landmark and press again.")
-                               .arg(1000.0 * spread, 0, 'f', 0);
+        m_captureMessage = TrMessage(kLenCtx, QT_TR_NOOP("The handle moved (%1 mm): hold its tip on the landmark and press again."))
+                               .arg(1000.0 * spread, 0);
         return false;
     }
     m_landmarks[static_cast<std::size_t>(which)] = mean;
-    m_captureMessage.clear();
+    m_captureMessage = {};
     return true;
 }
 
@@ -451,7 +458,7 @@ void ReferencePoseStep::reset() {
     m_handle.clear();
     m_status = Status::WaitingForStillness;
     m_reason = Reason::None;
-    m_message.clear();
+    m_message = TrMessage(kRefCtx, QT_TR_NOOP("Bring the arm into the reference posture and keep still."));
     m_firstT = -1.0;
     m_lastT = -1e300;
     m_armSum = m_margSum = m_handleSum = Eigen::Vector3d::Zero();
@@ -490,7 +497,7 @@ std::optional<core::TimeInterval> ReferencePoseStep::interval() const {
     return core::TimeInterval{m_holdStartS, m_endS};
 }
 
-void ReferencePoseStep::fail(Reason r, QString msg) {
+void ReferencePoseStep::fail(Reason r, TrMessage msg) {
     m_status = Status::Failed;
     m_reason = r;
     m_message = std::move(msg);
@@ -531,19 +538,19 @@ void ReferencePoseStep::addMarg(const core::MargSample& raw) {
             m_holdStartS = s.t;
             m_armSum = m_margSum = m_handleSum = Eigen::Vector3d::Zero();
             m_armN = m_margN = m_handleN = 0;
-            m_message = tr("Hold still…");
+            m_message = TrMessage(kRefCtx, QT_TR_NOOP("Hold still…"));
         } else if (s.t - m_firstT > m_p.settleMaxS) {
             fail(Reason::NeverStill,
-                 tr("The patient did not keep still: support the arm in the reference posture, wait until the "
-                    "meter is green and start again."));
+                 TrMessage(kRefCtx, QT_TR_NOOP("The patient did not keep still: support the arm in the reference posture, wait until the "
+                    "meter is green and start again.")));
         } else {
-            m_message = tr("Bring the arm into the reference posture and keep still.");
+            m_message = TrMessage(kRefCtx, QT_TR_NOOP("Bring the arm into the reference posture and keep still."));
         }
         return;
     }
     // Holding.
     if (!still && stillnessLevel() > 1.0) {
-        fail(Reason::Moved, tr("The arm moved: hold still for %1 s.").arg(m_p.holdS, 0, 'f', 0));
+        fail(Reason::Moved, TrMessage(kRefCtx, QT_TR_NOOP("The arm moved: hold still for %1 s.")).arg(m_p.holdS, 0));
         return;
     }
     m_margSum += s.accMPerS2;
@@ -556,8 +563,11 @@ void ReferencePoseStep::addMarg(const core::MargSample& raw) {
 
 void ReferencePoseStep::evaluate() {
     if (m_armN < 10 || m_margN < 10 || (m_p.requireRobot && m_handleN < 10)) {
-        const QString which = m_armN < 10 ? tr("upper-arm sensor") : m_margN < 10 ? tr("shoulder sensor") : tr("robot");
-        fail(Reason::MissingStream, tr("No data from the %1 during the hold: check its link and start again.").arg(which));
+        const TrMessage which = m_armN < 10   ? TrMessage(kRefCtx, QT_TR_NOOP("upper-arm sensor"))
+                                : m_margN < 10 ? TrMessage(kRefCtx, QT_TR_NOOP("shoulder sensor"))
+                                               : TrMessage(kRefCtx, QT_TR_NOOP("robot"));
+        fail(Reason::MissingStream,
+             TrMessage(kRefCtx, QT_TR_NOOP("No data from the %1 during the hold: check its link and start again.")).arg(which));
         return;
     }
     const Eigen::Vector3d arm = m_armSum / static_cast<double>(m_armN);
@@ -571,23 +581,23 @@ void ReferencePoseStep::evaluate() {
         const double armAsMarg = deg(angleBetween(arm, margUp)), margAsArm = deg(angleBetween(marg, armUp));
         if (armAsMarg <= tol && margAsArm <= tol) {
             fail(Reason::SensorsSwapped,
-                 tr("The sensors look swapped: the unit paired as upper-arm sensor is on the shoulder. Swap the "
-                    "two units (use the blink test) and start again."));
+                 TrMessage(kRefCtx, QT_TR_NOOP("The sensors look swapped: the unit paired as upper-arm sensor is on the shoulder. Swap the "
+                    "two units (use the blink test) and start again.")));
             return;
         }
         if (armBad) {
             fail(Reason::ArmSensorMounting,
-                 tr("The upper-arm sensor's gravity is %1° from the expected direction (at most %2°): strap it as "
-                    "in the picture, or the arm is not in the reference posture.")
-                     .arg(m_armMismatchDeg, 0, 'f', 0)
-                     .arg(tol, 0, 'f', 0));
+                 TrMessage(kRefCtx, QT_TR_NOOP("The upper-arm sensor's gravity is %1° from the expected direction (at most %2°): strap it as "
+                    "in the picture, or the arm is not in the reference posture."))
+                     .arg(m_armMismatchDeg, 0)
+                     .arg(tol, 0));
             return;
         }
         fail(Reason::ShoulderSensorMounting,
-             tr("The shoulder sensor's gravity is %1° from the expected direction (at most %2°): place it flat on "
-                "the acromion as in the picture and sit the patient upright.")
-                 .arg(m_margMismatchDeg, 0, 'f', 0)
-                 .arg(tol, 0, 'f', 0));
+             TrMessage(kRefCtx, QT_TR_NOOP("The shoulder sensor's gravity is %1° from the expected direction (at most %2°): place it flat on "
+                "the acromion as in the picture and sit the patient upright."))
+                 .arg(m_margMismatchDeg, 0)
+                 .arg(tol, 0));
         return;
     }
     if (m_p.requireRobot) {
@@ -600,17 +610,17 @@ void ReferencePoseStep::evaluate() {
         const double above = m_shoulder_r.z() - T_r_ee.translation().z();
         if (above < m_p.minShoulderAboveHandleM || above > m_p.maxShoulderAboveHandleM) {
             fail(Reason::ShoulderImplausible,
-                 tr("With these segment lengths the shoulder would be %1 cm above the handle (expected %2–%3 cm): "
-                    "check the lengths and the posture.")
-                     .arg(100.0 * above, 0, 'f', 0)
-                     .arg(100.0 * m_p.minShoulderAboveHandleM, 0, 'f', 0)
-                     .arg(100.0 * m_p.maxShoulderAboveHandleM, 0, 'f', 0));
+                 TrMessage(kRefCtx, QT_TR_NOOP("With these segment lengths the shoulder would be %1 cm above the handle (expected %2–%3 cm): "
+                    "check the lengths and the posture."))
+                     .arg(100.0 * above, 0)
+                     .arg(100.0 * m_p.minShoulderAboveHandleM, 0)
+                     .arg(100.0 * m_p.maxShoulderAboveHandleM, 0));
             return;
         }
     }
     m_status = Status::Passed;
     m_reason = Reason::None;
-    m_message = tr("Reference pose accepted.");
+    m_message = TrMessage(kRefCtx, QT_TR_NOOP("Reference pose accepted."));
 }
 
 }  // namespace armrehab::ui::calibration

@@ -9,8 +9,10 @@
 // The steps never throw per sample (a non-finite sample is ignored); invalid
 // parameters throw std::invalid_argument ("expected X, got Y") at set-up.
 //
-// Messages are translated with QCoreApplication::translate (context
-// "armrehab::ui::calibration::Steps"); the reason codes are stable for tests.
+// Messages are translated when they are read (message(), captureMessage(),
+// Finding::text()), in each class's context ("armrehab::ui::calibration::
+// ReferencePoseStep", …), so they follow a language switch; the reason codes
+// are stable for tests.
 
 #include "core/orientation/marg_calibration.h"
 #include "core/orientation/shoulder_marg_filter.h"
@@ -18,6 +20,8 @@
 #include "core/session/session_data.h"
 
 #include <QString>
+
+#include "ui/calibration/tr_message.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -63,6 +67,8 @@ private:
 /// the countdown. A gap in the stream longer than maxGapS restarts it too.
 class GyroBiasStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double holdS = 3.0;                 ///< countdown, s
         double maxBiasRadPerS = 0.1;        ///< larger: the unit was turning slowly, or is faulty
@@ -112,6 +118,8 @@ private:
 /// field implausible for the Earth).
 class MagCalibrationStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         core::MagEllipsoidFit::Params fit;
         double refreshS = 0.25;  ///< the fit is re-evaluated at most this often (sample time)
@@ -159,6 +167,8 @@ core::MargSample applyCalibration(const core::MargCalibrationInfo& cal, const co
 /// least minS of stillness. Motion restarts the dock.
 class DockStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double minS = 4.0;                ///< the filter's running means need a few seconds
         double maxDriftDegPerS = 0.3;     ///< converged residual
@@ -205,6 +215,8 @@ private:
 /// the robot: the handle's tip touched to the three landmarks in turn.
 class SegmentLengthStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double upperArmMinM = 0.20, upperArmMaxM = 0.42;
         double forearmMinM = 0.16, forearmMaxM = 0.34;
@@ -238,7 +250,7 @@ public:
     [[nodiscard]] std::optional<Eigen::Vector3d> landmark(Landmark which) const { return m_landmarks[static_cast<std::size_t>(which)]; }
     [[nodiscard]] std::optional<double> robotUpperArmM() const;
     [[nodiscard]] std::optional<double> robotForearmM() const;
-    [[nodiscard]] QString captureMessage() const { return m_captureMessage; }
+    [[nodiscard]] QString captureMessage() const { return m_captureMessage.text(); }
 
     /// Every problem found (empty: accepted).
     [[nodiscard]] std::vector<Finding> check() const;
@@ -250,7 +262,7 @@ private:
     std::optional<double> m_prevUpper, m_prevFore;
     std::deque<core::RobotSample> m_robot;
     std::array<std::optional<Eigen::Vector3d>, 3> m_landmarks;
-    QString m_captureMessage;
+    TrMessage m_captureMessage;
 };
 
 // ---------------------------------------------------------------------------
@@ -265,6 +277,8 @@ private:
 ///    plausible height and within reach.
 class ReferencePoseStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double holdS = 3.0;
         double settleMaxS = 10.0;          ///< time allowed to become still before the hold
@@ -298,7 +312,7 @@ public:
 
     [[nodiscard]] Status status() const { return m_status; }
     [[nodiscard]] Reason reason() const { return m_reason; }
-    [[nodiscard]] QString message() const { return m_message; }
+    [[nodiscard]] QString message() const { return m_message.text(); }
     [[nodiscard]] double remainingS() const;
     [[nodiscard]] double stillnessLevel() const;  ///< worst of the three streams
     [[nodiscard]] std::optional<core::TimeInterval> interval() const;
@@ -312,14 +326,14 @@ public:
 
 private:
     void evaluate();
-    void fail(Reason r, QString msg);
+    void fail(Reason r, TrMessage msg);
     [[nodiscard]] bool allStill() const;
     Params m_p;
     core::MargCalibrationInfo m_cal;
     StillnessMeter m_arm, m_margAcc, m_margGyr, m_handle;
     Status m_status = Status::WaitingForStillness;
     Reason m_reason = Reason::None;
-    QString m_message;
+    TrMessage m_message;
     double m_firstT = -1.0, m_holdStartS = 0.0, m_endS = 0.0, m_lastT = -1e300;
     Eigen::Vector3d m_armSum = Eigen::Vector3d::Zero(), m_margSum = Eigen::Vector3d::Zero(),
                     m_handleSum = Eigen::Vector3d::Zero();

@@ -105,6 +105,8 @@ public:
 protected:
     void changeEvent(QEvent* e) override {
         if (e->type() == QEvent::LanguageChange) {
+            // Messages are kept untranslated by the logic: read them again.
+            m_link->setText(m_logic.linkProblem());
             retranslate();
             refresh();
         }
@@ -850,7 +852,7 @@ bool CalibrationWizard::saveResults(QString* error) {
 
 void CalibrationWizard::accept() {
     QString error;
-    if (!saveResults(&error)) {
+    if (m_acceptHandler ? !m_acceptHandler(&error) : !saveResults(&error)) {
         setWindowTitle(tr("Calibration — not saved: %1").arg(error));
         return;
     }

@@ -9,6 +9,8 @@
 #include <QWidget>
 #include <QWizard>
 
+#include <functional>
+
 class QLabel;
 class QProgressBar;
 
@@ -52,6 +54,11 @@ public:
     [[nodiscard]] CalibrationWizardLogic& logic() { return m_logic; }
     [[nodiscard]] PairingLogic* pairing() { return m_pairing; }
 
+    /// Replaces what accept() does: `handler` stores and applies the results
+    /// (the session runner: meta.json, self-checks, lengths) and returns false
+    /// with the reason to keep the wizard open.
+    void setAcceptHandler(std::function<bool(QString*)> handler) { m_acceptHandler = std::move(handler); }
+
     void accept() override;
 
 protected:
@@ -64,6 +71,7 @@ private:
     db::Repository* m_repository = nullptr;
     db::SensorStore* m_store = nullptr;
     qint64 m_patientId = 0;
+    std::function<bool(QString*)> m_acceptHandler;
 };
 
 }  // namespace armrehab::ui::calibration

@@ -15,14 +15,17 @@
 namespace armrehab::ui::calibration {
 namespace {
 
-QString trl(const char* text) { return QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizardLogic", text); }
+constexpr const char* kLogicCtx = "armrehab::ui::calibration::CalibrationWizardLogic";
+constexpr const char* kPairCtx = "armrehab::ui::calibration::PairingLogic";
 
 QString siteOf(devices::ShimmerRole r) {
     return r == devices::ShimmerRole::UpperArm ? QStringLiteral("upper_arm") : QStringLiteral("shoulder");
 }
 
-QString unitName(devices::ShimmerRole r) {
-    return r == devices::ShimmerRole::UpperArm ? trl("upper-arm sensor") : trl("shoulder sensor");
+TrMessage unitName(devices::ShimmerRole r) {
+    return r == devices::ShimmerRole::UpperArm
+               ? TrMessage(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "upper-arm sensor"))
+               : TrMessage(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "shoulder sensor"));
 }
 
 QJsonArray vecJson(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
@@ -57,14 +60,14 @@ std::optional<Eigen::Matrix3d> matFrom(const QJsonValue& v) {
 
 QString stepTitle(WizardStep step) {
     switch (step) {
-    case WizardStep::Pairing: return trl("Pairing");
-    case WizardStep::GyroBias: return trl("Gyroscope");
-    case WizardStep::MagCalibration: return trl("Magnetometer");
-    case WizardStep::Dock: return trl("Dock");
-    case WizardStep::Placement: return trl("Placement");
-    case WizardStep::SegmentLengths: return trl("Segment lengths");
-    case WizardStep::ReferencePose: return trl("Reference pose");
-    case WizardStep::Summary: return trl("Summary");
+    case WizardStep::Pairing: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Pairing"));
+    case WizardStep::GyroBias: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Gyroscope"));
+    case WizardStep::MagCalibration: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Magnetometer"));
+    case WizardStep::Dock: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Dock"));
+    case WizardStep::Placement: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Placement"));
+    case WizardStep::SegmentLengths: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Segment lengths"));
+    case WizardStep::ReferencePose: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Reference pose"));
+    case WizardStep::Summary: return QCoreApplication::translate(kLogicCtx, QT_TRANSLATE_NOOP("armrehab::ui::calibration::CalibrationWizardLogic", "Summary"));
     }
     return {};
 }
@@ -89,14 +92,14 @@ PairingLogic::PairingLogic(devices::DeviceManager& manager, QObject* parent) : Q
     });
     connect(&m_manager, &devices::DeviceManager::discoveryFinished, this, [this] {
         m_discovering = false;
-        m_btMessage = m_bt.empty() ? tr("No Shimmer3 unit found over Bluetooth: switch the units on, or use a serial port.")
-                                   : tr("Shimmer3 units found over Bluetooth: %1.").arg(m_bt.size());
+        m_btMessage = m_bt.empty() ? TrMessage(kPairCtx, QT_TR_NOOP("No Shimmer3 unit found over Bluetooth: switch the units on, or use a serial port."))
+                                   : TrMessage(kPairCtx, QT_TR_NOOP("Shimmer3 units found over Bluetooth: %1.")).arg(static_cast<long long>(m_bt.size()));
         emit changed();
     });
     connect(&m_manager, &devices::DeviceManager::discoveryFailed, this, [this](const QString& message) {
         m_discovering = false;
-        m_btMessage = tr("No Bluetooth discovery (%1): use the serial ports below (bound /dev/rfcomm* devices "
-                         "or emulators).")
+        m_btMessage = TrMessage(kPairCtx, QT_TR_NOOP("No Bluetooth discovery (%1): use the serial ports below (bound /dev/rfcomm* devices "
+                         "or emulators)."))
                           .arg(message);
         emit changed();
     });
@@ -169,7 +172,7 @@ void PairingLogic::refresh() {
 
 void PairingLogic::startDiscovery(int timeoutMs) {
     m_discovering = true;
-    m_btMessage = tr("Searching for Shimmer3 units over Bluetooth…");
+    m_btMessage = TrMessage(kPairCtx, QT_TR_NOOP("Searching for Shimmer3 units over Bluetooth…"));
     emit changed();
     m_manager.startDiscovery(timeoutMs);
 }
@@ -189,19 +192,19 @@ void PairingLogic::setRobotEndpoint(const QString& hostPort) {
 
 bool PairingLogic::connectDevices() {
     m_problems.clear();
-    if (m_assigned[0].isEmpty()) m_problems << tr("Choose the unit for the upper arm.");
-    if (m_assigned[1].isEmpty()) m_problems << tr("Choose the unit for the shoulder.");
+    if (m_assigned[0].isEmpty()) m_problems.push_back(TrMessage(kPairCtx, QT_TR_NOOP("Choose the unit for the upper arm.")));
+    if (m_assigned[1].isEmpty()) m_problems.push_back(TrMessage(kPairCtx, QT_TR_NOOP("Choose the unit for the shoulder.")));
     if (!m_assigned[0].isEmpty() && m_assigned[0] == m_assigned[1])
-        m_problems << tr("The same unit cannot be on the upper arm and on the shoulder: choose two units.");
+        m_problems.push_back(TrMessage(kPairCtx, QT_TR_NOOP("The same unit cannot be on the upper arm and on the shoulder: choose two units.")));
     std::optional<devices::RobotLinkParams> robot;
     if (!m_robot.isEmpty()) {
         try {
             robot = devices::robotLinkParamsFor(m_robot);
         } catch (const std::exception& e) {
-            m_problems << tr("Robot endpoint: %1").arg(QString::fromUtf8(e.what()));
+            m_problems.push_back(TrMessage(kPairCtx, QT_TR_NOOP("Robot endpoint: %1")).arg(QString::fromUtf8(e.what())));
         }
     }
-    if (!m_problems.isEmpty()) {
+    if (!m_problems.empty()) {
         emit changed();
         return false;
     }
@@ -331,6 +334,11 @@ void CalibrationWizardLogic::setSegmentLengths(double upperArmM, double forearmM
     touch();
 }
 
+void CalibrationWizardLogic::setRobotExpected(bool expected) {
+    m_setup.robotExpected = expected;
+    setSegmentLengths(m_lengths.upperArmM(), m_lengths.forearmM());
+}
+
 void CalibrationWizardLogic::setReferencePosture(std::optional<core::JointVector> qRad) {
     m_qRef = qRad;
     setSegmentLengths(m_lengths.upperArmM(), m_lengths.forearmM());
@@ -368,7 +376,7 @@ void CalibrationWizardLogic::setStep(WizardStep step) {
         }
     }
     m_step = step;
-    m_linkProblem.clear();
+    m_linkProblem = {};
     switch (step) {
     case WizardStep::GyroBias: m_gyro.reset(); break;
     case WizardStep::MagCalibration: m_mag.reset(); break;
@@ -464,23 +472,23 @@ void CalibrationWizardLogic::addShoulderMarg(const core::MargSample& s) {
 }
 
 void CalibrationWizardLogic::checkLinks(double nowS) {
-    QStringList silent;
+    std::vector<TrMessage> silent;
     const double limit = m_setup.linkTimeoutS;
     const bool needMarg = m_step == WizardStep::GyroBias || m_step == WizardStep::MagCalibration ||
                           m_step == WizardStep::Dock || m_step == WizardStep::ReferencePose;
     const bool needArm = m_step == WizardStep::ReferencePose;
     const bool needRobot = m_setup.robotExpected && m_step == WizardStep::ReferencePose;
-    if (needMarg && nowS - m_lastMargT > limit) silent << unitName(devices::ShimmerRole::Shoulder);
-    if (needArm && nowS - m_lastArmT > limit) silent << unitName(devices::ShimmerRole::UpperArm);
-    if (needRobot && nowS - m_lastRobotT > limit) silent << trl("robot");
-    QString msg;
-    if (!silent.isEmpty())
-        msg = trl("The %1 stopped answering: check that it is switched on and in range; the step goes on when it "
-                  "returns.")
-                  .arg(silent.join(trl(" and the ")));
-    if (msg != m_linkProblem) {
+    if (needMarg && nowS - m_lastMargT > limit) silent.push_back(unitName(devices::ShimmerRole::Shoulder));
+    if (needArm && nowS - m_lastArmT > limit) silent.push_back(unitName(devices::ShimmerRole::UpperArm));
+    if (needRobot && nowS - m_lastRobotT > limit) silent.push_back(TrMessage(kLogicCtx, QT_TR_NOOP("robot")));
+    TrMessage msg;
+    if (!silent.empty())
+        msg = TrMessage(kLogicCtx, QT_TR_NOOP("The %1 stopped answering: check that it is switched on and in range; the step goes on when it "
+                                              "returns."))
+                  .argJoined(silent, TrMessage(kLogicCtx, QT_TR_NOOP(" and the ")));
+    if (msg.text() != m_linkProblem.text()) {
         m_linkProblem = msg;
-        emit linkProblemChanged(msg);
+        emit linkProblemChanged(msg.text());
         emit changed();
     }
 }
@@ -488,24 +496,27 @@ void CalibrationWizardLogic::checkLinks(double nowS) {
 bool CalibrationWizardLogic::canAdvance() const { return blockingReason().isEmpty(); }
 
 QString CalibrationWizardLogic::blockingReason() const {
+    // A step without its result always blocks, with its own words or these
+    // (a step's message is empty before its first sample or fit).
+    const auto notYet = [](const QString& m) { return m.isEmpty() ? tr("This step has no result yet: wait for it.") : m; };
     switch (m_step) {
     case WizardStep::GyroBias:
         if (m_useStored) return {};
-        if (m_gyro.status() != GyroBiasStep::Status::Done) return m_gyro.message();
+        if (m_gyro.status() != GyroBiasStep::Status::Done) return notYet(m_gyro.message());
         return {};
     case WizardStep::MagCalibration:
         if (m_useStored) return {};
-        if (!m_mag.result().accepted()) return m_mag.message();
+        if (!m_mag.result().accepted()) return notYet(m_mag.message());
         return {};
     case WizardStep::Dock:
-        if (m_dock.status() != DockStep::Status::Converged) return m_dock.message();
+        if (m_dock.status() != DockStep::Status::Converged) return notYet(m_dock.message());
         return {};
     case WizardStep::SegmentLengths: {
         const auto f = m_lengths.check();
         return f.empty() ? QString() : f.front().message;
     }
     case WizardStep::ReferencePose:
-        if (m_reference.status() != ReferencePoseStep::Status::Passed) return m_reference.message();
+        if (m_reference.status() != ReferencePoseStep::Status::Passed) return notYet(m_reference.message());
         return {};
     default: return {};
     }

@@ -25,6 +25,7 @@
 #include "devices/device_manager.h"
 #include "devices/sources/sample_source.h"
 #include "ui/calibration/calibration_steps.h"
+#include "ui/calibration/tr_message.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -106,7 +107,7 @@ public:
     /// bluetoothMessage() says so and the serial ports stay offered.
     void startDiscovery(int timeoutMs = 10000);
     [[nodiscard]] const std::vector<PairingCandidate>& candidates() const { return m_candidates; }
-    [[nodiscard]] QString bluetoothMessage() const { return m_btMessage; }
+    [[nodiscard]] QString bluetoothMessage() const { return m_btMessage.text(); }
     [[nodiscard]] bool discovering() const { return m_discovering; }
 
     void assign(devices::ShimmerRole role, const QString& address);
@@ -117,7 +118,11 @@ public:
     /// Assigns the roles and the robot on the manager and connects them.
     /// @return false with problems() when a role is missing or both roles name one unit.
     bool connectDevices();
-    [[nodiscard]] QStringList problems() const { return m_problems; }
+    [[nodiscard]] QStringList problems() const {
+        QStringList out;
+        for (const auto& p : m_problems) out << p.text();
+        return out;
+    }
     /// Link facts for the list: battery (mV, 0 unknown), firmware text, streaming.
     [[nodiscard]] double batteryMilliVolt(devices::ShimmerRole role) const;
     [[nodiscard]] QString firmware(devices::ShimmerRole role) const;
@@ -148,12 +153,12 @@ private:
     std::vector<PairingCandidate> m_candidates;
     QStringList m_extraPaths, m_extraLabels;
     std::vector<devices::DiscoveredShimmer> m_bt;
-    QString m_btMessage;
+    TrMessage m_btMessage;
     bool m_discovering = false;
     std::array<QString, 2> m_assigned;
     std::array<bool, 2> m_confirmed{false, false};
     QString m_robot;
-    QStringList m_problems;
+    std::vector<TrMessage> m_problems;
     QSet<QObject*> m_watched;  // drivers whose blink and state signals are connected
 };
 
@@ -188,6 +193,9 @@ public:
 
     /// A goniometer posture for a patient who cannot hold q = 0 (rad); empty: q = 0.
     void setReferencePosture(std::optional<core::JointVector> qRad);
+    /// Whether the robot takes part (known once the pairing is done): without it
+    /// the reference pose skips the handle checks and no robot link is watched.
+    void setRobotExpected(bool expected);
     /// Segment lengths entered (applied to the reference pose's geometry).
     void setSegmentLengths(double upperArmM, double forearmM);
 
@@ -202,7 +210,7 @@ public:
     /// (same clock as the samples). Called by the internal timer.
     void checkLinks(double nowS);
     /// "The shoulder sensor stopped answering …" or empty.
-    [[nodiscard]] QString linkProblem() const { return m_linkProblem; }
+    [[nodiscard]] QString linkProblem() const { return m_linkProblem.text(); }
     /// The clock checkLinks() uses from the timer: default, the newest sample
     /// time plus the wall time since it arrived.
     void setClock(std::function<double()> clock) { m_clock = std::move(clock); }
@@ -243,7 +251,7 @@ private:
     double m_armMismatch = 0.0, m_margMismatch = 0.0;
     double m_lastArmT = -1e300, m_lastMargT = -1e300, m_lastRobotT = -1e300, m_newestT = -1e300;
     QElapsedTimer m_sinceNewest;
-    QString m_linkProblem;
+    TrMessage m_linkProblem;
     QTimer m_linkTimer;
     std::function<double()> m_clock;
     QElapsedTimer m_emitThrottle;

@@ -28,6 +28,13 @@ void LiveFeed::begin(const core::SessionMeta& meta) {
     m_timer.start();
 }
 
+void LiveFeed::addSamples(const core::SessionData& samples) {
+    if (!m_online) return;
+    for (const auto& s : samples.robot) m_online->addRobot(s);
+    for (const auto& s : samples.armAcc) m_online->addArmAcc(s);
+    for (const auto& s : samples.shoulderMarg) m_online->addShoulderMarg(s);
+}
+
 void LiveFeed::end() {
     m_timer.stop();
     m_online.reset();

@@ -38,6 +38,9 @@ public:
     /// Starts reconstructing with the session's facts (calibration happens when
     /// the reference pose has ended) and the display timer.
     void begin(const core::SessionMeta& meta);
+    /// Feeds samples that arrived before begin() (e.g. those the calibration
+    /// wizard saw), each stream in time order; call right after begin().
+    void addSamples(const core::SessionData& samples);
     /// Stops the timer and drops the reconstructor.
     void end();
     [[nodiscard]] bool running() const { return m_timer.isActive(); }

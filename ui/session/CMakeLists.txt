@@ -6,6 +6,8 @@ add_library(armrehab_ui_session STATIC
   session_summary_dialog.cpp
   session_summary_dialog.h
   session_runner.h
+  scripted_session_source.cpp
+  scripted_session_source.h
   trial_analysis.cpp
   trial_analysis.h
   trial_summary_widget.cpp

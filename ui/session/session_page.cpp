@@ -3,6 +3,12 @@
 
 #include "ui/session/trial_summary_widget.h"
 
+#include "db/repository.h"
+#include "db/sensor_store.h"
+#include "ui/calibration/calibration_wizard.h"
+
+#include <QHostInfo>
+
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -107,6 +113,7 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
     connect(m_endButton, &QPushButton::clicked, m_endSession, &QAction::trigger);
 
     connect(&m_runner, &SessionRunner::phaseChanged, this, &SessionPage::onPhase);
+    connect(&m_runner, &SessionRunner::calibrationStarted, this, &SessionPage::openWizard);
     connect(&m_runner, &SessionRunner::progressChanged, this, &SessionPage::onProgress);
     connect(&m_runner, &SessionRunner::trialStored, this, [this](const TrialRecord& r) {
         m_summary->showTrial(r.index, r.trunkRestraint, r.aborted, m_runner.plan().movementsPerTrial,
@@ -155,6 +162,18 @@ void SessionPage::buildSetup() {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Recording to replay"), m_sessionsDirectory);
         if (!dir.isEmpty()) m_replayFolder->setText(dir);
     });
+    // Paired devices: the remembered pairing (the wizard's pairing page offers it
+    // first and lets the therapist change it) and the robot endpoint.
+    m_pairings = new QLabel(m_setup);
+    m_pairings->setObjectName(QStringLiteral("setupPairings"));
+    m_pairings->setWordWrap(true);
+    form->addRow(QString(), m_pairings);
+    m_robotLabel = new QLabel(m_setup);
+    m_robot = new QLineEdit(m_setup);
+    m_robot->setObjectName(QStringLiteral("setupRobot"));
+    m_robot->setPlaceholderText(QStringLiteral("localhost:47800"));
+    m_robotLabel->setBuddy(m_robot);
+    form->addRow(m_robotLabel, m_robot);
     m_speedLabel = new QLabel(m_setup);
     m_speed = new QDoubleSpinBox(m_setup);
     m_speed->setObjectName(QStringLiteral("setupSpeed"));
@@ -192,9 +211,17 @@ void SessionPage::buildSetup() {
         m_replayFolder->setVisible(kind == SessionSourceKind::Replay);
         m_browse->setVisible(kind == SessionSourceKind::Replay);
         m_speed->setEnabled(kind != SessionSourceKind::Devices);
+        const bool devices = kind == SessionSourceKind::Devices;
+        m_pairings->setVisible(devices);
+        m_robot->setVisible(devices);
+        m_robotLabel->setVisible(devices);
+        if (devices) refreshPairings();
     });
     m_replayFolder->setVisible(false);
     m_browse->setVisible(false);
+    m_pairings->setVisible(false);
+    m_robot->setVisible(false);
+    m_robotLabel->setVisible(false);
     rebuildTrialRows();
     m_stack->addWidget(m_setup);
 }
@@ -304,6 +331,7 @@ SessionPlan SessionPage::planFromForm() const {
     plan.forearmLengthM = m_forearmM;
     plan.source = static_cast<SessionSourceKind>(m_source->currentData().toInt());
     plan.replayFolder = m_replayFolder->text();
+    plan.robotEndpoint = m_robot->text().trimmed();
     plan.trunkRestraint.clear();
     for (const QCheckBox* box : m_restraint) plan.trunkRestraint.push_back(box->isChecked());
     plan.speed = m_speed->value();
@@ -327,11 +355,41 @@ void SessionPage::startFromForm() {
         return;
     }
     m_setupProblem->clear();
-    if (plan.source == SessionSourceKind::Devices) {
-        emit devicesRequested(plan);
-        return;
-    }
+    if (plan.source == SessionSourceKind::Devices) emit devicesRequested(plan);
     m_runner.start(plan);
+}
+
+void SessionPage::refreshPairings() {
+    m_rememberedText.clear();
+    db::Repository* repo = m_runner.repository();
+    if (repo == nullptr) return retranslate();
+    try {
+        const db::SensorStore store(repo->database(), repo->actor());
+        for (const db::SensorPairing& p : store.pairings(QHostInfo::localHostName())) {
+            const QString label = p.sensor.label.isEmpty() ? p.sensor.serial : p.sensor.label;
+            m_rememberedText << p.bodySite + QLatin1Char('\t') + label;
+            if (p.bodySite == QLatin1String("robot") && m_robot->text().isEmpty()) m_robot->setText(p.sensor.serial);
+        }
+    } catch (const std::exception&) {
+        // Only the suggestion is lost: the wizard's pairing page lists the ports.
+    }
+    retranslate();
+}
+
+void SessionPage::openWizard() {
+    auto* logic = m_runner.calibration();
+    if (logic == nullptr) return;
+    if (m_wizard) m_wizard->deleteLater();
+    auto* wizard = new calibration::CalibrationWizard(*logic, m_runner.pairing(), this);
+    wizard->setObjectName(QStringLiteral("sessionCalibrationWizard"));
+    wizard->setWindowModality(Qt::WindowModal);
+    wizard->setAcceptHandler([this](QString* why) { return m_runner.acceptCalibration(why); });
+    connect(wizard, &QWizard::rejected, this, [this] {
+        if (m_runner.phase() == SessionPhase::Calibrating) m_runner.abort();
+    });
+    m_wizard = wizard;
+    wizard->resize(840, 640);
+    wizard->show();
 }
 
 void SessionPage::onPhase(SessionPhase phase) {
@@ -347,6 +405,11 @@ void SessionPage::onPhase(SessionPhase phase) {
     const bool summary = phase == SessionPhase::TrialSummary || phase == SessionPhase::Finished ||
                          phase == SessionPhase::Aborted || phase == SessionPhase::Analysing;
     m_body->setCurrentWidget(summary ? static_cast<QWidget*>(m_summary) : m_liveArea);
+    if (phase != SessionPhase::Calibrating && m_wizard) {
+        m_wizard->hide();
+        m_wizard->deleteLater();
+        m_wizard = nullptr;
+    }
     retranslate();
     updateActions();
 }
@@ -407,6 +470,22 @@ void SessionPage::retranslate() {
     m_replayFolder->setPlaceholderText(tr("Session folder"));
     m_browse->setText(tr("&Browse…"));
     m_speedLabel->setText(tr("Playback &speed"));
+    m_robotLabel->setText(tr("&Robot (host:port)"));
+    {
+        QStringList parts;
+        for (const QString& line : m_rememberedText) {
+            const QString site = line.section(QLatin1Char('\t'), 0, 0), label = line.section(QLatin1Char('\t'), 1);
+            const QString where = site == QLatin1String("upper_arm") ? tr("upper arm")
+                                  : site == QLatin1String("shoulder") ? tr("shoulder")
+                                                                      : tr("robot");
+            parts << tr("%1: %2").arg(where, label);
+        }
+        m_pairings->setText(parts.isEmpty()
+                                ? tr("No remembered pairing on this workstation: the calibration wizard starts with the "
+                                     "pairing (Bluetooth units and serial ports).")
+                                : tr("Remembered pairing (offered first in the calibration wizard): %1.")
+                                      .arg(parts.join(QStringLiteral("; "))));
+    }
     m_trialsLabel->setText(tr("&Trials"));
     for (std::size_t i = 0; i < m_restraint.size(); ++i) {
         m_restraint[i]->setText(tr("Trial %1 with trunk restraint").arg(i + 1));
@@ -426,6 +505,13 @@ void SessionPage::retranslate() {
             what = m_runner.plan().source == SessionSourceKind::VirtualPatient
                        ? tr("Simulating the virtual patient for the game's targets.")
                        : tr("Opening the recording.");
+            break;
+        case SessionPhase::Calibrating:
+            title = tr("Calibration");
+            what = m_runner.plan().source == SessionSourceKind::Devices
+                       ? tr("Follow the calibration wizard: pair the sensors and the robot, then the self-checks, "
+                            "the dock, the placement, the lengths and the reference pose.")
+                       : tr("Follow the calibration wizard: the virtual patient does what each step asks.");
             break;
         case SessionPhase::Dock:
             title = tr("Calibration 1/2: sensor on the dock");

@@ -39,6 +39,8 @@ class SessionPage : public QWidget {
 
 public:
     explicit SessionPage(SessionRunner& runner, QWidget* parent = nullptr);
+    /// The calibration wizard shown while the runner calibrates (nullptr otherwise).
+    [[nodiscard]] QWidget* calibrationWizard() const { return m_wizard; }
 
     /// The patient the next session is for (from the patient list); 0: none.
     void setPatient(qint64 patientId, const QString& displayName, double upperArmLengthM, double forearmLengthM,
@@ -81,6 +83,8 @@ private:
     void onProgress(const PhaseProgress& progress);
     void updateActions();
     void rebuildTrialRows();
+    void refreshPairings();
+    void openWizard();
 
     SessionRunner& m_runner;
     qint64 m_patientId = 0;
@@ -106,6 +110,10 @@ private:
     QSpinBox* m_trialCount = nullptr;
     QVBoxLayout* m_trialRows = nullptr;
     std::vector<QCheckBox*> m_restraint;
+    QLabel* m_robotLabel = nullptr;
+    QLineEdit* m_robot = nullptr;
+    QLabel* m_pairings = nullptr;
+    QStringList m_rememberedText;  // "upper_arm\tlabel" per remembered pairing
     QLabel* m_speedLabel = nullptr;
     QDoubleSpinBox* m_speed = nullptr;
     QPushButton* m_start = nullptr;
@@ -126,6 +134,8 @@ private:
     QStackedWidget* m_body = nullptr;  // live area | summary
     QWidget* m_liveArea = nullptr;
     TrialSummaryWidget* m_summary = nullptr;
+
+    QWidget* m_wizard = nullptr;  // the calibration wizard while the runner calibrates
 
     QAction* m_startTrial = nullptr;
     QAction* m_pause = nullptr;

@@ -3,10 +3,28 @@
 // The session runner: the therapist's session as a state machine, without
 // widgets (the session page only shows it and calls its slots).
 //
-//   Idle → Preparing → Dock → Carry → ReferencePose → ReadyForTrial
+//   Idle → Preparing → Calibrating (the calibration wizard) → ReadyForTrial
 //        → TrialRunning ⇄ TrialPaused → Analysing → TrialSummary
 //        → ReadyForTrial (next trial) … → Finished
 //   abort() from any active phase → Aborted;   a fatal problem → Failed
+//
+// Calibration (issue 13): on paired devices and on the virtual patient the
+// session is calibrated by the calibration wizard. The runner owns its logic
+// (calibration(): a CalibrationWizardLogic attached to the live source) and,
+// on devices, the pairing (pairing(): PairingLogic with the remembered
+// pairings of the sensors table); the page shows them in a CalibrationWizard.
+// The stored self-checks of the shoulder unit (no older than
+// SessionPlan::selfCheckMaxAgeDays) are offered for reuse; dock and reference
+// pose are taken in every session. acceptCalibration() writes the outcome into
+// the recording's meta.json (dock and reference-pose intervals on the session
+// clock, mounting, subject, marg_calibration, reference_pose.q_rad), stores
+// the self-checks per sensor and the lengths on the patient, and starts the
+// live reconstruction with it. On devices the pairing's units are connected
+// by a devices::LiveSession (the object `armrehab-cli record` uses) as soon
+// as the wizard leaves the pairing page; the virtual patient plays the part
+// of its simulated session each step needs (ScriptedSessionSource). Only a
+// replayed recording keeps its own calibration, shown in the simple phases
+// Dock → Carry → ReferencePose.
 //
 // Sources: the virtual patient (simulated for the game's target order, one
 // calibration and N trials, played at a chosen speed), a recording replayed,
@@ -25,6 +43,7 @@
 #include "core/kinematics/arm_side.h"
 #include "core/session/session_data.h"
 #include "core/session/session_events.h"
+#include "core/simulation/scenario.h"
 #include "ui/live/arm_frame.h"
 #include "ui/session/trial_analysis.h"
 #include "ui/session/virtual_session.h"
@@ -37,6 +56,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
@@ -44,21 +64,37 @@
 
 namespace armrehab::db {
 class Repository;
+class SensorStore;
 }
 namespace armrehab::devices {
+class DeviceManager;
+class LiveSessionThread;
 class SampleSource;
 class SessionRecording;
 class SessionReplaySource;
 }  // namespace armrehab::devices
+namespace armrehab::ui::calibration {
+class CalibrationWizardLogic;
+class PairingLogic;
+enum class WizardStep;
+}  // namespace armrehab::ui::calibration
 
 namespace armrehab::ui {
 
 class LiveFeed;
 class RouletteGame;
+class ScriptedSessionSource;
+
+/// Where the MARG sits on the patient (for the wizard's reference-pose checks).
+struct CalibrationPose {
+    Eigen::Matrix3d R_P_m = Eigen::Matrix3d::Identity();  ///< MARG in the patient frame
+    Eigen::Matrix3d R_r_P = Eigen::Matrix3d::Identity();  ///< patient frame in r
+};
 
 enum class SessionPhase {
     Idle,
     Preparing,      ///< simulating the virtual patient / opening the recording or devices
+    Calibrating,    ///< the calibration wizard (devices, virtual patient)
     Dock,           ///< shoulder sensor still on the robot's dock (Earth-to-robot relation)
     Carry,          ///< sensor carried from the dock to the shoulder
     ReferencePose,  ///< the patient holds the reference posture still
@@ -95,7 +131,34 @@ struct SessionPlan {
     bool randomTargetOrder = true;
     core::CompensationParams compensation;  ///< caution/alert levels (per patient)
     QString sessionsDirectory;        ///< parent of the new session folder
+    /// Virtual patient: the shoulder MARG has a hard/soft-iron distortion and a
+    /// gyroscope bias (virtualSensorErrors()) for the wizard to recover.
+    bool virtualSensorErrors = true;
+    /// Devices: serial ports offered besides the system's (a typed path, emulators' ptys).
+    QStringList serialPorts;
+    /// Devices: the robot endpoint HOST[:PORT] proposed (the remembered one when empty).
+    QString robotEndpoint;
+    /// Devices: the nominal session facts (mounting, dock, expected reference
+    /// posture); nullopt: those of the default virtual patient.
+    std::optional<core::SessionMeta> nominalMeta;
+    /// Devices: the clock the session clock counts (thread-safe; wall time ×
+    /// speed for accelerated emulators). Empty: the steady clock.
+    std::function<double()> deviceClock;
+    /// Workstation name of the remembered pairings (empty: the host name).
+    QString workstation;
+    /// Stored self-checks older than this are not offered.
+    double selfCheckMaxAgeDays = 7.0;
 };
+
+/// The sensor errors the virtual patient's shoulder MARG carries (plan.virtualSensorErrors).
+struct VirtualSensorErrors {
+    Eigen::Vector3d magHardIronUT;
+    Eigen::Matrix3d magSoftIronDistortion;  ///< raw = D·m + hard iron; the calibration is D⁻¹
+    Eigen::Vector3d gyroBiasRadPerS;
+};
+VirtualSensorErrors virtualSensorErrors();
+/// The virtual patient of a plan (timeline with a magnetometer rotation for the wizard).
+core::sim::Scenario virtualPatientScenario(const SessionPlan& plan);
 
 /// Feedback for the current phase.
 struct PhaseProgress {
@@ -132,6 +195,7 @@ public:
     ~SessionRunner() override;
 
     [[nodiscard]] SessionPhase phase() const { return m_phase; }
+    [[nodiscard]] db::Repository* repository() const { return m_repository; }
     [[nodiscard]] const SessionPlan& plan() const { return m_plan; }
     [[nodiscard]] const PhaseProgress& progress() const { return m_progress; }
     [[nodiscard]] const std::vector<TrialRecord>& trials() const { return m_trials; }
@@ -153,6 +217,19 @@ public:
     [[nodiscard]] bool canStartTrial() const { return m_phase == SessionPhase::ReadyForTrial; }
     [[nodiscard]] bool canGoOn() const { return m_phase == SessionPhase::TrialSummary; }
     [[nodiscard]] bool isActive() const;
+    /// Calibrating: the wizard's logic (attached to the live source); nullptr otherwise.
+    [[nodiscard]] calibration::CalibrationWizardLogic* calibration() const { return m_phase == SessionPhase::Calibrating ? m_wizard.get() : nullptr; }
+    /// Devices, while calibrating: the pairing (nullptr for the virtual patient).
+    [[nodiscard]] calibration::PairingLogic* pairing() const { return m_phase == SessionPhase::Calibrating ? m_pairing.get() : nullptr; }
+    /// The remembered pairings and per-sensor calibrations (nullptr before start()).
+    [[nodiscard]] db::SensorStore* sensorStore() const { return m_store.get(); }
+    /// The wizard's outcome applied once the calibration was accepted.
+    [[nodiscard]] bool calibratedByWizard() const { return m_wizardCalibrated; }
+    /// Virtual patient: output (session) time − simulated time of the trials
+    /// (the truth of virtualSession() is on the simulated clock).
+    [[nodiscard]] double virtualClockOffsetS() const { return m_trialOffsetS; }
+    /// Devices: the session's devices (nullptr before the pairing is done).
+    [[nodiscard]] devices::LiveSessionThread* liveSession() const { return m_live.get(); }
 
 public slots:
     /// Idle → Preparing. Problems (no patient, folder not writable, simulation
@@ -170,6 +247,10 @@ public slots:
     void abort();
     /// Shows or hides the game's trunk-compensation cue for the patient.
     void setCompensationCue(bool on);
+    /// Calibrating → ReadyForTrial with the wizard's outcome (see above). Returns
+    /// false with the reason (the step that is missing, a file that cannot be
+    /// written) and stays in Calibrating.
+    bool acceptCalibration(QString* why = nullptr);
 
     /// What a therapist reads for the live input checks' flags (core::InputFlags):
     /// one sentence per problem, naming the sensor and what to do; empty for 0.
@@ -178,6 +259,8 @@ public slots:
 signals:
     /// A new trial's game exists (the window shows it); nullptr never.
     void gameChanged(armrehab::ui::RouletteGame* game);
+    /// Calibrating has begun: calibration() (and pairing() on devices) exist; the page opens the wizard.
+    void calibrationStarted();
     /// An event of the game (target shown, reached, picked, delivered, …), recorded.
     void gameEvent(const armrehab::core::SessionEvent& event);
     void phaseChanged(armrehab::ui::SessionPhase phase);
@@ -193,6 +276,16 @@ private:
     void fail(const QString& message);
     void onSimulationPoll();
     void beginPlayback();
+    bool openSessionRecord(const QString& sourceName);
+    void beginCalibration(const core::SessionMeta& nominal, const CalibrationPose& pose);
+    void onWizardStep(calibration::WizardStep step);
+    void startDevices();
+    void connectSource(devices::SampleSource* source);
+    void startLiveFeed();
+    void pauseSource();
+    void resumeSource();
+    void stopSource();
+    void bufferForCalibration(const core::RobotSample* r, const core::AccSample* a, const core::MargSample* m);
     void onTick();
     void onSample(double tS);
     void updateCalibrationPhase(double tS);
@@ -229,6 +322,18 @@ private:
     std::unique_ptr<RouletteGame> m_game;
     devices::SessionReplaySource* m_replay = nullptr;  ///< virtual patient and replay
     std::unique_ptr<devices::SessionRecording> m_recording;
+    devices::SampleSource* m_source = nullptr;         ///< whichever source feeds the session
+    ScriptedSessionSource* m_scripted = nullptr; ///< virtual patient
+    std::unique_ptr<devices::DeviceManager> m_pairingManager;  ///< devices, during the pairing
+    std::unique_ptr<calibration::PairingLogic> m_pairing;
+    std::unique_ptr<calibration::CalibrationWizardLogic> m_wizard;
+    std::unique_ptr<db::SensorStore> m_store;
+    std::unique_ptr<devices::LiveSessionThread> m_live;
+    std::optional<core::SessionMeta> m_nominal;       ///< before the wizard's outcome
+    core::SessionData m_calibrationSamples;           ///< what the wizard saw, for the live reconstruction
+    bool m_wizardCalibrated = false;
+    double m_trialOffsetS = 0.0;
+    std::optional<qint64> m_shoulderSensorId;
     LiveFeed* m_feed = nullptr;
     QTimer m_tick;
     std::future<VirtualSession> m_simulation;

@@ -9,6 +9,7 @@
 #include "db/database.h"
 #include "db/repository.h"
 #include "db/schema.h"
+#include "ui/calibration/calibration_wizard_logic.h"
 #include "ui/session/session_runner.h"
 #include "ui/session/virtual_session.h"
 #include "widget_test_support.h"
@@ -65,6 +66,37 @@ ui::SessionPlan shortPlan(const Clinic& clinic, int movements) {
     plan.sessionsDirectory = clinic.dir.filePath("sessions");
     plan.seed = 7;
     return plan;
+}
+
+/// What the therapist does in the wizard on the virtual patient: every step in
+/// order, left as soon as it may be (the magnetometer after one whole turn of
+/// the unit, the placement after the carry to the shoulder), then accepted.
+/// `reuse`: the stored self-checks are used (gyroscope and magnetometer skipped).
+bool completeWizard(ui::SessionRunner& runner, bool reuse = false) {
+    using ui::calibration::WizardStep;
+    if (!waitFor([&] { return runner.phase() == SessionPhase::Calibrating || runner.phase() == SessionPhase::Failed; }) ||
+        runner.calibration() == nullptr) {
+        qWarning("no calibration: %s %s", ui::phaseName(runner.phase()), qPrintable(runner.lastProblem()));
+        return false;
+    }
+    auto* w = runner.calibration();
+    if (reuse) w->useStoredSelfChecks(true);
+    for (WizardStep step : {WizardStep::GyroBias, WizardStep::MagCalibration, WizardStep::Dock, WizardStep::Placement,
+                            WizardStep::SegmentLengths, WizardStep::ReferencePose, WizardStep::Summary}) {
+        w->setStep(step);
+        const double t0 = runner.progress().sessionTimeS;
+        const double dwell = step == WizardStep::MagCalibration && !reuse ? 20.0 : step == WizardStep::Placement ? 4.5 : 0.0;
+        if (!waitFor([&] { return w->canAdvance() && runner.progress().sessionTimeS >= t0 + dwell; }, 60000)) {
+            qWarning("step %s: %s", qPrintable(ui::calibration::stepTitle(step)), qPrintable(w->blockingReason()));
+            return false;
+        }
+    }
+    QString why;
+    if (!runner.acceptCalibration(&why)) {
+        qWarning("calibration refused: %s", qPrintable(why));
+        return false;
+    }
+    return runner.phase() == SessionPhase::ReadyForTrial;
 }
 
 }  // namespace
@@ -141,10 +173,9 @@ private slots:
         ui::SessionRunner runner(&*clinic.repo);
         QSignalSpy stored(&runner, &ui::SessionRunner::trialStored);
         runner.start(shortPlan(clinic, 6));
-        QVERIFY2(waitFor([&] { return runner.phase() == SessionPhase::ReadyForTrial ||
-                                      runner.phase() == SessionPhase::Failed; }),
-                 ui::phaseName(runner.phase()));
+        QVERIFY(completeWizard(runner));
         QCOMPARE(runner.phase(), SessionPhase::ReadyForTrial);
+        QVERIFY(runner.calibratedByWizard());
         QVERIFY(runner.virtualSession() != nullptr);
         for (int trial = 1; trial <= 2; ++trial) {
             QCOMPARE(runner.currentTrial(), trial);
@@ -199,7 +230,7 @@ private slots:
         Clinic clinic;
         ui::SessionRunner runner(&*clinic.repo);
         runner.start(shortPlan(clinic, 6));
-        QVERIFY(waitFor([&] { return runner.phase() == SessionPhase::ReadyForTrial; }));
+        QVERIFY(completeWizard(runner));
         runner.startTrial();
         const double trialStart = runner.trials()[0].interval.tStartS;
         QVERIFY(waitFor([&] { return runner.progress().sessionTimeS > trialStart + 5.0; }));
@@ -215,15 +246,77 @@ private slots:
         const std::vector<db::Trial> trials = clinic.repo->sessionTrials(runner.sessionId());
         QCOMPARE(trials.size(), std::size_t(1));
         QCOMPARE(trials[0].status, QStringLiteral("aborted"));
-        // Every robot sample up to the abort is in the recording, in order, none lost in the pause.
+        // Every robot sample of the trial up to the abort is in the recording, in
+        // order, none lost in the pause: the simulator's samples moved onto the
+        // session clock by the runner's offset.
         const core::SessionData s = core::readSession(std::filesystem::path(runner.sessionFolder().toStdString()));
         const ui::VirtualSession* v = runner.virtualSession();
         QVERIFY(v != nullptr);
+        const double off = runner.virtualClockOffsetS();
         const double end = runner.trials()[0].interval.tEndS;
-        std::size_t expected = 0;
-        for (const auto& r : v->session.robot) expected += r.t <= end ? 1 : 0;
-        QVERIFY(s.robot.size() >= expected);
-        for (std::size_t i = 0; i < expected; ++i) QCOMPARE(s.robot[i].t, v->session.robot[i].t);
+        std::vector<double> expected, recorded;
+        // (0.05 s inside the ends: the CSV rounds times to the microsecond.)
+        const double from = trialStart + 0.05, to = end - 0.05;
+        for (const auto& r : v->session.robot)
+            if (r.t + off >= from && r.t + off <= to) expected.push_back(r.t + off);
+        for (const auto& r : s.robot)
+            if (r.t >= from && r.t <= to) recorded.push_back(r.t);
+        QVERIFY(expected.size() > 500);
+        QVERIFY2(recorded.size() == expected.size(),
+                 qPrintable(QStringLiteral("recorded %1 robot samples in the trial, the simulator has %2 (first %3 vs %4)")
+                                .arg(recorded.size()).arg(expected.size()).arg(recorded.empty() ? 0.0 : recorded.front(), 0, 'f', 4)
+                                .arg(expected.front(), 0, 'f', 4)));
+        for (std::size_t i = 0; i < expected.size(); ++i) QVERIFY(std::abs(recorded[i] - expected[i]) < 1e-5);
+    }
+
+    void theWizardsOutcomeIsTheSessionsMetaAndItsSelfChecksAreOfferedNextTime() {
+        Clinic clinic;
+        ui::SessionRunner runner(&*clinic.repo);
+        runner.start(shortPlan(clinic, 2));
+        QVERIFY(completeWizard(runner));
+        QVERIFY(runner.calibration() == nullptr);
+        const std::filesystem::path folder(runner.sessionFolder().toStdString());
+        runner.abort();
+        QCOMPARE(runner.phase(), SessionPhase::Aborted);
+        const core::SessionData s = core::readSession(folder);
+        const core::SessionMeta& m = s.meta;
+        // The simulator's sensor errors (truth), recovered by the wizard, are in meta.json.
+        const ui::VirtualSensorErrors truth = ui::virtualSensorErrors();
+        QVERIFY(m.margCalibration && m.margCalibration->magHardIronUT && m.margCalibration->magSoftIron &&
+                m.margCalibration->gyroBiasRadPerS);
+        const double hErr = (*m.margCalibration->magHardIronUT - truth.magHardIronUT).norm();
+        const double aErr = (*m.margCalibration->magSoftIron - truth.magSoftIronDistortion.inverse()).cwiseAbs().maxCoeff();
+        const double gErr = (*m.margCalibration->gyroBiasRadPerS - truth.gyroBiasRadPerS).norm();
+        qInfo("meta.json marg_calibration vs the simulator: hard iron %.3f uT, soft iron %.4f, gyro bias %.2e rad/s", hErr, aErr, gErr);
+        // Tolerances of the wizard's own test (derived there from the sensor noise).
+        QVERIFY2(hErr < 1.0, qPrintable(QStringLiteral("hard iron error %1 µT").arg(hErr)));
+        QVERIFY2(aErr < 0.02, qPrintable(QStringLiteral("soft iron error %1").arg(aErr)));
+        QVERIFY2(gErr < 0.005, qPrintable(QStringLiteral("gyro bias error %1 rad/s").arg(gErr)));
+        // The intervals are on the recording's clock, in the wizard's order, inside the streams.
+        QVERIFY(m.magRotation.has_value());
+        QVERIFY(m.magRotation->tEndS <= m.margDock.tStartS);
+        QVERIFY(m.margDock.durationS() >= 4.0 && m.referencePose.durationS() >= 3.0);
+        QVERIFY(m.margDock.tEndS <= m.referencePose.tStartS);
+        QVERIFY(m.margDock.tStartS >= s.shoulderMarg.front().t && m.referencePose.tEndS <= s.shoulderMarg.back().t);
+        // On the dock the recorded unit rests: the rate is the bias alone (within noise).
+        for (const auto& x : s.shoulderMarg)
+            if (x.t >= m.margDock.tStartS && x.t <= m.margDock.tEndS)
+                QVERIFY2((x.gyrRadPerS - truth.gyroBiasRadPerS).norm() < 0.05, "the dock interval holds motion");
+        QCOMPARE(m.upperArmLengthM, 0.31);
+        // The self-checks are stored with the (virtual) shoulder unit, and offered next time.
+        ui::SessionRunner next(&*clinic.repo);
+        next.start(shortPlan(clinic, 2));
+        QVERIFY(waitFor([&] { return next.phase() == SessionPhase::Calibrating || next.phase() == SessionPhase::Failed; }));
+        QVERIFY2(next.calibration() && next.calibration()->storedSelfChecksDate().has_value(), "no stored self-check offered");
+        QVERIFY(completeWizard(next, true));
+        const std::filesystem::path folder2(next.sessionFolder().toStdString());
+        next.abort();
+        const core::SessionMeta m2 = core::readSession(folder2).meta;
+        QVERIFY(!m2.magRotation.has_value());  // no turning this time
+        QVERIFY(m2.margCalibration && m2.margCalibration->magHardIronUT);
+        QVERIFY(m2.margCalibration->magHardIronUT->isApprox(*m.margCalibration->magHardIronUT, 1e-9));
+        QVERIFY(m2.margDock.tStartS != m.margDock.tStartS || m2.referencePose.tStartS != m.referencePose.tStartS ||
+                folder2 != folder);  // dock and reference pose were taken again
     }
 
     void aGyroscopeInDegreesPerSecondIsShownAsADeviceProblem() {
