@@ -180,7 +180,7 @@ void SessionDevicesTest::calibratedSessionOnTheEmulatorsWithTheWizard() {
         script->loopEnd = loopEnd;
         w->setStep(step);
         const double base = script->base;
-        QTest::qWaitFor([&] { return now() > base + 0.5; }, 20000);
+        QVERIFY(QTest::qWaitFor([&] { return now() > base + 0.5; }, 20000));
         w->restartStep();
     };
     const double dock0 = m.margDock.tStartS + 0.3, dock1 = m.margDock.tEndS - 0.05;
