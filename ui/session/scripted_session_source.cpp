@@ -87,7 +87,8 @@ void ScriptedSessionSource::onTick() {
     }
     const double dt = static_cast<double>(m_wall.nsecsElapsed()) * 1e-9 * m_speed;
     m_wall.restart();
-    double target = m_posS + std::min(dt, 0.5);
+    // A stalled event loop does not flood the consumers: at most 50 ms of wall time per tick.
+    double target = m_posS + std::min(dt, std::max(0.5, 0.05 * m_speed));
     const bool looping = m_loopEndS > m_loopStartS;
     while (m_running && !m_paused) {
         if (looping && target >= m_loopEndS) {

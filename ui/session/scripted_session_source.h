@@ -17,8 +17,8 @@
 // put simulator times (a trial's interval) on the output clock.
 //
 // Timing: a 10 ms timer advances the simulated position by the wall time
-// elapsed × speed (at most 0.5 s of simulated time per tick, so a stalled
-// event loop does not flood the consumers). Samples of the three streams leave
+// elapsed × speed (at most 50 ms of wall time × speed, ≥ 0.5 s, per tick, so a
+// stalled event loop does not flood the consumers). Samples of the three streams leave
 // merged in time order. pause() from inside a sample's handler takes effect
 // before the next sample. GUI thread.
 

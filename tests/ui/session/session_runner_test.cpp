@@ -62,7 +62,7 @@ ui::SessionPlan shortPlan(const Clinic& clinic, int movements) {
     plan.upperArmLengthM = 0.31;
     plan.forearmLengthM = 0.26;
     plan.movementsPerTrial = movements;
-    plan.speed = 40.0;
+    plan.speed = 100.0;  // counts bound the test (samples, steps), not the wall clock
     plan.sessionsDirectory = clinic.dir.filePath("sessions");
     plan.seed = 7;
     return plan;
@@ -255,8 +255,8 @@ private slots:
         const double off = runner.virtualClockOffsetS();
         const double end = runner.trials()[0].interval.tEndS;
         std::vector<double> expected, recorded;
-        // (0.05 s inside the ends: the CSV rounds times to the microsecond.)
-        const double from = trialStart + 0.05, to = end - 0.05;
+        // (Half a sample period off the ends: the CSV rounds the times.)
+        const double from = trialStart + 0.055, to = end - 0.055;  // between two 100 Hz samples
         for (const auto& r : v->session.robot)
             if (r.t + off >= from && r.t + off <= to) expected.push_back(r.t + off);
         for (const auto& r : s.robot)
