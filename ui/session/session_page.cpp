@@ -405,6 +405,12 @@ void SessionPage::onPhase(SessionPhase phase) {
     const bool summary = phase == SessionPhase::TrialSummary || phase == SessionPhase::Finished ||
                          phase == SessionPhase::Aborted || phase == SessionPhase::Analysing;
     m_body->setCurrentWidget(summary ? static_cast<QWidget*>(m_summary) : m_liveArea);
+    if (phase == SessionPhase::Calibrating) {
+        // The wizard shows its own meters and countdowns.
+        m_timeBar->setVisible(false);
+        m_stillness->setVisible(false);
+        m_stillLabel->setVisible(false);
+    }
     if (phase != SessionPhase::Calibrating && m_wizard) {
         m_wizard->hide();
         m_wizard->deleteLater();
