@@ -24,10 +24,16 @@
 #include "devices/shimmer/shimmer_emulator.h"
 #include "devices/shimmer/shimmer_emulator_pty.h"
 #include "ui/calibration/calibration_wizard_logic.h"
+#include "ui/session/session_page.h"
 #include "ui/session/session_runner.h"
 #include "widget_test_support.h"
 
+#include <QComboBox>
 #include <QElapsedTimer>
+#include <QHostInfo>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QWizard>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -273,6 +279,37 @@ void SessionDevicesTest::calibratedSessionOnTheEmulatorsWithTheWizard() {
     QVERIFY(next.pairing()->candidates().front().remembered);
     next.abort();
     QCOMPARE(next.phase(), SessionPhase::Aborted);
+
+    // The session page on paired devices: the remembered pairing of this
+    // workstation shown on the form, the robot endpoint proposed, and the
+    // wizard opened on its pairing page (English and Spanish screenshots).
+    db::SensorStore here(*database, actor);
+    for (const auto& pr : store.pairings(QStringLiteral("ws-test"))) here.pair(pr.sensor.id, QHostInfo::localHostName(), pr.bodySite);
+    for (const QString& lang : {QStringLiteral("en"), QStringLiteral("es")}) {
+        test::ScopedLanguage language(lang);
+        ui::SessionRunner shown(&repo);
+        ui::SessionPage page(shown);
+        page.setSessionsDirectory(plan.sessionsDirectory);
+        page.setPatient(patientId, QStringLiteral("Ana Núñez"), 0.31, 0.26, QStringLiteral("right"));
+        page.resize(900, 520);
+        page.show();
+        auto* source = page.findChild<QComboBox*>(QStringLiteral("setupSource"));
+        QVERIFY(source != nullptr);
+        source->setCurrentIndex(source->findData(static_cast<int>(ui::SessionSourceKind::Devices)));
+        auto* robotField = page.findChild<QLineEdit*>(QStringLiteral("setupRobot"));
+        QVERIFY(robotField && robotField->isVisible());
+        QCOMPARE(robotField->text(), plan.robotEndpoint);  // the remembered robot
+        QVERIFY(test::saveScreenshot(&page, QStringLiteral("session-setup-devices-") + lang).size() > 0);
+        QTest::mouseClick(page.findChild<QPushButton*>(QStringLiteral("setupStart")), Qt::LeftButton);
+        QCOMPARE(shown.phase(), SessionPhase::Calibrating);
+        auto* wizard = qobject_cast<QWizard*>(page.calibrationWizard());
+        QVERIFY(wizard != nullptr && wizard->isVisible());
+        QCOMPARE(shown.pairing()->assigned(ShimmerRole::Shoulder), margPty.devicePath());
+        QTest::qWait(50);
+        QVERIFY(test::saveScreenshot(wizard, QStringLiteral("session-devices-wizard-pairing-") + lang).size() > 0);
+        wizard->reject();  // Cancel: the session is aborted
+        QCOMPARE(shown.phase(), SessionPhase::Aborted);
+    }
 }
 
 ARMREHAB_WIDGET_QTEST_MAIN(SessionDevicesTest)
