@@ -439,7 +439,7 @@ void CalibrationWizardTest::wizardEndToEndOnTheEmulators() {
     armParams.batteryMilliVolt = 3810;
     margParams.seed = 22;
     devices::shimmer::ShimmerEmulator armEmu(armParams, scripted(armMotion)), margEmu(margParams, scripted(margMotion));
-    const double speed = 10.0;
+    const double speed = 20.0;  // emulated seconds per wall second (timing is checked on the emulated clock)
     QTemporaryDir dir;
     devices::shimmer::ShimmerEmulatorPty armPty(armEmu, speed), margPty(margEmu, speed);
     armPty.open(dir.filePath(QStringLiteral("rfcomm-arm")));
