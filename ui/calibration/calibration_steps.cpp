@@ -37,6 +37,7 @@ QString GyroBiasStep::tr(const char* t) { return QCoreApplication::translate("ar
 QString MagCalibrationStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::MagCalibrationStep", t); }
 QString DockStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::DockStep", t); }
 QString SegmentLengthStep::tr(const char* t) { return QCoreApplication::translate(kLenCtx, t); }
+QString AccSixPositionStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::AccSixPositionStep", t); }
 QString ReferencePoseStep::tr(const char* t) { return QCoreApplication::translate(kRefCtx, t); }
 
 // --- StillnessMeter -------------------------------------------------------------------
@@ -356,6 +357,110 @@ QString DockStep::message() const {
         return tr("Seat the shoulder sensor in the robot's dock and let go.");
     }
     return {};
+}
+
+// --- AccSixPositionStep -----------------------------------------------------------------
+AccSixPositionStep::AccSixPositionStep(const Params& p) : m_p(p), m_meter(p.still.windowS * 0.5, p.still.accTolMPerS2) {
+    requirePositive(p.holdS, "holdS");
+    requirePositive(p.gravityMPerS2, "gravityMPerS2");
+    reset();
+}
+
+void AccSixPositionStep::reset() {
+    m_meter.clear();
+    m_status = Status::Collecting;
+    m_faces = {};
+    m_holdFace = -1;
+    m_lastT = -1e300;
+    m_sum = Eigen::Vector3d::Zero();
+    m_n = 0;
+    m_offset = Eigen::Vector3d::Zero();
+    m_scale = Eigen::Vector3d::Ones();
+    m_residual = 0.0;
+    m_badAxis = -1;
+}
+
+int AccSixPositionStep::facesDone() const {
+    return static_cast<int>(std::count_if(m_faces.begin(), m_faces.end(), [](const auto& f) { return f.has_value(); }));
+}
+
+double AccSixPositionStep::holdRemainingS() const {
+    return m_holdFace < 0 ? m_p.holdS : std::max(0.0, m_p.holdS - (m_lastT - m_holdStartS));
+}
+
+QString AccSixPositionStep::faceName(int k) {
+    static const char* names[] = {"+x", "\u2212x", "+y", "\u2212y", "+z", "\u2212z"};
+    return k >= 0 && k < 6 ? QString::fromUtf8(names[k]) : QString();
+}
+
+void AccSixPositionStep::addAcc(double t, const Eigen::Vector3d& a) {
+    if (m_status != Status::Collecting || !finite(a) || !std::isfinite(t)) return;
+    m_lastT = t;
+    m_meter.add(t, a);
+    // The face up: the axis gravity lies along, if within the tilt limit.
+    Eigen::Index axis = 0;
+    a.cwiseAbs().maxCoeff(&axis);
+    const int face = static_cast<int>(2 * axis + (a[axis] >= 0.0 ? 0 : 1));
+    const double tilt = deg(angleBetween(a, (a[axis] >= 0.0 ? 1.0 : -1.0) * Eigen::Vector3d::Unit(axis)));
+    if (!m_meter.still() || tilt > m_p.maxTiltDeg) {
+        m_holdFace = -1;
+        return;
+    }
+    if (face != m_holdFace) {
+        m_holdFace = face;
+        m_holdStartS = t;
+        m_sum = Eigen::Vector3d::Zero();
+        m_n = 0;
+    }
+    m_sum += a;
+    ++m_n;
+    if (t - m_holdStartS >= m_p.holdS && !m_faces[static_cast<std::size_t>(face)]) {
+        m_faces[static_cast<std::size_t>(face)] = m_sum / static_cast<double>(m_n);
+        if (facesDone() == 6) finish();
+    }
+}
+
+void AccSixPositionStep::finish() {
+    const double g = m_p.gravityMPerS2;
+    for (int i = 0; i < 3; ++i) {
+        const double up = (*m_faces[static_cast<std::size_t>(2 * i)])[i], down = (*m_faces[static_cast<std::size_t>(2 * i + 1)])[i];
+        m_offset[i] = 0.5 * (up + down);
+        m_scale[i] = (up - down) / (2.0 * g);
+    }
+    double sq = 0.0;
+    for (const auto& f : m_faces) {
+        const Eigen::Vector3d c = (*f - m_offset).cwiseQuotient(m_scale);
+        sq += (c.norm() - g) * (c.norm() - g);
+    }
+    m_residual = std::sqrt(sq / 6.0);
+    m_status = Status::Done;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(m_scale[i] - 1.0) > m_p.maxScaleError || std::abs(m_offset[i]) > m_p.maxOffsetMPerS2) {
+            m_status = Status::Refused;
+            m_badAxis = i;
+            break;
+        }
+}
+
+QString AccSixPositionStep::message() const {
+    switch (m_status) {
+    case Status::Done:
+        return tr("Accelerometer checked: offsets %1, %2, %3 m/s², scales %4, %5, %6.")
+            .arg(m_offset.x(), 0, 'f', 3).arg(m_offset.y(), 0, 'f', 3).arg(m_offset.z(), 0, 'f', 3)
+            .arg(m_scale.x(), 0, 'f', 3).arg(m_scale.y(), 0, 'f', 3).arg(m_scale.z(), 0, 'f', 3);
+    case Status::Refused:
+        return tr("The accelerometer's %1 axis is off (offset %2 m/s², scale %3): the unit needs service; use another unit.")
+            .arg(QString(QChar(u'x' + m_badAxis)))
+            .arg(m_offset[m_badAxis], 0, 'f', 2)
+            .arg(m_scale[m_badAxis], 0, 'f', 3);
+    case Status::Collecting: break;
+    }
+    QStringList missing;
+    for (int k = 0; k < 6; ++k)
+        if (!faceDone(k)) missing << faceName(k);
+    if (m_holdFace >= 0 && !faceDone(m_holdFace))
+        return tr("Hold still with %1 up… (%2 s)").arg(faceName(m_holdFace)).arg(holdRemainingS(), 0, 'f', 1);
+    return tr("Lay the unit still on each face in turn; still to do: %1.").arg(missing.join(QStringLiteral(", ")));
 }
 
 // --- SegmentLengthStep -----------------------------------------------------------------

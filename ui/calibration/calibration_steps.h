@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <deque>
 #include <optional>
 #include <vector>
@@ -152,6 +153,64 @@ private:
     double m_firstT = -1.0, m_lastT = -1.0, m_lastEvalT = -1e300;
     std::vector<Eigen::Vector3d> m_display;  // raw readings, every few
     std::size_t m_seen = 0;
+};
+
+// ---------------------------------------------------------------------------
+/// Step 2c (optional): the accelerometer six-position check. The unit is laid
+/// still on each of its six faces in turn (+x, −x, +y, −y, +z, −z up, in any
+/// order); a face counts after holdS of stillness with gravity within
+/// maxTiltDeg of that axis. From the six means, per axis i:
+///   offset_i = (a_i(+i up) + a_i(−i up)) / 2,   scale_i = (a_i(+i up) − a_i(−i up)) / (2 g)
+/// (calibrated a = (raw − offset) / scale). Refused with the reason when an
+/// axis' scale is more than maxScaleError from 1 or an offset exceeds
+/// maxOffsetMPerS2: the unit needs service.
+class AccSixPositionStep {
+public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
+    struct Params {
+        double holdS = 1.5;
+        double gravityMPerS2 = 9.81;
+        double maxTiltDeg = 15.0;
+        double maxScaleError = 0.05;
+        double maxOffsetMPerS2 = 1.0;
+        StillnessParams still;
+    };
+    enum class Status { Collecting, Done, Refused };
+
+    AccSixPositionStep() : AccSixPositionStep(Params{}) {}
+    explicit AccSixPositionStep(const Params& p);
+    void reset();
+    void addAcc(double tS, const Eigen::Vector3d& accMPerS2);
+
+    [[nodiscard]] Status status() const { return m_status; }
+    /// Face k (0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z up) has its mean.
+    [[nodiscard]] bool faceDone(int k) const { return m_faces[static_cast<std::size_t>(k)].has_value(); }
+    [[nodiscard]] int facesDone() const;
+    /// The face being held now (−1: none, or moving).
+    [[nodiscard]] int holdingFace() const { return m_holdFace; }
+    [[nodiscard]] double holdRemainingS() const;
+    [[nodiscard]] const Eigen::Vector3d& offsetMPerS2() const { return m_offset; }
+    [[nodiscard]] const Eigen::Vector3d& scale() const { return m_scale; }
+    /// RMS over the six faces of |calibrated mean| − g, m/s² (the fit's quality).
+    [[nodiscard]] double residualMPerS2() const { return m_residual; }
+    [[nodiscard]] QString message() const;
+    /// "+x", "−y", … for face k.
+    static QString faceName(int k);
+
+private:
+    void finish();
+    Params m_p;
+    StillnessMeter m_meter;
+    Status m_status = Status::Collecting;
+    std::array<std::optional<Eigen::Vector3d>, 6> m_faces;
+    int m_holdFace = -1;
+    double m_holdStartS = 0.0, m_lastT = -1e300;
+    Eigen::Vector3d m_sum = Eigen::Vector3d::Zero();
+    std::size_t m_n = 0;
+    Eigen::Vector3d m_offset = Eigen::Vector3d::Zero(), m_scale = Eigen::Vector3d::Ones();
+    double m_residual = 0.0;
+    int m_badAxis = -1;
 };
 
 /// The unit's sensor calibration from the two self-checks (either may be absent).

@@ -499,9 +499,42 @@ public:
             row->addLayout(col, 1);
         }
         m_body->addLayout(row, 1);
+        // Before strapping: the optional six-position check of the upper-arm accelerometer.
+        m_accBox = new QGroupBox;
+        auto* ab = new QVBoxLayout(m_accBox);
+        auto* line = new QHBoxLayout;
+        m_accStart = new QPushButton;
+        m_accStart->setObjectName(QStringLiteral("accCheckStart"));
+        line->addWidget(m_accStart);
+        m_accFaces = new QLabel;
+        m_accFaces->setObjectName(QStringLiteral("accCheckFaces"));
+        line->addWidget(m_accFaces, 1);
+        ab->addLayout(line);
+        m_accMessage = wrapLabel();
+        ab->addWidget(m_accMessage);
+        m_body->addWidget(m_accBox);
+        connect(m_accStart, &QPushButton::clicked, this, [this] { m_logic.setAccCheckActive(!m_logic.accCheckActive()); });
+    }
+    void refresh() override {
+        const AccSixPositionStep& c = m_logic.accCheck();
+        QStringList faces;
+        for (int k = 0; k < 6; ++k)
+            faces << (c.faceDone(k) ? QStringLiteral("<b style='color:#1a7f37'>%1 \u2713</b>") : QStringLiteral("<span style='color:#888'>%1</span>"))
+                         .arg(AccSixPositionStep::faceName(k));
+        m_accFaces->setText(faces.join(QStringLiteral(" &nbsp; ")));
+        const bool started = m_logic.accCheckActive() || c.facesDone() > 0 || c.status() != AccSixPositionStep::Status::Collecting;
+        m_accMessage->setText(started ? c.message() : QString());
+        m_accMessage->setStyleSheet(c.status() == AccSixPositionStep::Status::Refused ? statusStyle(false)
+                                    : c.status() == AccSixPositionStep::Status::Done   ? statusStyle(true)
+                                                                                        : QString());
+        m_accStart->setText(m_logic.accCheckActive()
+                                ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Stop the check")
+                                : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Check the accelerometer"));
     }
     void retranslate() override {
         StepPage::retranslate();
+        m_accBox->setTitle(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard",
+                                                       "Before strapping (optional): upper-arm accelerometer on its six faces"));
         setSubTitle(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Strap each sensor as shown; the arrows are the accelerometer's axes."));
         m_heading[0]->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Upper-arm sensor (accelerometer)"));
         m_text[0]->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "On the lateral side of the upper arm, halfway between the acromion and the elbow, "
@@ -513,6 +546,9 @@ public:
 
 private:
     std::array<QLabel*, 2> m_heading{}, m_text{};
+    QGroupBox* m_accBox = nullptr;
+    QPushButton* m_accStart = nullptr;
+    QLabel *m_accFaces = nullptr, *m_accMessage = nullptr;
 };
 
 // --- 5. Segment lengths ---------------------------------------------------------------------

@@ -400,8 +400,22 @@ void CalibrationWizardLogic::touch() {
     emit changed();
 }
 
+void CalibrationWizardLogic::setAccCheckActive(bool on) {
+    m_accCheckOn = on;
+    if (on) m_accCheck.reset();
+    touch();
+}
+
 void CalibrationWizardLogic::addArmAcc(const core::AccSample& s) {
     m_lastArmT = s.t;
+    if (m_accCheckOn) {
+        const auto before = m_accCheck.facesDone();
+        m_accCheck.addAcc(s.t, s.accMPerS2);
+        if (m_accCheck.facesDone() != before || m_accCheck.status() != AccSixPositionStep::Status::Collecting) {
+            if (m_accCheck.status() != AccSixPositionStep::Status::Collecting) m_accCheckOn = false;
+            touch();
+        }
+    }
     if (s.t > m_newestT) {
         m_newestT = s.t;
         m_sinceNewest.restart();
@@ -542,6 +556,10 @@ CalibrationOutcome CalibrationWizardLogic::outcome() const {
     o.shoulderGravityMismatchDeg = m_margMismatch;
     o.upperArmLengthM = m_lengths.upperArmM();
     o.forearmLengthM = m_lengths.forearmM();
+    if (m_accCheck.status() == AccSixPositionStep::Status::Done) {
+        o.armAccOffsetMPerS2 = m_accCheck.offsetMPerS2();
+        o.armAccScale = m_accCheck.scale();
+    }
     const bool selfChecks = o.selfChecksReused || (m_gyroBias && m_magResult);
     o.complete = selfChecks && o.margDock && o.referencePose && m_lengths.check().empty();
     return o;

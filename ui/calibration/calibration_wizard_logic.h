@@ -77,6 +77,9 @@ struct CalibrationOutcome {
     std::optional<core::JointVector> referenceQRad;
     double armGravityMismatchDeg = 0.0, shoulderGravityMismatchDeg = 0.0;
     double upperArmLengthM = 0.0, forearmLengthM = 0.0;
+    /// The optional six-position check of the upper-arm accelerometer, when done
+    /// (stored per sensor as "acc_six_position"; meta.json has no field for it).
+    std::optional<Eigen::Vector3d> armAccOffsetMPerS2, armAccScale;
     /// meta with the wizard's parts applied (the rest kept).
     [[nodiscard]] core::SessionMeta applyTo(core::SessionMeta meta) const;
 };
@@ -189,6 +192,11 @@ public:
     DockStep& dock() { return m_dock; }
     SegmentLengthStep& lengths() { return m_lengths; }
     ReferencePoseStep& reference() { return m_reference; }
+    AccSixPositionStep& accCheck() { return m_accCheck; }
+    /// Starts (restarting it) or stops the optional six-position check of the
+    /// upper-arm accelerometer; while on, that unit's samples feed it.
+    void setAccCheckActive(bool on);
+    [[nodiscard]] bool accCheckActive() const { return m_accCheckOn; }
     [[nodiscard]] const CalibrationSetup& setup() const { return m_setup; }
 
     /// A goniometer posture for a patient who cannot hold q = 0 (rad); empty: q = 0.
@@ -236,6 +244,8 @@ private:
     DockStep m_dock;
     SegmentLengthStep m_lengths;
     ReferencePoseStep m_reference;
+    AccSixPositionStep m_accCheck;
+    bool m_accCheckOn = false;
     std::optional<core::JointVector> m_qRef;
     std::optional<core::MargCalibrationInfo> m_stored;
     std::optional<QDateTime> m_storedAt;

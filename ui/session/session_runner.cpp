@@ -18,6 +18,8 @@
 
 #include <QDir>
 #include <QHostInfo>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QFileInfo>
 #include <QLoggingCategory>
 
@@ -564,6 +566,14 @@ bool SessionRunner::acceptCalibration(QString* why) {
     try {
         if (m_shoulderSensorId && !o.selfChecksReused && o.magFit && o.gyroBiasRadPerS)
             m_store->addCalibration(*m_shoulderSensorId, QStringLiteral("marg_self_check"), m_wizard->selfCheckJson());
+        if (o.armAccOffsetMPerS2 && o.armAccScale && m_pairing) {
+            if (const auto id = m_pairing->sensorId(devices::ShimmerRole::UpperArm)) {
+                const auto vec = [](const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; };
+                m_store->addCalibration(*id, QStringLiteral("acc_six_position"),
+                                        QJsonObject{{QStringLiteral("acc_offset_m_s2"), vec(*o.armAccOffsetMPerS2)},
+                                                    {QStringLiteral("acc_scale"), vec(*o.armAccScale)}});
+            }
+        }
         db::Patient p = m_repository->patient(m_plan.patientId);
         if (p.upperArmLengthM != o.upperArmLengthM || p.forearmLengthM != o.forearmLengthM) {
             p.upperArmLengthM = o.upperArmLengthM;

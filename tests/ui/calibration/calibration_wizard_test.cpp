@@ -162,6 +162,7 @@ private slots:
     void segmentLengthsOutOfRangeOrDisagreeingWithTheRobot();
     void aUnitThatStopsAnsweringIsNamedAndTheStepResumes();
     void wizardEndToEndOnTheEmulators();
+    void accelerometerSixPositionCheckOnTheEmulator();
     void screenshotsOfEveryStepInEnglishAndSpanish();
 };
 
@@ -545,6 +546,82 @@ void CalibrationWizardTest::wizardEndToEndOnTheEmulators() {
     manager.stopAll();
 }
 
+void CalibrationWizardTest::accelerometerSixPositionCheckOnTheEmulator() {
+    // The upper-arm emulator is laid on its six faces in turn, 2.5 s each, with
+    // 0.5 s of handling between faces; its accelerometer has a known offset and
+    // scale error (the truth) on top of the emulator's own calibration, which
+    // the driver undoes.
+    const Eigen::Vector3d offset(0.18, -0.12, 0.25), scale(1.02, 0.985, 1.01);
+    const double g = 9.81, faceS = 2.5, moveS = 0.5;
+    const auto motion = [=](double tau) {
+        devices::shimmer::MotionSample m;
+        const int k = static_cast<int>(tau / (faceS + moveS)) % 6;
+        const double in = std::fmod(tau, faceS + moveS);
+        Eigen::Vector3d up = Eigen::Vector3d::Zero();
+        up[k / 2] = k % 2 == 0 ? 1.0 : -1.0;
+        // Handling: the unit is turned towards the next face.
+        if (in > faceS) up = (up + Eigen::Vector3d(0.5, 0.5, 0.5) * std::sin(M_PI * (in - faceS) / moveS)).normalized();
+        const Eigen::Vector3d raw = offset + scale.cwiseProduct(g * up);
+        m.accMPerS2 = {raw.x(), raw.y(), raw.z()};
+        return m;
+    };
+    devices::shimmer::EmulatorParams params;
+    params.seed = 41;
+    devices::shimmer::ShimmerEmulator emu(params, motion);
+    QTemporaryDir dir;
+    devices::shimmer::ShimmerEmulatorPty pty(emu, 20.0);
+    pty.open(dir.filePath(QStringLiteral("rfcomm-arm")));
+    devices::DeviceManager manager;
+    manager.setSessionClock([&] { return pty.trueTimeS(); });
+    PairingLogic pairing(manager);
+    pairing.addSerialPath(pty.devicePath());
+    CalibrationWizardLogic logic(setupFor(truth(), false));
+    int samples = 0;
+    QObject::connect(&manager, &devices::DeviceManager::sample, &logic,
+                     [&](devices::ShimmerRole role, const devices::ShimmerSample& x) {
+                         if (role != devices::ShimmerRole::UpperArm) return;
+                         ++samples;
+                         logic.addArmAcc({x.sessionTimeS, Eigen::Vector3d(x.value.accMPerS2[0], x.value.accMPerS2[1], x.value.accMPerS2[2])});
+                     });
+    devices::ShimmerConfig config;
+    config.role = devices::ShimmerRole::UpperArm;
+    manager.assign(devices::ShimmerRole::UpperArm, pty.devicePath(), config);
+    manager.startAll();
+    QVERIFY(QTest::qWaitFor([&] { return samples > 10; }, 20000));
+    logic.setStep(WizardStep::Placement);
+    logic.setAccCheckActive(true);
+    QVERIFY2(QTest::qWaitFor([&] { return logic.accCheck().status() != AccSixPositionStep::Status::Collecting; }, 60000),
+             qPrintable(logic.accCheck().message()));
+    QCOMPARE(logic.accCheck().status(), AccSixPositionStep::Status::Done);
+    QVERIFY(!logic.accCheckActive());
+    const CalibrationOutcome o = logic.outcome();
+    QVERIFY(o.armAccOffsetMPerS2 && o.armAccScale);
+    // Tolerance: the emulator quantises to its ADC step (±2 g on 12 bits:
+    // 4g/4096 ≈ 0.0096 m/s²) plus its own noise; a face's mean of n ≥ 60
+    // samples is good to a few steps at most; offset = mean of two faces,
+    // scale = their difference / 2g.
+    const double step = 4.0 * g / 4096.0;
+    const Eigen::Vector3d dOff = *o.armAccOffsetMPerS2 - offset;
+    const Eigen::Vector3d dScale = *o.armAccScale - scale;
+    qInfo("six-position check on the emulator: offset error %.4f m/s2, scale error %.5f, residual %.4f m/s2", dOff.cwiseAbs().maxCoeff(),
+          dScale.cwiseAbs().maxCoeff(), logic.accCheck().residualMPerS2());
+    QVERIFY2(dOff.cwiseAbs().maxCoeff() < 3.0 * step, qPrintable(QStringLiteral("offset error %1 m/s²").arg(dOff.cwiseAbs().maxCoeff())));
+    QVERIFY2(dScale.cwiseAbs().maxCoeff() < 3.0 * step / g, qPrintable(QStringLiteral("scale error %1").arg(dScale.cwiseAbs().maxCoeff())));
+    manager.stopAll();
+    // A unit whose z axis reads 8 % high is refused with the axis named.
+    AccSixPositionStep bad;
+    double t = 0.0;
+    for (int k = 0; k < 6; ++k) {
+        Eigen::Vector3d up = Eigen::Vector3d::Zero();
+        up[k / 2] = k % 2 == 0 ? 1.0 : -1.0;
+        const Eigen::Vector3d a = Eigen::Vector3d(1.0, 1.0, 1.08).cwiseProduct(g * up);
+        for (int i = 0; i < 250; ++i) bad.addAcc(t += 0.01, a);
+        for (int i = 0; i < 30; ++i) bad.addAcc(t += 0.01, Eigen::Vector3d(3.0, 3.0, 3.0) * std::sin(i * 0.3));
+    }
+    QCOMPARE(bad.status(), AccSixPositionStep::Status::Refused);
+    QVERIFY2(bad.message().contains(QStringLiteral("z axis")), qPrintable(bad.message()));
+}
+
 void CalibrationWizardTest::screenshotsOfEveryStepInEnglishAndSpanish() {
     const Truth& t = truth();
     for (const QString& lang : {QStringLiteral("en"), QStringLiteral("es")}) {
@@ -575,7 +652,16 @@ void CalibrationWizardTest::screenshotsOfEveryStepInEnglishAndSpanish() {
         shot(WizardStep::GyroBias, QStringLiteral("2-gyroscope"), t.rotEnd + 0.2, t.rotEnd + 2.0);
         shot(WizardStep::MagCalibration, QStringLiteral("3-magnetometer"), 0.0, 9.0);
         shot(WizardStep::Dock, QStringLiteral("4-dock"), t.rotEnd + 0.2, t.rotEnd + 3.0);
+        // The placement page with the optional six-position check under way: +x and −y done, +z being held.
+        logic.setAccCheckActive(true);
+        {
+            double ta = 0.0;
+            for (const Eigen::Vector3d& up : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1)})
+                for (int i = 0; i < (up.z() > 0 ? 120 : 260); ++i) logic.addArmAcc({ta += 0.01, 9.81 * up});
+        }
         shot(WizardStep::Placement, QStringLiteral("5-placement"), 0, 0);
+        QCOMPARE(logic.accCheck().facesDone(), 2);
+        logic.setAccCheckActive(false);
         logic.setSegmentLengths(0.50, 0.25);
         shot(WizardStep::SegmentLengths, QStringLiteral("6-lengths"), 0, 0);
         logic.setSegmentLengths(t.scenario.upperArmLengthM, t.scenario.forearmLengthM);
