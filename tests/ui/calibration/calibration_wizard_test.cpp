@@ -16,6 +16,7 @@
 #include "widget_test_support.h"
 
 #include <QAbstractButton>
+#include <QLabel>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -158,6 +159,7 @@ private slots:
     void storedSelfChecksRoundTripAndCanBeReused();
     void referencePoseFailsWhenTheArmMoves();
     void referencePoseSaysTheSensorsLookSwapped();
+    void aRefusalFollowsALanguageSwitch();
     void magnetometerRefusesTooLittleCoverageAndAPlanarTurn();
     void segmentLengthsOutOfRangeOrDisagreeingWithTheRobot();
     void aUnitThatStopsAnsweringIsNamedAndTheStepResumes();
@@ -279,6 +281,41 @@ void CalibrationWizardTest::referencePoseFailsWhenTheArmMoves() {
     QVERIFY2(logic.reference().message().contains(QStringLiteral("hold still for 3 s")), qPrintable(logic.reference().message()));
     QVERIFY(!logic.canAdvance());
     QVERIFY(!logic.outcome().referencePose.has_value());
+}
+
+void CalibrationWizardTest::aRefusalFollowsALanguageSwitch() {
+    // The patient moves during the hold while the application is in English;
+    // the therapist then switches to Spanish: the refusal shown on the page is
+    // the Spanish of translations/armrehab_es.ts (it was translated when
+    // computed, and stayed English, before messages kept their source text).
+    const Truth& t = truth();
+    CalibrationWizardLogic logic(setupFor(t));
+    logic.setClock([] { return -1e9; });
+    CalibrationWizard wizard(logic, nullptr);
+    wizard.setStartId(static_cast<int>(WizardStep::ReferencePose));
+    wizard.show();
+    wizard.restart();
+    const double moveAt = t.refStart + 2.5;
+    Feed f;
+    f.margMap = [&](core::MargSample& s) {
+        if (s.t > moveAt && s.t < moveAt + 0.5) s.gyrRadPerS += Eigen::Vector3d(0.0, 0.4, 0.0);
+    };
+    feed(logic, t.out.session, t.refStart, t.refEnd, f);
+    QCOMPARE(logic.reference().reason(), ReferencePoseStep::Reason::Moved);
+    const auto shown = [&](const QString& text) {
+        for (const QLabel* l : wizard.currentPage()->findChildren<QLabel*>())
+            if (l->text() == text) return true;
+        return false;
+    };
+    QVERIFY(QTest::qWaitFor([&] { return shown(QStringLiteral("The arm moved: hold still for 3 s.")); }, 5000));
+    {
+        test::ScopedLanguage spanish(QStringLiteral("es"));
+        QCOMPARE(logic.reference().message(), QStringLiteral("El brazo se ha movido: manténgalo quieto durante 3 s."));
+        QVERIFY2(QTest::qWaitFor([&] { return shown(QStringLiteral("El brazo se ha movido: manténgalo quieto durante 3 s.")); }, 5000),
+                 "the page still shows the English refusal after the switch");
+        QVERIFY(logic.blockingReason().startsWith(QStringLiteral("El brazo")));
+    }
+    QCOMPARE(logic.reference().message(), QStringLiteral("The arm moved: hold still for 3 s."));
 }
 
 void CalibrationWizardTest::referencePoseSaysTheSensorsLookSwapped() {
