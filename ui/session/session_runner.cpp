@@ -209,6 +209,7 @@ void SessionRunner::start(const SessionPlan& plan) {
     m_nominal.reset();
     m_calibrationSamples = {};
     m_wizardCalibrated = false;
+    m_autoCalibrate = false;
     m_trialOffsetS = 0.0;
     m_shoulderSensorId.reset();
     m_plan = plan;
@@ -605,6 +606,30 @@ bool SessionRunner::acceptCalibration(QString* why) {
     return true;
 }
 
+void SessionRunner::calibrateAutomatically() {
+    const bool early = m_phase == SessionPhase::Preparing || m_phase == SessionPhase::Calibrating;
+    if (!early || m_plan.source != SessionSourceKind::VirtualPatient) return;
+    m_autoCalibrate = true;
+    m_autoStepStartS = m_lastSampleS;
+}
+
+void SessionRunner::autoCalibrationTick() {
+    using calibration::WizardStep;
+    const WizardStep step = m_wizard->step();
+    if (step == WizardStep::Summary) {
+        m_autoCalibrate = false;
+        QString why;
+        if (!acceptCalibration(&why)) fail(why);
+        return;
+    }
+    const double dwell = step == WizardStep::MagCalibration && !m_wizard->usingStoredSelfChecks() ? 20.0
+                         : step == WizardStep::Placement                                       ? 4.5
+                                                                                               : 0.0;
+    if (!m_wizard->canAdvance() || m_lastSampleS < m_autoStepStartS + dwell) return;
+    m_autoStepStartS = m_lastSampleS;
+    m_wizard->setStep(static_cast<WizardStep>(static_cast<int>(step) + 1));
+}
+
 void SessionRunner::startLiveFeed() {
     m_feed = new LiveFeed(*m_source, this);
     connect(m_feed, &LiveFeed::frameReady, this, [this](const ArmFrame& frame) {
@@ -770,6 +795,8 @@ void SessionRunner::onTick() {
         return;
     }
     if (m_phase == SessionPhase::Calibrating) {
+        if (m_autoCalibrate) autoCalibrationTick();
+        if (m_phase != SessionPhase::Calibrating) return;
         m_progress.sessionTimeS = m_lastSampleS;
         emit progressChanged(m_progress);
         return;

@@ -251,6 +251,12 @@ public slots:
     /// false with the reason (the step that is missing, a file that cannot be
     /// written) and stays in Calibrating.
     bool acceptCalibration(QString* why = nullptr);
+    /// Virtual patient: the runner plays the therapist too and goes through the
+    /// wizard by itself (each step left as soon as it may: the magnetometer
+    /// after a whole turn, the placement after the carry), then accepts — for
+    /// benchmarks and demos (call after start(), while preparing or calibrating).
+    /// An open wizard widget is closed when it accepts.
+    void calibrateAutomatically();
 
     /// What a therapist reads for the live input checks' flags (core::InputFlags):
     /// one sentence per problem, naming the sensor and what to do; empty for 0.
@@ -332,6 +338,9 @@ private:
     std::optional<core::SessionMeta> m_nominal;       ///< before the wizard's outcome
     core::SessionData m_calibrationSamples;           ///< what the wizard saw, for the live reconstruction
     bool m_wizardCalibrated = false;
+    bool m_autoCalibrate = false;
+    double m_autoStepStartS = 0.0;
+    void autoCalibrationTick();
     double m_trialOffsetS = 0.0;
     std::optional<qint64> m_shoulderSensorId;
     LiveFeed* m_feed = nullptr;

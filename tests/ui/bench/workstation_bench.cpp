@@ -176,6 +176,7 @@ int main(int argc, char** argv) {
     if (options.scale > 0.0) view->setRenderScale(options.scale);
 
     start->click();
+    runner->calibrateAutomatically();  // the virtual patient's calibration wizard, walked by the runner
     const auto failed = [&] { return runner->phase() == ui::SessionPhase::Failed; };
     if (!waitUntil([&] { return runner->phase() == ui::SessionPhase::ReadyForTrial || failed(); }, 300.0) ||
         failed()) {

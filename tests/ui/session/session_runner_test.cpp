@@ -230,7 +230,10 @@ private slots:
         Clinic clinic;
         ui::SessionRunner runner(&*clinic.repo);
         runner.start(shortPlan(clinic, 6));
-        QVERIFY(completeWizard(runner));
+        runner.calibrateAutomatically();  // the runner walks the wizard itself (benchmarks, demos)
+        QVERIFY2(waitFor([&] { return runner.phase() == SessionPhase::ReadyForTrial || runner.phase() == SessionPhase::Failed; }),
+                 qPrintable(runner.lastProblem()));
+        QVERIFY(runner.calibratedByWizard());
         runner.startTrial();
         const double trialStart = runner.trials()[0].interval.tStartS;
         QVERIFY(waitFor([&] { return runner.progress().sessionTimeS > trialStart + 5.0; }));
