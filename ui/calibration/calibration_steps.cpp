@@ -13,7 +13,8 @@
 namespace armrehab::ui::calibration {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("armrehab::ui::calibration::Steps", text); }
+constexpr const char* kRefCtx = "armrehab::ui::calibration::ReferencePoseStep";
+constexpr const char* kLenCtx = "armrehab::ui::calibration::SegmentLengthStep";
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
@@ -31,6 +32,13 @@ void requirePositive(double v, const char* name) {
 }
 
 }  // namespace
+
+QString GyroBiasStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::GyroBiasStep", t); }
+QString MagCalibrationStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::MagCalibrationStep", t); }
+QString DockStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::DockStep", t); }
+QString SegmentLengthStep::tr(const char* t) { return QCoreApplication::translate(kLenCtx, t); }
+QString AccSixPositionStep::tr(const char* t) { return QCoreApplication::translate("armrehab::ui::calibration::AccSixPositionStep", t); }
+QString ReferencePoseStep::tr(const char* t) { return QCoreApplication::translate(kRefCtx, t); }
 
 // --- StillnessMeter -------------------------------------------------------------------
 void StillnessMeter::add(double t, const Eigen::Vector3d& v) {
@@ -351,6 +359,110 @@ QString DockStep::message() const {
     return {};
 }
 
+// --- AccSixPositionStep -----------------------------------------------------------------
+AccSixPositionStep::AccSixPositionStep(const Params& p) : m_p(p), m_meter(p.still.windowS * 0.5, p.still.accTolMPerS2) {
+    requirePositive(p.holdS, "holdS");
+    requirePositive(p.gravityMPerS2, "gravityMPerS2");
+    reset();
+}
+
+void AccSixPositionStep::reset() {
+    m_meter.clear();
+    m_status = Status::Collecting;
+    m_faces = {};
+    m_holdFace = -1;
+    m_lastT = -1e300;
+    m_sum = Eigen::Vector3d::Zero();
+    m_n = 0;
+    m_offset = Eigen::Vector3d::Zero();
+    m_scale = Eigen::Vector3d::Ones();
+    m_residual = 0.0;
+    m_badAxis = -1;
+}
+
+int AccSixPositionStep::facesDone() const {
+    return static_cast<int>(std::count_if(m_faces.begin(), m_faces.end(), [](const auto& f) { return f.has_value(); }));
+}
+
+double AccSixPositionStep::holdRemainingS() const {
+    return m_holdFace < 0 ? m_p.holdS : std::max(0.0, m_p.holdS - (m_lastT - m_holdStartS));
+}
+
+QString AccSixPositionStep::faceName(int k) {
+    static const char* names[] = {"+x", "\u2212x", "+y", "\u2212y", "+z", "\u2212z"};
+    return k >= 0 && k < 6 ? QString::fromUtf8(names[k]) : QString();
+}
+
+void AccSixPositionStep::addAcc(double t, const Eigen::Vector3d& a) {
+    if (m_status != Status::Collecting || !finite(a) || !std::isfinite(t)) return;
+    m_lastT = t;
+    m_meter.add(t, a);
+    // The face up: the axis gravity lies along, if within the tilt limit.
+    Eigen::Index axis = 0;
+    a.cwiseAbs().maxCoeff(&axis);
+    const int face = static_cast<int>(2 * axis + (a[axis] >= 0.0 ? 0 : 1));
+    const double tilt = deg(angleBetween(a, (a[axis] >= 0.0 ? 1.0 : -1.0) * Eigen::Vector3d::Unit(axis)));
+    if (!m_meter.still() || tilt > m_p.maxTiltDeg) {
+        m_holdFace = -1;
+        return;
+    }
+    if (face != m_holdFace) {
+        m_holdFace = face;
+        m_holdStartS = t;
+        m_sum = Eigen::Vector3d::Zero();
+        m_n = 0;
+    }
+    m_sum += a;
+    ++m_n;
+    if (t - m_holdStartS >= m_p.holdS && !m_faces[static_cast<std::size_t>(face)]) {
+        m_faces[static_cast<std::size_t>(face)] = m_sum / static_cast<double>(m_n);
+        if (facesDone() == 6) finish();
+    }
+}
+
+void AccSixPositionStep::finish() {
+    const double g = m_p.gravityMPerS2;
+    for (int i = 0; i < 3; ++i) {
+        const double up = (*m_faces[static_cast<std::size_t>(2 * i)])[i], down = (*m_faces[static_cast<std::size_t>(2 * i + 1)])[i];
+        m_offset[i] = 0.5 * (up + down);
+        m_scale[i] = (up - down) / (2.0 * g);
+    }
+    double sq = 0.0;
+    for (const auto& f : m_faces) {
+        const Eigen::Vector3d c = (*f - m_offset).cwiseQuotient(m_scale);
+        sq += (c.norm() - g) * (c.norm() - g);
+    }
+    m_residual = std::sqrt(sq / 6.0);
+    m_status = Status::Done;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(m_scale[i] - 1.0) > m_p.maxScaleError || std::abs(m_offset[i]) > m_p.maxOffsetMPerS2) {
+            m_status = Status::Refused;
+            m_badAxis = i;
+            break;
+        }
+}
+
+QString AccSixPositionStep::message() const {
+    switch (m_status) {
+    case Status::Done:
+        return tr("Accelerometer checked: offsets %1, %2, %3 m/s², scales %4, %5, %6.")
+            .arg(m_offset.x(), 0, 'f', 3).arg(m_offset.y(), 0, 'f', 3).arg(m_offset.z(), 0, 'f', 3)
+            .arg(m_scale.x(), 0, 'f', 3).arg(m_scale.y(), 0, 'f', 3).arg(m_scale.z(), 0, 'f', 3);
+    case Status::Refused:
+        return tr("The accelerometer's %1 axis is off (offset %2 m/s², scale %3): the unit needs service; use another unit.")
+            .arg(QString(QChar(u'x' + m_badAxis)))
+            .arg(m_offset[m_badAxis], 0, 'f', 2)
+            .arg(m_scale[m_badAxis], 0, 'f', 3);
+    case Status::Collecting: break;
+    }
+    QStringList missing;
+    for (int k = 0; k < 6; ++k)
+        if (!faceDone(k)) missing << faceName(k);
+    if (m_holdFace >= 0 && !faceDone(m_holdFace))
+        return tr("Hold still with %1 up… (%2 s)").arg(faceName(m_holdFace)).arg(holdRemainingS(), 0, 'f', 1);
+    return tr("Lay the unit still on each face in turn; still to do: %1.").arg(missing.join(QStringLiteral(", ")));
+}
+
 // --- SegmentLengthStep -----------------------------------------------------------------
 void SegmentLengthStep::setPrevious(std::optional<double> upperArmM, std::optional<double> forearmM) {
     m_prevUpper = upperArmM;
@@ -367,7 +479,7 @@ void SegmentLengthStep::addRobot(const core::RobotSample& s) {
 
 bool SegmentLengthStep::captureLandmark(Landmark which) {
     if (m_robot.size() < 3) {
-        m_captureMessage = tr("No handle position from the robot: check that the robot is connected.");
+        m_captureMessage = TrMessage(kLenCtx, QT_TR_NOOP("No handle position from the robot: check that the robot is connected."));
         return false;
     }
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -377,12 +489,12 @@ bool SegmentLengthStep::captureLandmark(Landmark which) {
     for (const auto& s : m_robot) sq += (s.p_r_ee - mean).squaredNorm();
     const double spread = std::sqrt(sq / static_cast<double>(m_robot.size()));
     if (spread > m_p.captureMaxSpreadM) {
-        m_captureMessage = tr("The handle moved (%1 mm): hold its tip on the landmark and press again.")
-                               .arg(1000.0 * spread, 0, 'f', 0);
+        m_captureMessage = TrMessage(kLenCtx, QT_TR_NOOP("The handle moved (%1 mm): hold its tip on the landmark and press again."))
+                               .arg(1000.0 * spread, 0);
         return false;
     }
     m_landmarks[static_cast<std::size_t>(which)] = mean;
-    m_captureMessage.clear();
+    m_captureMessage = {};
     return true;
 }
 
@@ -451,7 +563,7 @@ void ReferencePoseStep::reset() {
     m_handle.clear();
     m_status = Status::WaitingForStillness;
     m_reason = Reason::None;
-    m_message.clear();
+    m_message = TrMessage(kRefCtx, QT_TR_NOOP("Bring the arm into the reference posture and keep still."));
     m_firstT = -1.0;
     m_lastT = -1e300;
     m_armSum = m_margSum = m_handleSum = Eigen::Vector3d::Zero();
@@ -490,7 +602,7 @@ std::optional<core::TimeInterval> ReferencePoseStep::interval() const {
     return core::TimeInterval{m_holdStartS, m_endS};
 }
 
-void ReferencePoseStep::fail(Reason r, QString msg) {
+void ReferencePoseStep::fail(Reason r, TrMessage msg) {
     m_status = Status::Failed;
     m_reason = r;
     m_message = std::move(msg);
@@ -531,19 +643,19 @@ void ReferencePoseStep::addMarg(const core::MargSample& raw) {
             m_holdStartS = s.t;
             m_armSum = m_margSum = m_handleSum = Eigen::Vector3d::Zero();
             m_armN = m_margN = m_handleN = 0;
-            m_message = tr("Hold still…");
+            m_message = TrMessage(kRefCtx, QT_TR_NOOP("Hold still…"));
         } else if (s.t - m_firstT > m_p.settleMaxS) {
             fail(Reason::NeverStill,
-                 tr("The patient did not keep still: support the arm in the reference posture, wait until the "
-                    "meter is green and start again."));
+                 TrMessage(kRefCtx, QT_TR_NOOP("The patient did not keep still: support the arm in the reference posture, wait until the "
+                    "meter is green and start again.")));
         } else {
-            m_message = tr("Bring the arm into the reference posture and keep still.");
+            m_message = TrMessage(kRefCtx, QT_TR_NOOP("Bring the arm into the reference posture and keep still."));
         }
         return;
     }
     // Holding.
     if (!still && stillnessLevel() > 1.0) {
-        fail(Reason::Moved, tr("The arm moved: hold still for %1 s.").arg(m_p.holdS, 0, 'f', 0));
+        fail(Reason::Moved, TrMessage(kRefCtx, QT_TR_NOOP("The arm moved: hold still for %1 s.")).arg(m_p.holdS, 0));
         return;
     }
     m_margSum += s.accMPerS2;
@@ -556,8 +668,11 @@ void ReferencePoseStep::addMarg(const core::MargSample& raw) {
 
 void ReferencePoseStep::evaluate() {
     if (m_armN < 10 || m_margN < 10 || (m_p.requireRobot && m_handleN < 10)) {
-        const QString which = m_armN < 10 ? tr("upper-arm sensor") : m_margN < 10 ? tr("shoulder sensor") : tr("robot");
-        fail(Reason::MissingStream, tr("No data from the %1 during the hold: check its link and start again.").arg(which));
+        const TrMessage which = m_armN < 10   ? TrMessage(kRefCtx, QT_TR_NOOP("upper-arm sensor"))
+                                : m_margN < 10 ? TrMessage(kRefCtx, QT_TR_NOOP("shoulder sensor"))
+                                               : TrMessage(kRefCtx, QT_TR_NOOP("robot"));
+        fail(Reason::MissingStream,
+             TrMessage(kRefCtx, QT_TR_NOOP("No data from the %1 during the hold: check its link and start again.")).arg(which));
         return;
     }
     const Eigen::Vector3d arm = m_armSum / static_cast<double>(m_armN);
@@ -571,23 +686,23 @@ void ReferencePoseStep::evaluate() {
         const double armAsMarg = deg(angleBetween(arm, margUp)), margAsArm = deg(angleBetween(marg, armUp));
         if (armAsMarg <= tol && margAsArm <= tol) {
             fail(Reason::SensorsSwapped,
-                 tr("The sensors look swapped: the unit paired as upper-arm sensor is on the shoulder. Swap the "
-                    "two units (use the blink test) and start again."));
+                 TrMessage(kRefCtx, QT_TR_NOOP("The sensors look swapped: the unit paired as upper-arm sensor is on the shoulder. Swap the "
+                    "two units (use the blink test) and start again.")));
             return;
         }
         if (armBad) {
             fail(Reason::ArmSensorMounting,
-                 tr("The upper-arm sensor's gravity is %1° from the expected direction (at most %2°): strap it as "
-                    "in the picture, or the arm is not in the reference posture.")
-                     .arg(m_armMismatchDeg, 0, 'f', 0)
-                     .arg(tol, 0, 'f', 0));
+                 TrMessage(kRefCtx, QT_TR_NOOP("The upper-arm sensor's gravity is %1° from the expected direction (at most %2°): strap it as "
+                    "in the picture, or the arm is not in the reference posture."))
+                     .arg(m_armMismatchDeg, 0)
+                     .arg(tol, 0));
             return;
         }
         fail(Reason::ShoulderSensorMounting,
-             tr("The shoulder sensor's gravity is %1° from the expected direction (at most %2°): place it flat on "
-                "the acromion as in the picture and sit the patient upright.")
-                 .arg(m_margMismatchDeg, 0, 'f', 0)
-                 .arg(tol, 0, 'f', 0));
+             TrMessage(kRefCtx, QT_TR_NOOP("The shoulder sensor's gravity is %1° from the expected direction (at most %2°): place it flat on "
+                "the acromion as in the picture and sit the patient upright."))
+                 .arg(m_margMismatchDeg, 0)
+                 .arg(tol, 0));
         return;
     }
     if (m_p.requireRobot) {
@@ -600,17 +715,17 @@ void ReferencePoseStep::evaluate() {
         const double above = m_shoulder_r.z() - T_r_ee.translation().z();
         if (above < m_p.minShoulderAboveHandleM || above > m_p.maxShoulderAboveHandleM) {
             fail(Reason::ShoulderImplausible,
-                 tr("With these segment lengths the shoulder would be %1 cm above the handle (expected %2–%3 cm): "
-                    "check the lengths and the posture.")
-                     .arg(100.0 * above, 0, 'f', 0)
-                     .arg(100.0 * m_p.minShoulderAboveHandleM, 0, 'f', 0)
-                     .arg(100.0 * m_p.maxShoulderAboveHandleM, 0, 'f', 0));
+                 TrMessage(kRefCtx, QT_TR_NOOP("With these segment lengths the shoulder would be %1 cm above the handle (expected %2–%3 cm): "
+                    "check the lengths and the posture."))
+                     .arg(100.0 * above, 0)
+                     .arg(100.0 * m_p.minShoulderAboveHandleM, 0)
+                     .arg(100.0 * m_p.maxShoulderAboveHandleM, 0));
             return;
         }
     }
     m_status = Status::Passed;
     m_reason = Reason::None;
-    m_message = tr("Reference pose accepted.");
+    m_message = TrMessage(kRefCtx, QT_TR_NOOP("Reference pose accepted."));
 }
 
 }  // namespace armrehab::ui::calibration

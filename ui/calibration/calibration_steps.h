@@ -9,8 +9,10 @@
 // The steps never throw per sample (a non-finite sample is ignored); invalid
 // parameters throw std::invalid_argument ("expected X, got Y") at set-up.
 //
-// Messages are translated with QCoreApplication::translate (context
-// "armrehab::ui::calibration::Steps"); the reason codes are stable for tests.
+// Messages are translated when they are read (message(), captureMessage(),
+// Finding::text()), in each class's context ("armrehab::ui::calibration::
+// ReferencePoseStep", …), so they follow a language switch; the reason codes
+// are stable for tests.
 
 #include "core/orientation/marg_calibration.h"
 #include "core/orientation/shoulder_marg_filter.h"
@@ -19,9 +21,12 @@
 
 #include <QString>
 
+#include "ui/calibration/tr_message.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <deque>
 #include <optional>
 #include <vector>
@@ -63,6 +68,8 @@ private:
 /// the countdown. A gap in the stream longer than maxGapS restarts it too.
 class GyroBiasStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double holdS = 3.0;                 ///< countdown, s
         double maxBiasRadPerS = 0.1;        ///< larger: the unit was turning slowly, or is faulty
@@ -112,6 +119,8 @@ private:
 /// field implausible for the Earth).
 class MagCalibrationStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         core::MagEllipsoidFit::Params fit;
         double refreshS = 0.25;  ///< the fit is re-evaluated at most this often (sample time)
@@ -146,6 +155,64 @@ private:
     std::size_t m_seen = 0;
 };
 
+// ---------------------------------------------------------------------------
+/// Step 2c (optional): the accelerometer six-position check. The unit is laid
+/// still on each of its six faces in turn (+x, −x, +y, −y, +z, −z up, in any
+/// order); a face counts after holdS of stillness with gravity within
+/// maxTiltDeg of that axis. From the six means, per axis i:
+///   offset_i = (a_i(+i up) + a_i(−i up)) / 2,   scale_i = (a_i(+i up) − a_i(−i up)) / (2 g)
+/// (calibrated a = (raw − offset) / scale). Refused with the reason when an
+/// axis' scale is more than maxScaleError from 1 or an offset exceeds
+/// maxOffsetMPerS2: the unit needs service.
+class AccSixPositionStep {
+public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
+    struct Params {
+        double holdS = 1.5;
+        double gravityMPerS2 = 9.81;
+        double maxTiltDeg = 15.0;
+        double maxScaleError = 0.05;
+        double maxOffsetMPerS2 = 1.0;
+        StillnessParams still;
+    };
+    enum class Status { Collecting, Done, Refused };
+
+    AccSixPositionStep() : AccSixPositionStep(Params{}) {}
+    explicit AccSixPositionStep(const Params& p);
+    void reset();
+    void addAcc(double tS, const Eigen::Vector3d& accMPerS2);
+
+    [[nodiscard]] Status status() const { return m_status; }
+    /// Face k (0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z up) has its mean.
+    [[nodiscard]] bool faceDone(int k) const { return m_faces[static_cast<std::size_t>(k)].has_value(); }
+    [[nodiscard]] int facesDone() const;
+    /// The face being held now (−1: none, or moving).
+    [[nodiscard]] int holdingFace() const { return m_holdFace; }
+    [[nodiscard]] double holdRemainingS() const;
+    [[nodiscard]] const Eigen::Vector3d& offsetMPerS2() const { return m_offset; }
+    [[nodiscard]] const Eigen::Vector3d& scale() const { return m_scale; }
+    /// RMS over the six faces of |calibrated mean| − g, m/s² (the fit's quality).
+    [[nodiscard]] double residualMPerS2() const { return m_residual; }
+    [[nodiscard]] QString message() const;
+    /// "+x", "−y", … for face k.
+    static QString faceName(int k);
+
+private:
+    void finish();
+    Params m_p;
+    StillnessMeter m_meter;
+    Status m_status = Status::Collecting;
+    std::array<std::optional<Eigen::Vector3d>, 6> m_faces;
+    int m_holdFace = -1;
+    double m_holdStartS = 0.0, m_lastT = -1e300;
+    Eigen::Vector3d m_sum = Eigen::Vector3d::Zero();
+    std::size_t m_n = 0;
+    Eigen::Vector3d m_offset = Eigen::Vector3d::Zero(), m_scale = Eigen::Vector3d::Ones();
+    double m_residual = 0.0;
+    int m_badAxis = -1;
+};
+
 /// The unit's sensor calibration from the two self-checks (either may be absent).
 core::MargCalibrationInfo toMargCalibrationInfo(const std::optional<core::MagCalibrationResult>& mag,
                                                 const std::optional<Eigen::Vector3d>& gyroBias);
@@ -159,6 +226,8 @@ core::MargSample applyCalibration(const core::MargCalibrationInfo& cal, const co
 /// least minS of stillness. Motion restarts the dock.
 class DockStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double minS = 4.0;                ///< the filter's running means need a few seconds
         double maxDriftDegPerS = 0.3;     ///< converged residual
@@ -205,6 +274,8 @@ private:
 /// the robot: the handle's tip touched to the three landmarks in turn.
 class SegmentLengthStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double upperArmMinM = 0.20, upperArmMaxM = 0.42;
         double forearmMinM = 0.16, forearmMaxM = 0.34;
@@ -238,7 +309,7 @@ public:
     [[nodiscard]] std::optional<Eigen::Vector3d> landmark(Landmark which) const { return m_landmarks[static_cast<std::size_t>(which)]; }
     [[nodiscard]] std::optional<double> robotUpperArmM() const;
     [[nodiscard]] std::optional<double> robotForearmM() const;
-    [[nodiscard]] QString captureMessage() const { return m_captureMessage; }
+    [[nodiscard]] QString captureMessage() const { return m_captureMessage.text(); }
 
     /// Every problem found (empty: accepted).
     [[nodiscard]] std::vector<Finding> check() const;
@@ -250,7 +321,7 @@ private:
     std::optional<double> m_prevUpper, m_prevFore;
     std::deque<core::RobotSample> m_robot;
     std::array<std::optional<Eigen::Vector3d>, 3> m_landmarks;
-    QString m_captureMessage;
+    TrMessage m_captureMessage;
 };
 
 // ---------------------------------------------------------------------------
@@ -265,6 +336,8 @@ private:
 ///    plausible height and within reach.
 class ReferencePoseStep {
 public:
+    /// Translated in this class's context (as lupdate files its strings).
+    static QString tr(const char* text);
     struct Params {
         double holdS = 3.0;
         double settleMaxS = 10.0;          ///< time allowed to become still before the hold
@@ -298,7 +371,7 @@ public:
 
     [[nodiscard]] Status status() const { return m_status; }
     [[nodiscard]] Reason reason() const { return m_reason; }
-    [[nodiscard]] QString message() const { return m_message; }
+    [[nodiscard]] QString message() const { return m_message.text(); }
     [[nodiscard]] double remainingS() const;
     [[nodiscard]] double stillnessLevel() const;  ///< worst of the three streams
     [[nodiscard]] std::optional<core::TimeInterval> interval() const;
@@ -312,14 +385,14 @@ public:
 
 private:
     void evaluate();
-    void fail(Reason r, QString msg);
+    void fail(Reason r, TrMessage msg);
     [[nodiscard]] bool allStill() const;
     Params m_p;
     core::MargCalibrationInfo m_cal;
     StillnessMeter m_arm, m_margAcc, m_margGyr, m_handle;
     Status m_status = Status::WaitingForStillness;
     Reason m_reason = Reason::None;
-    QString m_message;
+    TrMessage m_message;
     double m_firstT = -1.0, m_holdStartS = 0.0, m_endS = 0.0, m_lastT = -1e300;
     Eigen::Vector3d m_armSum = Eigen::Vector3d::Zero(), m_margSum = Eigen::Vector3d::Zero(),
                     m_handleSum = Eigen::Vector3d::Zero();
