@@ -57,7 +57,9 @@ constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8
 /// std::from_chars gives, at a fraction of its cost. Returns false for
 /// anything else (more digits, large exponents, malformed text), which the
 /// caller leaves to std::from_chars.
-bool parseDecimalFast(const char* p, const char* last, double& value) noexcept {
+/// Scans one decimal number from `p` as far as it goes (`stop`: the first
+/// character after it); false when it is not a fast-path number.
+bool scanDecimalFast(const char* p, const char* last, double& value, const char*& stop) noexcept {
     bool negative = false;
     if (p != last && *p == '-') {
         negative = true;
@@ -99,7 +101,7 @@ bool parseDecimalFast(const char* p, const char* last, double& value) noexcept {
         }
         exponent += negExp ? -e : e;
     }
-    if (p != last) return false;
+    stop = p;
     double v = static_cast<double>(mantissa);  // exact: < 10^15 < 2^53
     if (mantissa != 0) {
         if (exponent < -22 || exponent > 22) return false;
@@ -107,6 +109,11 @@ bool parseDecimalFast(const char* p, const char* last, double& value) noexcept {
     }
     value = negative ? -v : v;
     return true;
+}
+
+bool parseDecimalFast(const char* p, const char* last, double& value) noexcept {
+    const char* stop = nullptr;
+    return scanDecimalFast(p, last, value, stop) && stop == last;
 }
 
 /// Parses one numeric cell. Returns false if it is not a (finite, or allowed NaN) number.
@@ -277,6 +284,22 @@ public:
         const std::string_view s = line.text;
         bool tooMany = false;
         while (true) {
+            // Fast path (issue 9: reading was a fifth of `reconstruct`): a plain
+            // decimal cell, read in one pass up to its comma or the line's end.
+            // Anything else (spaces, '+', nan, long or malformed numbers) takes
+            // the general path below, which gives the same value or message.
+            if (field < m_fieldCount && m_colOfField[field] != kSkip) {
+                const char* lineEnd = s.data() + s.size();
+                const char* stop = nullptr;
+                double v = 0.0;
+                if (scanDecimalFast(s.data() + start, lineEnd, v, stop) && (stop == lineEnd || *stop == ',')) {
+                    rowValues[m_colOfField[field]] = v;
+                    ++field;
+                    if (stop == lineEnd) break;
+                    start = static_cast<std::size_t>(stop - s.data()) + 1;
+                    continue;
+                }
+            }
             const void* commaPtr = std::memchr(s.data() + start, ',', s.size() - start);
             const std::size_t end =
                 commaPtr == nullptr ? s.size() : static_cast<std::size_t>(static_cast<const char*>(commaPtr) - s.data());

@@ -51,9 +51,21 @@ IkFlags ArmIkIntegrator::step(const Eigen::Isometry3d& T_s0_w_desired, const Twi
     double sigmaMin = 0.0;
     bool needExact = llt.info() != Eigen::Success;
     if (!needExact) {
-        const Eigen::Matrix<double, kArmDof, kArmDof> inv =
-            llt.solve(Eigen::Matrix<double, kArmDof, kArmDof>::Identity());
-        const double lowerBound2 = 1.0 / inv.trace();
+        // trace((L Lᵀ)⁻¹) = ‖L⁻¹‖²_F: L⁻¹ by forward substitution, column by
+        // column, in fixed-size loops (Eigen's solve with a matrix right-hand
+        // side took the blocked general path: a third of the step, issue 9).
+        const Eigen::Matrix<double, kArmDof, kArmDof> L = llt.matrixL();
+        double traceInv = 0.0;
+        for (int c = 0; c < kArmDof; ++c) {
+            double x[kArmDof] = {};
+            for (int r = c; r < kArmDof; ++r) {
+                double v = r == c ? 1.0 : 0.0;
+                for (int k = c; k < r; ++k) v -= L(r, k) * x[k];
+                x[r] = v / L(r, r);
+                traceInv += x[r] * x[r];
+            }
+        }
+        const double lowerBound2 = 1.0 / traceInv;
         needExact = !(lowerBound2 >= eps * eps);
         sigmaMin = std::sqrt(lowerBound2);  // a lower bound; exact below
     }

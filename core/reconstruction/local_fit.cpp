@@ -7,12 +7,62 @@
 #include <cmath>
 
 namespace armrehab::core {
+namespace {
+
+/// Weighted moments of one window: Σwτ^0..4 and Σwτ^0..2 x (tricube weights).
+struct Moments {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0;
+    double y0x = 0.0, y0y = 0.0, y0z = 0.0, y1x = 0.0, y1y = 0.0, y1z = 0.0, y2x = 0.0, y2y = 0.0, y2z = 0.0;
+    int count = 0;
+    std::size_t first = 0, last = 0;  ///< first and last sample used
+};
+
+/// The fits' whole cost is this loop (issue 9): written out in scalars, with
+/// the usable test compiled only where there are flags.
+template <bool kFlags>
+Moments accumulate(const double* t, const Eigen::Vector3d* x, const bool* usable, std::size_t a, std::size_t b,
+                   double t0, double invHalf) {
+    Moments m;
+    m.first = b;
+    m.last = b;
+    for (std::size_t j = a; j < b; ++j) {
+        if constexpr (kFlags) {
+            if (!usable[j]) continue;
+        }
+        if (m.first == b) m.first = j;
+        m.last = j;
+        const double tau = t[j] - t0;
+        const double u = std::abs(tau) * invHalf;
+        const double w0 = 1.0 - u * u * u;
+        const double weight = w0 * w0 * w0;  // tricube
+        const double wt = weight * tau;
+        const double wt2 = wt * tau;
+        m.s0 += weight;
+        m.s1 += wt;
+        m.s2 += wt2;
+        m.s3 += wt2 * tau;
+        m.s4 += wt2 * tau * tau;
+        const double* xj = x[j].data();
+        m.y0x += weight * xj[0];
+        m.y0y += weight * xj[1];
+        m.y0z += weight * xj[2];
+        m.y1x += wt * xj[0];
+        m.y1y += wt * xj[1];
+        m.y1z += wt * xj[2];
+        m.y2x += wt2 * xj[0];
+        m.y2y += wt2 * xj[1];
+        m.y2z += wt2 * xj[2];
+        ++m.count;
+    }
+    return m;
+}
+
+}  // namespace
 
 std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<const Eigen::Vector3d> x,
                                         double halfWindowS, double maxGapS, std::span<const bool> usable) {
     const std::size_t n = t.size();
     std::vector<LocalFit> out(n);
-    const auto ok = [&](std::size_t i) { return usable.empty() || usable[i]; };
     std::size_t lo = 0;  // first index of the current window
     std::size_t hi = 0;  // one past the last index
     for (std::size_t i = 0; i < n; ++i) {
@@ -26,32 +76,20 @@ std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<con
         while (b < hi && t[b] - t[b - 1] <= maxGapS) ++b;
 
         // Weighted moments of τ (Σwτ^0..4) and of the values (Σwτ^0..2 x):
-        // the normal equations of the quadratic, built from scalars.
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0;
-        Eigen::Vector3d y0 = Eigen::Vector3d::Zero(), y1 = Eigen::Vector3d::Zero(), y2 = Eigen::Vector3d::Zero();
-        int count = 0;
-        double reachBefore = 0.0, reachAfter = 0.0;
+        // the normal equations of the quadratic, built from scalars. The
+        // samples are sorted, so the reach is that of the first and the last
+        // usable one (issue 9: this loop is the fits' whole cost).
         const double invHalf = 1.0 / (halfWindowS * 1.0001);
-        for (std::size_t j = a; j < b; ++j) {
-            if (!ok(j)) continue;
-            const double tau = t[j] - t0;
-            reachBefore = std::max(reachBefore, -tau);
-            reachAfter = std::max(reachAfter, tau);
-            const double u = std::abs(tau) * invHalf;
-            const double w0 = 1.0 - u * u * u;
-            const double weight = w0 * w0 * w0;  // tricube
-            const double wt = weight * tau;
-            const double wt2 = wt * tau;
-            s0 += weight;
-            s1 += wt;
-            s2 += wt2;
-            s3 += wt2 * tau;
-            s4 += wt2 * tau * tau;
-            y0 += weight * x[j];
-            y1 += wt * x[j];
-            y2 += wt2 * x[j];
-            ++count;
-        }
+        const Moments m = usable.empty() ? accumulate<false>(t.data(), x.data(), nullptr, a, b, t0, invHalf)
+                                         : accumulate<true>(t.data(), x.data(), usable.data(), a, b, t0, invHalf);
+        const double s0 = m.s0, s1 = m.s1, s2 = m.s2, s3 = m.s3, s4 = m.s4;
+        const int count = m.count;
+        const std::size_t first = m.first, last = m.last;
+        const double y0x = m.y0x, y0y = m.y0y, y0z = m.y0z, y1x = m.y1x, y1y = m.y1y, y1z = m.y1z, y2x = m.y2x,
+                     y2y = m.y2y, y2z = m.y2z;
+        const double reachBefore = count > 0 ? std::max(0.0, t0 - t[first]) : 0.0;
+        const double reachAfter = count > 0 ? std::max(0.0, t[last] - t0) : 0.0;
+        const Eigen::Vector3d y0(y0x, y0y, y0z), y1(y1x, y1y, y1z), y2(y2x, y2y, y2z);
         Eigen::Matrix3d AtA;
         AtA << s0, s1, s2, s1, s2, s3, s2, s3, s4;
         Eigen::Matrix3d AtY;  // rows: c0,c1,c2; cols: xyz

@@ -109,6 +109,29 @@ public:
         return m_kind == MargFilterKind::Madgwick ? m_madgwick.quaternion() : m_default.quaternion();
     }
 
+    /// A copy of this feeder that runs backwards in time from its current
+    /// state (the forward–backward pass): the gyroscope bias and the rest
+    /// detector's mean rate change sign with time; feed it reversed samples
+    /// (reversed()).
+    MargFeeder reversedFromHere() const {
+        MargFeeder back = *this;
+        ShoulderMargFilter::State st = back.m_default.state();
+        st.biasRadPerS = -st.biasRadPerS;
+        st.gyrMean = -st.gyrMean;
+        back.m_default.setState(st);
+        back.m_prev = reversed(m_prev, m_prev);
+        return back;
+    }
+    /// Sample `s` for the backward pass, its rate that of `next` (the one fed
+    /// before it): the step from t(next) back to t(s) turns by −ω(next)·Δt, as
+    /// the forward step to t(next) turned by ω(next)·Δt.
+    static MargSample reversed(const MargSample& s, const MargSample& next) {
+        MargSample r = s;
+        r.t = -s.t;
+        r.gyrRadPerS = -next.gyrRadPerS;
+        return r;
+    }
+
 private:
     static MadgwickFilter::Params madgwickParams(double beta) {
         MadgwickFilter::Params p;
@@ -742,6 +765,8 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
     MargSensorCalibration sensor;
     const bool settled = params.filter == MargFilterKind::Default && params.settledStart;
     MargTrack marg;
+    const bool forwardBackward = settled && params.margForwardBackward;
+    std::vector<MargSample> margRaw;  // the calibrated samples, for the backward pass
     if (settled) {
         sensor = chooseSensorCalibration(meta, prefix.shoulderMarg);
         std::vector<MargSample> cal;
@@ -752,6 +777,7 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
         for (std::size_t i = st.firstRef; i < cal.size(); ++i) {
             marg.t.push_back(cal[i].t);
             marg.q_E_m.push_back(feeder.feed(cal[i]));
+            if (forwardBackward) margRaw.push_back(cal[i]);
         }
         stats.calibration = calibrateSession(prefix, nominal, marg, robotT, accT, params.refineAccMounting, &st.R_r_E);
         stats.calibration.sensor = sensor;
@@ -782,12 +808,17 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
     const double margin = windowS == kInf ? kInf : offlineWindowMarginS(params);
     const double accReach = std::max(0.0, params.accSmoothingHalfWindowS) + params.maxSensorGapS + 0.05;
     const double margReach = params.maxSensorGapS + 0.05;
+    const double margLead = forwardBackward ? std::max(0.0, params.margSmoothingLeadS) : 0.0;
+    const double rampS = params.margSmoothingRampS > 0.0 ? params.margSmoothingRampS : 1.0;
+    const auto dropMarg = [&](std::size_t k) {
+        dropFront(margT, k);
+        dropFront(margQ, k);
+        dropFront(margRaw, k);
+    };
     dropFront(robot, firstAtOrAfter(robot, meta.referencePose.tStartS));
     if (windowS != kInf) {
         dropFront(acc, firstAtOrAfter(acc, meta.referencePose.tStartS - margin - accReach));
-        const std::size_t mDrop = firstAtOrAfter(margT, meta.referencePose.tStartS - margin - margReach);
-        dropFront(margT, mDrop);
-        dropFront(margQ, mDrop);
+        dropMarg(firstAtOrAfter(margT, meta.referencePose.tStartS - margin - margReach));
     }
     EmitState emit{ArmIkIntegrator(nominal.model, params.ik)};
     double lastEmittedS = -kInf;
@@ -820,10 +851,11 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
         AccSample a;
         while ((acc.empty() || acc.back().t <= tLast + accReach) && accIn.next(a)) acc.push_back(a);
         MargSample m;
-        while ((margT.empty() || margT.back() <= tLast + margReach) && margIn.next(m)) {
+        while ((margT.empty() || margT.back() <= tLast + margReach + margLead) && margIn.next(m)) {
             const MargSample x = settled ? sensor.apply(m) : m;
             margT.push_back(x.t);
             margQ.push_back(feeder.feed(x));
+            if (forwardBackward) margRaw.push_back(x);
         }
         noteHeld(robot.size(), acc.size(), margT.size());
         // The window: the margin before its first unemitted sample, up to what was pulled.
@@ -831,10 +863,24 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
         const std::size_t r0 = firstAtOrAfter(robot, tStart);
         const std::size_t a0 = firstAtOrAfter(acc, tStart - accReach);
         const std::size_t m0 = firstAtOrAfter(margT, tStart - margReach);
+        std::span<const Eigen::Quaterniond> windowQ = std::span<const Eigen::Quaterniond>(margQ).subspan(m0);
+        std::vector<Eigen::Quaterniond> smoothedQ;
+        if (forwardBackward && margQ.size() > m0) {
+            // The backward pass from the forward state at the last sample held
+            // down to the window's first, mixed in as it goes.
+            smoothedQ.assign(windowQ.begin(), windowQ.end());
+            MargFeeder back = feeder.reversedFromHere();
+            for (std::size_t i = margQ.size() - 1; i-- > m0;) {
+                const Eigen::Quaterniond qBack = back.feed(MargFeeder::reversed(margRaw[i], margRaw[i + 1]));
+                const double since = margT[i] - meta.referencePose.tEndS;
+                const double wBack = since > 0.0 ? 0.5 * (1.0 - std::exp(-since / rampS)) : 0.0;
+                smoothedQ[i - m0] = margQ[i].slerp(wBack, qBack);
+            }
+            windowQ = smoothedQ;
+        }
         const WindowResult w = processWindow(
             std::span<const RobotSample>(robot).subspan(r0), std::span<const AccSample>(acc).subspan(a0),
-            std::span<const double>(margT).subspan(m0), std::span<const Eigen::Quaterniond>(margQ).subspan(m0),
-            nominal, cal, params);
+            std::span<const double>(margT).subspan(m0), windowQ, nominal, cal, params);
         ++stats.windows;
         const bool last = robotIn.done() && tLast < tUntil;
         emitFrom(w, last ? kInf : tUntil);
@@ -843,9 +889,7 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
         const double keepFrom = tUntil - margin;
         dropFront(robot, firstAtOrAfter(robot, keepFrom));
         dropFront(acc, firstAtOrAfter(acc, keepFrom - accReach));
-        const std::size_t mDrop = firstAtOrAfter(margT, keepFrom - margReach);
-        dropFront(margT, mDrop);
-        dropFront(margQ, mDrop);
+        dropMarg(firstAtOrAfter(margT, keepFrom - margReach));
     }
     if (left) stats.calibration.p_s_ref_r = mirrorVector(stats.calibration.p_s_ref_r);
     return stats;

@@ -71,6 +71,22 @@ struct ReconstructionParams {
     /// behaviour (filter from the first sample, heading taken on the dock, no
     /// sensor calibration), kept to measure the difference.
     bool settledStart = true;
+    /// Offline only (the default filter, settledStart; default on): a forward–backward pass
+    /// of the shoulder MARG filter. The filter also runs backwards in time
+    /// (from the forward state at the end of what is held, gyroscope negated),
+    /// and the orientation used is slerp(forward, backward, w(t)) with
+    /// w = ½ (1 − exp(−(t − end of reference pose) / margSmoothingRampS)): the
+    /// forward estimate alone at the reference pose, where the mountings are
+    /// fixed from it, an even mix later. The backward pass starts
+    /// margSmoothingLeadS after the last MARG sample a window needs (a transient
+    /// that decays with the filter's own time constants, so a windowed result
+    /// equals one pass to ≈ 1e-4 rad, not to rounding). Better than the
+    /// forward filter alone on every clinic and shipped scenario
+    /// (docs/reconstruction.md). The live reconstruction ignores it (it cannot
+    /// look ahead).
+    bool margForwardBackward = true;
+    double margSmoothingRampS = 9.0;   ///< s, > 0
+    double margSmoothingLeadS = 30.0;  ///< s, ≥ 0
     /// Joints from the CLIK integration (Eqs. 1–2); false: plain closed form.
     bool integrate = true;
     ArmIkIntegrator::Params ik;

@@ -216,6 +216,9 @@ TEST(ClinicAccuracy, DISABLED_before_and_after_figures) {
             rec.calibration = online.calibration();
             print(std::string(settled ? "after  live    " : "before live    ") + key, evaluate(sim, rec));
         }
+        ReconstructionParams fb;
+        fb.margForwardBackward = true;
+        print("fwd-bwd offline " + key, evaluate(sim, reconstructSession(sim.session, fb)));
     }
 }
 

@@ -100,6 +100,10 @@ TEST(LiveRom, DISABLED_rom_error_per_scenario_offline_and_live) {
         const testing::Accuracy b = testing::evaluate(sim, online);
         testing::print("offline " + name, a);
         testing::print("live-0.15s " + name, b);
+        ReconstructionParams fbParams;
+        fbParams.margForwardBackward = true;
+        const testing::Accuracy c = testing::evaluate(sim, reconstructSession(sim.session, fbParams));
+        testing::print("fwd-bwd offline " + name, c);
         std::cout << "[rom] " << name << " offline/live ROM error (deg):";
         for (std::size_t i = 0; i < kArmDof; ++i) {
             std::cout << " q" << i + 1 << " " << a.romErrorRad[i] * 180.0 / M_PI << "/" << b.romErrorRad[i] * 180.0 / M_PI;

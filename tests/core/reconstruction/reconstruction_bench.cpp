@@ -7,12 +7,16 @@
 #include "core/reconstruction/ik_integrator.h"
 #include "core/reconstruction/session_reconstructor.h"
 #include "core/session/session_io.h"
+#include "core/simulation/scenario.h"
+#include "core/simulation/virtual_patient.h"
 
 #include "synthetic_arm.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 
 using namespace armrehab;
 using namespace armrehab::core;
@@ -86,6 +90,39 @@ void BM_FullStep(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_FullStep);
+
+/// The live path as the application drives it (ui/live/live_feed.cpp): every
+/// sample of a simulated 2-minute session (still_trunk) added to an
+/// OnlineReconstructor as it arrives, update() every range(0) ms of session
+/// time (20: the 50 Hz display timer). Reported per robot sample: the whole
+/// cost of the live reconstruction (calibration, MARG filter, the re-processed
+/// window and the CLIK step) divided by the robot samples.
+void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
+    static const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(
+        std::filesystem::path(ARMREHAB_TEST_DATA_DIR) / "scenarios" / "still_trunk.json"));
+    const SessionData& s = sim.session;
+    const double every = static_cast<double>(state.range(0)) * 1e-3;
+    const double tEnd = std::max({s.robot.back().t, s.armAcc.back().t, s.shoulderMarg.back().t});
+    std::size_t emitted = 0;
+    for (auto _ : state) {
+        OnlineReconstructor online(s.meta);
+        std::size_t ir = 0, ia = 0, im = 0;
+        for (double t = every; t < tEnd + every; t += every) {
+            while (ir < s.robot.size() && s.robot[ir].t <= t) online.addRobot(s.robot[ir++]);
+            while (ia < s.armAcc.size() && s.armAcc[ia].t <= t) online.addArmAcc(s.armAcc[ia++]);
+            while (im < s.shoulderMarg.size() && s.shoulderMarg[im].t <= t) online.addShoulderMarg(s.shoulderMarg[im++]);
+            emitted += online.update().size();
+        }
+    }
+    benchmark::DoNotOptimize(emitted);
+    state.counters["robot_samples"] = static_cast<double>(s.robot.size());
+    // Seconds of CPU per robot sample (the inverse of items_per_second).
+    state.counters["s_per_robot_sample"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * s.robot.size()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.robot.size()));
+}
+BENCHMARK(BM_OnlineReconstructorPerRobotSample)->Arg(20)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_SessionEndToEnd(benchmark::State& state) {
     const char* dir = std::getenv("ARMREHAB_BENCH_SESSION");

@@ -124,7 +124,10 @@ TEST(SessionReconstruction, a_left_arm_session_meets_the_targets_against_its_own
     ASSERT_NE(std::find(names.begin(), names.end(), "left_arm"), names.end()) << "tests/core/data/scenarios/left_arm.json is missing";
     const sim::SimulationOutput& sim = simulated("left_arm");
     ASSERT_EQ(sim.session.meta.side, ArmSide::Left);
-    const ReconstructionResult offline = reconstructSession(sim.session);
+    // Forward only: what live computes (the forward–backward pass needs the future).
+    ReconstructionParams forwardOnly;
+    forwardOnly.margForwardBackward = false;
+    const ReconstructionResult offline = reconstructSession(sim.session, forwardOnly);
     const Accuracy a = evaluate(sim, offline);
     print("left_arm offline", a);
     ASSERT_GT(a.compared, 1000U);
@@ -291,7 +294,10 @@ TEST(OnlineReconstruction, with_enough_latency_reproduces_the_offline_result) {
     const auto names = scenarioNames();
     ASSERT_FALSE(names.empty());
     const sim::SimulationOutput& sim = simulated(names.front());
-    const ReconstructionResult offline = reconstructSession(sim.session);
+    // Forward only: what live computes (the forward–backward pass needs the future).
+    ReconstructionParams forwardOnly;
+    forwardOnly.margForwardBackward = false;
+    const ReconstructionResult offline = reconstructSession(sim.session, forwardOnly);
     OnlineReconstructor::Params params;
     params.latencyS = 0.6;
     const auto online = runOnline(sim.session, params, 0.1);

@@ -91,12 +91,16 @@ TEST(WindowedReconstruction, equals_one_pass_over_the_whole_session) {
         const sim::SimulationOutput sim = shortPatient(3, side);
         ReconstructionParams one;
         one.offlineWindowS = 0.0;  // the whole session at once
+        // The window mechanics, exactly: the forward–backward pass's backward
+        // start depends on the window (checked below to its own bound).
+        one.margForwardBackward = false;
         const ReconstructionResult whole = reconstructSession(sim.session, one);
         ASSERT_GT(whole.samples.size(), 800U);
         ASSERT_GT(whole.invalidSamples, 10U) << "the scenario is meant to have flagged stretches";
         for (const double windowS : {3.0}) {
             ReconstructionParams p;
             p.offlineWindowS = windowS;
+            p.margForwardBackward = false;
             const ReconstructionResult windowed = reconstructSession(sim.session, p);
             expectSameSamples(whole.samples, windowed.samples, side + " arm, window " + std::to_string(windowS) + " s");
             EXPECT_EQ(windowed.invalidSamples, whole.invalidSamples);
@@ -113,6 +117,36 @@ TEST(WindowedReconstruction, equals_one_pass_over_the_whole_session) {
     }
 }
 
+TEST(WindowedReconstruction, forward_backward_pass_in_windows_stays_within_1e_4_rad_of_one_pass) {
+    // The backward pass of a window starts margSmoothingLeadS after what the
+    // window needs, from the forward state there; over the whole session it
+    // starts at the end. The difference decays with the filter's time
+    // constants (heading 9 s): a lead of 30 s leaves e^(−30/9) ≈ 4 % of the
+    // difference between the forward and backward estimates (≈ 2 mrad).
+    const sim::SimulationOutput sim = shortPatient(20, "right", 5);
+    ReconstructionParams one;
+    one.offlineWindowS = 0.0;
+    const ReconstructionResult whole = reconstructSession(sim.session, one);
+    ReconstructionParams p;
+    p.offlineWindowS = 3.0;
+    const ReconstructionResult windowed = reconstructSession(sim.session, p);
+    ASSERT_EQ(whole.samples.size(), windowed.samples.size());
+    ASSERT_GT(sim.session.robot.back().t - sim.session.meta.referencePose.tEndS, 2.0 * p.margSmoothingLeadS)
+        << "the session must be long enough for windows whose backward pass does not start at its end";
+    double worst = 0.0;
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < whole.samples.size(); ++i) {
+        const ReconstructedSample& a = whole.samples[i];
+        const ReconstructedSample& b = windowed.samples[i];
+        ASSERT_EQ(a.flags, b.flags);
+        if (!a.valid()) continue;
+        worst = std::max(worst, (a.qRad - b.qRad).cwiseAbs().maxCoeff());
+        ++compared;
+    }
+    EXPECT_GT(compared, whole.samples.size() / 2);
+    EXPECT_LT(worst, 1e-4) << "expected windowed forward-backward joints within 1e-4 rad of one pass";
+}
+
 TEST(WindowedReconstruction, holds_samples_bounded_by_the_window_whatever_the_length) {
     // A session and one 4× longer: the most samples held at once must not grow
     // with the length; it is bounded by the calibration prefix (the session up
@@ -121,6 +155,7 @@ TEST(WindowedReconstruction, holds_samples_bounded_by_the_window_whatever_the_le
     const sim::SimulationOutput longSim = shortPatient(12, "right", 5);
     ReconstructionParams p;
     p.offlineWindowS = 3.0;
+    p.margForwardBackward = false;  // its lead is added below
     const double margin = offlineWindowMarginS(p);
     EXPECT_NEAR(margin, 2.0 * (0.20 + 0.25 + (0.06 + 0.25) + 0.25) + 0.5, 1e-12);
     const auto held = [&](const sim::SimulationOutput& sim) {
