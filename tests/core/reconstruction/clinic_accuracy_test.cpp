@@ -97,6 +97,23 @@ TEST(ClinicAccuracy, distorted_dock_costs_at_most_0_002_rad_offline_and_live) {
     EXPECT_LE(bentLive.meanJointRmseRad, 0.015);
 }
 
+TEST(ClinicAccuracy, forward_backward_pass_is_more_accurate_than_the_forward_filter_alone) {
+    // Why it is the offline default: the backward pass averages out the
+    // forward filter's heading error away from the reference pose (measured
+    // on every clinic scenario, docs/reconstruction.md; here the
+    // uncalibrated magnetometer, whose q3 gains most).
+    const sim::Scenario s = magUncalibrated();
+    const sim::SimulationOutput& sim = simulated("mag_uncalibrated", s);
+    const Accuracy both = offline("mag_uncalibrated", s);
+    ReconstructionParams forwardOnly;
+    forwardOnly.margForwardBackward = false;
+    const Accuracy forward = evaluate(sim, reconstructSession(sim.session, forwardOnly));
+    print("forward only mag_uncalibrated", forward);
+    expectTargets(both, "forward-backward");
+    EXPECT_LT(both.meanJointRmseRad, forward.meanJointRmseRad);
+    EXPECT_LT(both.jointRmseRad[2], 0.8 * forward.jointRmseRad[2]) << "q3 carries the heading";
+}
+
 TEST(ClinicAccuracy, uncalibrated_magnetometer_with_mag_rotation_matches_a_perfect_one) {
     ReconstructionResult rec;
     const Accuracy perfect = offline("mag_perfect", magPerfect());
