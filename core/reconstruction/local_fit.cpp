@@ -61,8 +61,15 @@ Moments accumulate(const double* t, const Eigen::Vector3d* x, const bool* usable
 
 std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<const Eigen::Vector3d> x,
                                         double halfWindowS, double maxGapS, std::span<const bool> usable) {
+    std::vector<LocalFit> out;
+    localQuadraticFit(t, x, halfWindowS, maxGapS, usable, out);
+    return out;
+}
+
+void localQuadraticFit(std::span<const double> t, std::span<const Eigen::Vector3d> x, double halfWindowS,
+                       double maxGapS, std::span<const bool> usable, std::vector<LocalFit>& out) {
     const std::size_t n = t.size();
-    std::vector<LocalFit> out(n);
+    out.assign(n, LocalFit());
     std::size_t lo = 0;  // first index of the current window
     std::size_t hi = 0;  // one past the last index
     for (std::size_t i = 0; i < n; ++i) {
@@ -131,7 +138,6 @@ std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<con
         out[i].secondDerivative = 2.0 * c.row(2).transpose();
         out[i].valid = true;
     }
-    return out;
 }
 
 }  // namespace armrehab::core

@@ -43,5 +43,9 @@ struct LocalFit {
 std::vector<LocalFit> localQuadraticFit(std::span<const double> timesS, std::span<const Eigen::Vector3d> values,
                                         double halfWindowS, double maxGapS,
                                         std::span<const bool> usable = {});
+/// The same into `out` (resized; its capacity is reused: the offline windows
+/// fit the same lengths again and again).
+void localQuadraticFit(std::span<const double> timesS, std::span<const Eigen::Vector3d> values, double halfWindowS,
+                       double maxGapS, std::span<const bool> usable, std::vector<LocalFit>& out);
 
 }  // namespace armrehab::core

@@ -43,7 +43,7 @@ struct Bracket {
 /// Monotone cursor over a sorted time vector (queries in increasing t).
 class Cursor {
 public:
-    explicit Cursor(const std::vector<double>& times) : m_t(times) {}
+    explicit Cursor(std::span<const double> times) : m_t(times) {}
     Bracket at(double t, double maxGapS) {
         Bracket b;
         if (m_t.empty() || t < m_t.front() || t > m_t.back()) return b;
@@ -61,7 +61,7 @@ public:
     }
 
 private:
-    const std::vector<double>& m_t;
+    std::span<const double> m_t;
     std::size_t m_i = 0;
 };
 
@@ -365,11 +365,11 @@ struct Pass {
     std::vector<bool> ok;
 };
 
-Pass closedFormPass(const std::vector<Instant>& in, const ArmGeometry& geometry, const Calibration& cal,
+/// One closed-form pass over the window into `pass` (its storage reused).
+void closedFormPass(const std::vector<Instant>& in, const ArmGeometry& geometry, const Calibration& cal,
                     const ReconstructionParams& params, const Pass* previous,
-                    const std::vector<LocalFit>* shoulderFit) {
-    Pass pass;
-    pass.est.resize(in.size());
+                    const std::vector<LocalFit>* shoulderFit, Pass& pass) {
+    pass.est.assign(in.size(), ArmPoseEstimate());
     pass.ok.assign(in.size(), false);
     Eigen::Vector3d predicted = cal.p_s_ref_r;
     Eigen::Matrix3d R_r_e_prev = Eigen::Matrix3d::Identity();
@@ -406,31 +406,40 @@ Pass closedFormPass(const std::vector<Instant>& in, const ArmGeometry& geometry,
         R_r_e_prev = pass.est[k].R_r_e;
         havePrev = true;
     }
-    return pass;
 }
 
-std::vector<LocalFit> smoothShoulder(const std::vector<Instant>& in, const Pass& pass, double halfWindowS,
-                                     double maxGapS) {
-    std::vector<double> t(in.size());
-    std::vector<Eigen::Vector3d> p(in.size(), Eigen::Vector3d::Zero());
-    std::vector<bool> usable(in.size());
-    for (std::size_t k = 0; k < in.size(); ++k) {
-        t[k] = in[k].t;
-        usable[k] = pass.ok[k];
-        if (pass.ok[k]) p[k] = pass.est[k].p_s_r;
+/// Buffers of one window, kept from one window to the next: an offline
+/// session processes windows of the same length again and again, and memory
+/// freed and taken again each time costs a page fault per 4 KiB (issue 9:
+/// a third of the process's CPU time was the kernel's).
+struct WindowWorkspace {
+    std::vector<double> accT, tOut, fitT;
+    std::vector<Eigen::Vector3d> accValues, elbow, fitP;
+    std::vector<LocalFit> accFit, elbowFit, shoulder1;
+    Pass pass1;
+};
+
+void smoothShoulder(const std::vector<Instant>& in, const Pass& pass, double halfWindowS, double maxGapS,
+                    WindowWorkspace& ws, std::vector<LocalFit>& out) {
+    const std::size_t n = in.size();
+    ws.fitT.resize(n);
+    ws.fitP.assign(n, Eigen::Vector3d::Zero());
+    for (std::size_t k = 0; k < n; ++k) {
+        ws.fitT[k] = in[k].t;
+        if (pass.ok[k]) ws.fitP[k] = pass.est[k].p_s_r;
     }
     if (halfWindowS <= 0.0) {
-        std::vector<LocalFit> raw(in.size());
-        for (std::size_t k = 0; k < in.size(); ++k) {
-            raw[k].value = p[k];
-            raw[k].valid = usable[k];
+        out.assign(n, LocalFit());
+        for (std::size_t k = 0; k < n; ++k) {
+            out[k].value = ws.fitP[k];
+            out[k].valid = pass.ok[k];
         }
-        return raw;
+        return;
     }
     // std::vector<bool> has no contiguous storage: copy into a plain array.
-    const std::unique_ptr<bool[]> flags(new bool[in.size()]);
-    for (std::size_t k = 0; k < in.size(); ++k) flags[k] = usable[k];
-    return localQuadraticFit(t, p, halfWindowS, maxGapS, std::span<const bool>(flags.get(), in.size()));
+    const std::unique_ptr<bool[]> flags(new bool[n]);
+    for (std::size_t k = 0; k < n; ++k) flags[k] = pass.ok[k];
+    localQuadraticFit(ws.fitT, ws.fitP, halfWindowS, maxGapS, std::span<const bool>(flags.get(), n), out);
 }
 
 /// Everything computed over a window of robot samples.
@@ -468,37 +477,43 @@ ArmGeometry nominalGeometry(const SessionMeta& meta) {
     return nominal;
 }
 
-WindowResult processWindow(std::span<const RobotSample> robot, std::span<const AccSample> acc,
-                           std::span<const double> margT, std::span<const Eigen::Quaterniond> marg_q_E_m,
-                           const ArmGeometry& nominal, const Calibration& cal, const ReconstructionParams& params) {
+/// Everything of one window into `w`, with the buffers of `ws` (both reused
+/// from window to window).
+void processWindow(std::span<const RobotSample> robot, std::span<const AccSample> acc, std::span<const double> margT,
+                   std::span<const Eigen::Quaterniond> marg_q_E_m, const ArmGeometry& nominal, const Calibration& cal,
+                   const ReconstructionParams& params, WindowResult& w, WindowWorkspace& ws) {
     const std::size_t n = robot.size();
-    WindowResult w;
-    std::vector<double> accT(acc.size());
-    std::vector<Eigen::Vector3d> accValues(acc.size());
+    std::vector<double>& accT = ws.accT;
+    std::vector<Eigen::Vector3d>& accValues = ws.accValues;
+    accT.resize(acc.size());
+    accValues.resize(acc.size());
     for (std::size_t i = 0; i < acc.size(); ++i) {
         accT[i] = acc[i].t;
         accValues[i] = acc[i].accMPerS2;
     }
     if (params.accSmoothingHalfWindowS > 0.0) {
-        const auto fits = localQuadraticFit(accT, accValues, params.accSmoothingHalfWindowS, params.maxSensorGapS);
+        std::vector<LocalFit>& fits = ws.accFit;
+        localQuadraticFit(accT, accValues, params.accSmoothingHalfWindowS, params.maxSensorGapS, {}, fits);
         for (std::size_t i = 0; i < fits.size(); ++i) {
             if (fits[i].valid) accValues[i] = fits[i].value;
         }
     }
     // Elbow path and its acceleration (Eq. 13 at every robot sample).
-    std::vector<double> tOut(n);
-    std::vector<Eigen::Vector3d> elbow(n);
-    w.inst.resize(n);
+    std::vector<double>& tOut = ws.tOut;
+    std::vector<Eigen::Vector3d>& elbow = ws.elbow;
+    tOut.resize(n);
+    elbow.resize(n);
+    w.inst.assign(n, Instant());
     for (std::size_t k = 0; k < n; ++k) {
         tOut[k] = robot[k].t;
         w.inst[k].t = robot[k].t;
         w.inst[k].T_r_ee = robot[k].T_r_ee();
         elbow[k] = w.inst[k].T_r_ee * nominal.T_ee_w * Eigen::Vector3d(0.0, 0.0, -nominal.model.forearmLengthM);
     }
-    const auto elbowFit = localQuadraticFit(tOut, elbow, params.elbowAccHalfWindowS, params.maxSensorGapS);
+    std::vector<LocalFit>& elbowFit = ws.elbowFit;
+    localQuadraticFit(tOut, elbow, params.elbowAccHalfWindowS, params.maxSensorGapS, {}, elbowFit);
 
-    const std::vector<double> margTimes(margT.begin(), margT.end());
-    Cursor accCursor(accT), margCursor(margTimes);
+    Cursor accCursor(accT), margCursor(margT);
     for (std::size_t k = 0; k < n; ++k) {
         Instant& x = w.inst[k];
         if (elbowFit[k].balanced(params.elbowAccHalfWindowS)) x.a_elbow = elbowFit[k].secondDerivative;
@@ -522,10 +537,10 @@ WindowResult processWindow(std::span<const RobotSample> robot, std::span<const A
 
     // Two closed-form passes: the second knows the shoulder's acceleration
     // and each instant's sensor orientation from the first.
-    const Pass pass1 = closedFormPass(w.inst, nominal, cal, params, nullptr, nullptr);
-    const auto shoulder1 = smoothShoulder(w.inst, pass1, kShoulderAccHalfWindowS, params.maxSensorGapS);
-    w.pass = closedFormPass(w.inst, nominal, cal, params, &pass1, &shoulder1);
-    w.shoulder = smoothShoulder(w.inst, w.pass, params.shoulderSmoothingHalfWindowS, params.maxSensorGapS);
+    closedFormPass(w.inst, nominal, cal, params, nullptr, nullptr, ws.pass1);
+    smoothShoulder(w.inst, ws.pass1, kShoulderAccHalfWindowS, params.maxSensorGapS, ws, ws.shoulder1);
+    closedFormPass(w.inst, nominal, cal, params, &ws.pass1, &ws.shoulder1, w.pass);
+    smoothShoulder(w.inst, w.pass, params.shoulderSmoothingHalfWindowS, params.maxSensorGapS, ws, w.shoulder);
 
     // Desired wrist pose in s0 at each instant.
     w.T_s0_w.assign(n, Eigen::Isometry3d::Identity());
@@ -538,7 +553,6 @@ WindowResult processWindow(std::span<const RobotSample> robot, std::span<const A
         w.T_s0_w[k] = T_r_s0.inverse() * w.pass.est[k].T_r_w;
         w.usable[k] = true;
     }
-    return w;
 }
 
 /// What carries over from one emitted sample to the next (offline windows
@@ -822,11 +836,13 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
     }
     EmitState emit{ArmIkIntegrator(nominal.model, params.ik)};
     double lastEmittedS = -kInf;
-    const auto emitFrom = [&](const WindowResult& w, double tUntil) {
-        for (std::size_t k = 0; k < w.inst.size(); ++k) {
-            const double t = w.inst[k].t;
+    WindowResult w;
+    WindowWorkspace ws;
+    const auto emitFrom = [&](const WindowResult& win, double tUntil) {
+        for (std::size_t k = 0; k < win.inst.size(); ++k) {
+            const double t = win.inst[k].t;
             if (t <= lastEmittedS || t >= tUntil) continue;
-            ReconstructedSample out = emitSample(w, k, nominal, params, emit);
+            ReconstructedSample out = emitSample(win, k, nominal, params, emit);
             lastEmittedS = t;
             if (out.tS < meta.referencePose.tEndS) continue;
             if (left) mirrorOutput(out);
@@ -878,9 +894,8 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
             }
             windowQ = smoothedQ;
         }
-        const WindowResult w = processWindow(
-            std::span<const RobotSample>(robot).subspan(r0), std::span<const AccSample>(acc).subspan(a0),
-            std::span<const double>(margT).subspan(m0), windowQ, nominal, cal, params);
+        processWindow(std::span<const RobotSample>(robot).subspan(r0), std::span<const AccSample>(acc).subspan(a0),
+                      std::span<const double>(margT).subspan(m0), windowQ, nominal, cal, params, w, ws);
         ++stats.windows;
         const bool last = robotIn.done() && tLast < tUntil;
         emitFrom(w, last ? kInf : tUntil);
@@ -1056,8 +1071,10 @@ std::vector<ReconstructedSample> OnlineReconstructor::update() {
         std::lower_bound(m_robot.begin(), m_robot.end(), windowStart,
                          [](const RobotSample& r, double t) { return r.t < t; }) -
         m_robot.begin());
-    const WindowResult w = processWindow(std::span<const RobotSample>(m_robot).subspan(firstRobot), m_acc, m_margT,
-                                         m_margQ, m_nominal, m_calibration, m_params.reconstruction);
+    WindowResult w;
+    WindowWorkspace ws;
+    processWindow(std::span<const RobotSample>(m_robot).subspan(firstRobot), m_acc, m_margT, m_margQ, m_nominal,
+                  m_calibration, m_params.reconstruction, w, ws);
     for (std::size_t k = 0; k < w.inst.size(); ++k) {
         const double t = w.inst[k].t;
         if (t <= m_lastEmittedS || t > tEmitUntil) continue;
