@@ -930,13 +930,19 @@ struct OnlineReconstructor::Emitter : EmitState {
     explicit Emitter(ArmIkIntegrator integrator) : EmitState{std::move(integrator)} {}
 };
 
+struct OnlineReconstructor::Buffers {
+    WindowResult window;
+    WindowWorkspace workspace;
+};
+
 OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
     : m_meta(rightArmMeta(meta)),
       m_left(meta.side == ArmSide::Left),
       m_params(params),
       m_nominal(nominalGeometry(m_meta)),
       m_feeder(std::make_shared<Feeder>(params.reconstruction)),
-      m_emitter(std::make_shared<Emitter>(ArmIkIntegrator(m_nominal.model, params.reconstruction.ik))) {
+      m_emitter(std::make_shared<Emitter>(ArmIkIntegrator(m_nominal.model, params.reconstruction.ik))),
+      m_buffers(std::make_shared<Buffers>()) {
     if (!(params.latencyS >= 0.0) || !(params.windowS >= 1.0)) {
         throw std::invalid_argument("OnlineReconstructor: expected latencyS >= 0 and windowS >= 1 s");
     }
@@ -1071,10 +1077,9 @@ std::vector<ReconstructedSample> OnlineReconstructor::update() {
         std::lower_bound(m_robot.begin(), m_robot.end(), windowStart,
                          [](const RobotSample& r, double t) { return r.t < t; }) -
         m_robot.begin());
-    WindowResult w;
-    WindowWorkspace ws;
+    WindowResult& w = m_buffers->window;
     processWindow(std::span<const RobotSample>(m_robot).subspan(firstRobot), m_acc, m_margT, m_margQ, m_nominal,
-                  m_calibration, m_params.reconstruction, w, ws);
+                  m_calibration, m_params.reconstruction, w, m_buffers->workspace);
     for (std::size_t k = 0; k < w.inst.size(); ++k) {
         const double t = w.inst[k].t;
         if (t <= m_lastEmittedS || t > tEmitUntil) continue;

@@ -246,6 +246,8 @@ private:
     std::string m_calibrationStatus = "waiting for the end of the reference pose";
     struct Emitter;
     std::shared_ptr<Emitter> m_emitter;  ///< CLIK state and MARG-gap time, carried between updates
+    struct Buffers;
+    std::shared_ptr<Buffers> m_buffers;  ///< the window's storage, reused by every update
     double m_lastEmittedS = -1e300;
     std::size_t m_dropped = 0;
     StreamInputChecker m_input;
