@@ -2301,6 +2301,46 @@ Log in to see patients and run sessions.</source>
         <source>&amp;End Session</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Robot (host:port)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>upper arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No remembered pairing on this workstation: the calibration wizard starts with the pairing (Bluetooth units and serial ports).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remembered pairing (offered first in the calibration wizard): %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow the calibration wizard: pair the sensors and the robot, then the self-checks, the dock, the placement, the lengths and the reference pose.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow the calibration wizard: the virtual patient does what each step asks.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>armrehab::ui::SessionRunner</name>
@@ -2326,10 +2366,6 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>cannot open the recording %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>paired devices are started from the devices page</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2394,6 +2430,30 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>Shoulder sensor: the magnetic field is outside the Earth&apos;s range (20–70 µT). Move magnets, phones and metal away from the sensor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the nominal session facts could not be computed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>virtual patient (shoulder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no calibration is running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the calibration is not complete: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the session&apos;s meta.json: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration is used but could not be stored: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2834,6 +2894,25 @@ Log in to see patients and run sessions.</source>
     </message>
 </context>
 <context>
+    <name>armrehab::ui::calibration::AccSixPositionStep</name>
+    <message>
+        <source>Accelerometer checked: offsets %1, %2, %3 m/s², scales %4, %5, %6.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The accelerometer&apos;s %1 axis is off (offset %2 m/s², scale %3): the unit needs service; use another unit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold still with %1 up… (%2 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lay the unit still on each face in turn; still to do: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>armrehab::ui::calibration::CalibrationWizard</name>
     <message>
         <source>The unit blinked: is it the one on this body part?</source>
@@ -3193,6 +3272,77 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>Sensor pairing and calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop the check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check the accelerometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before strapping (optional): upper-arm accelerometer on its six faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>armrehab::ui::calibration::CalibrationWizardLogic</name>
+    <message>
+        <source>upper-arm sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shoulder sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pairing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gyroscope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Placement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 stopped answering: check that it is switched on and in range; the step goes on when it returns.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> and the </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This step has no result yet: wait for it.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2304,6 +2304,46 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <source>&amp;End Session</source>
             <translation>&amp;Terminar sesión</translation>
         </message>
+        <message>
+            <source>&amp;Robot (host:port)</source>
+            <translation>&amp;Robot (host:puerto)</translation>
+        </message>
+        <message>
+            <source>upper arm</source>
+            <translation>brazo</translation>
+        </message>
+        <message>
+            <source>shoulder</source>
+            <translation>hombro</translation>
+        </message>
+        <message>
+            <source>robot</source>
+            <translation>robot</translation>
+        </message>
+        <message>
+            <source>%1: %2</source>
+            <translation>%1: %2</translation>
+        </message>
+        <message>
+            <source>No remembered pairing on this workstation: the calibration wizard starts with the pairing (Bluetooth units and serial ports).</source>
+            <translation>No hay ningún emparejamiento recordado en este puesto: el asistente de calibración empieza por el emparejamiento (unidades Bluetooth y puertos serie).</translation>
+        </message>
+        <message>
+            <source>Remembered pairing (offered first in the calibration wizard): %1.</source>
+            <translation>Emparejamiento recordado (se ofrece primero en el asistente de calibración): %1.</translation>
+        </message>
+        <message>
+            <source>Calibration</source>
+            <translation>Calibración</translation>
+        </message>
+        <message>
+            <source>Follow the calibration wizard: pair the sensors and the robot, then the self-checks, the dock, the placement, the lengths and the reference pose.</source>
+            <translation>Siga el asistente de calibración: empareje los sensores y el robot; después, las autocomprobaciones, la base, la colocación, las longitudes y la postura de referencia.</translation>
+        </message>
+        <message>
+            <source>Follow the calibration wizard: the virtual patient does what each step asks.</source>
+            <translation>Siga el asistente de calibración: el paciente virtual hace lo que pide cada paso.</translation>
+        </message>
     </context>
     <context>
         <name>armrehab::ui::SessionRunner</name>
@@ -2330,10 +2370,6 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>cannot open the recording %1: %2</source>
             <translation>no se puede abrir el registro %1: %2</translation>
-        </message>
-        <message>
-            <source>paired devices are started from the devices page</source>
-            <translation>los dispositivos emparejados se inician desde la página de dispositivos</translation>
         </message>
         <message>
             <source>the virtual patient could not be simulated: %1</source>
@@ -2398,6 +2434,30 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>Shoulder sensor: the magnetic field is outside the Earth's range (20–70 µT). Move magnets, phones and metal away from the sensor.</source>
             <translation>Sensor del hombro: el campo magnético está fuera del rango terrestre (20–70 µT). Aleje imanes, teléfonos y metales del sensor.</translation>
+        </message>
+        <message>
+            <source>the nominal session facts could not be computed: %1</source>
+            <translation>no se han podido calcular los datos nominales de la sesión: %1</translation>
+        </message>
+        <message>
+            <source>virtual patient (shoulder)</source>
+            <translation>paciente virtual (hombro)</translation>
+        </message>
+        <message>
+            <source>no calibration is running</source>
+            <translation>no hay ninguna calibración en curso</translation>
+        </message>
+        <message>
+            <source>the calibration is not complete: %1</source>
+            <translation>la calibración no está completa: %1</translation>
+        </message>
+        <message>
+            <source>cannot write the session's meta.json: %1</source>
+            <translation>no se puede escribir el meta.json de la sesión: %1</translation>
+        </message>
+        <message>
+            <source>The calibration is used but could not be stored: %1</source>
+            <translation>La calibración se usa, pero no se ha podido guardar: %1</translation>
         </message>
     </context>
     <context>
@@ -2837,6 +2897,25 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         </message>
     </context>
     <context>
+        <name>armrehab::ui::calibration::AccSixPositionStep</name>
+        <message>
+            <source>Accelerometer checked: offsets %1, %2, %3 m/s², scales %4, %5, %6.</source>
+            <translation>Acelerómetro comprobado: desviaciones %1, %2, %3 m/s², escalas %4, %5, %6.</translation>
+        </message>
+        <message>
+            <source>The accelerometer's %1 axis is off (offset %2 m/s², scale %3): the unit needs service; use another unit.</source>
+            <translation>El eje %1 del acelerómetro está desajustado (desviación %2 m/s², escala %3): la unidad necesita revisión; use otra unidad.</translation>
+        </message>
+        <message>
+            <source>Hold still with %1 up… (%2 s)</source>
+            <translation>Mantenga quieta la unidad con %1 hacia arriba… (%2 s)</translation>
+        </message>
+        <message>
+            <source>Lay the unit still on each face in turn; still to do: %1.</source>
+            <translation>Apoye la unidad quieta sobre cada cara por turno; faltan: %1.</translation>
+        </message>
+    </context>
+    <context>
         <name>armrehab::ui::calibration::CalibrationWizard</name>
         <message>
             <source>The unit blinked: is it the one on this body part?</source>
@@ -3197,6 +3276,77 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>Sensor pairing and calibration</source>
             <translation>Emparejamiento y calibración de sensores</translation>
+        </message>
+        <message>
+            <source>Stop the check</source>
+            <translation>Detener la comprobación</translation>
+        </message>
+        <message>
+            <source>Check the accelerometer</source>
+            <translation>Comprobar el acelerómetro</translation>
+        </message>
+        <message>
+            <source>Before strapping (optional): upper-arm accelerometer on its six faces</source>
+            <translation>Antes de sujetarlo (opcional): acelerómetro del brazo sobre sus seis caras</translation>
+        </message>
+    </context>
+    <context>
+        <name>armrehab::ui::calibration::CalibrationWizardLogic</name>
+        <message>
+            <source>upper-arm sensor</source>
+            <translation>sensor del brazo</translation>
+        </message>
+        <message>
+            <source>shoulder sensor</source>
+            <translation>sensor del hombro</translation>
+        </message>
+        <message>
+            <source>Pairing</source>
+            <translation>Emparejamiento</translation>
+        </message>
+        <message>
+            <source>Gyroscope</source>
+            <translation>Giroscopio</translation>
+        </message>
+        <message>
+            <source>Magnetometer</source>
+            <translation>Magnetómetro</translation>
+        </message>
+        <message>
+            <source>Dock</source>
+            <translation>Base</translation>
+        </message>
+        <message>
+            <source>Placement</source>
+            <translation>Colocación</translation>
+        </message>
+        <message>
+            <source>Segment lengths</source>
+            <translation>Longitudes de los segmentos</translation>
+        </message>
+        <message>
+            <source>Reference pose</source>
+            <translation>Postura de referencia</translation>
+        </message>
+        <message>
+            <source>Summary</source>
+            <translation>Resumen</translation>
+        </message>
+        <message>
+            <source>robot</source>
+            <translation>robot</translation>
+        </message>
+        <message>
+            <source>The %1 stopped answering: check that it is switched on and in range; the step goes on when it returns.</source>
+            <translation>El %1 ha dejado de responder: compruebe que está encendido y al alcance; el paso continúa cuando vuelva.</translation>
+        </message>
+        <message>
+            <source> and the </source>
+            <translation> y el </translation>
+        </message>
+        <message>
+            <source>This step has no result yet: wait for it.</source>
+            <translation>Este paso aún no tiene resultado: espere.</translation>
         </message>
     </context>
     <context>
