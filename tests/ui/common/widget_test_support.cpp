@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QLibraryInfo>
 #include <QLocale>
 #include <QPixmap>
 #include <QStandardPaths>
@@ -57,11 +58,23 @@ ScopedLanguage::ScopedLanguage(const QString& languageCode) {
     m_loaded = m_translator->load(locale, QStringLiteral("armrehab"), QStringLiteral("_"),
                                   QStringLiteral(":/i18n"));
     if (m_loaded) QCoreApplication::installTranslator(m_translator.get());
+    // Qt's own strings (QWizard's Back/Next, dialog buttons), as the
+    // application loads them (ui/app_environment.cpp), so that the Spanish
+    // screenshots show what a Spanish user sees. Optional: not every machine
+    // has Qt's translations installed.
+    m_qtTranslator = std::make_unique<QTranslator>();
+    if (m_qtTranslator->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                             QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+        QCoreApplication::installTranslator(m_qtTranslator.get());
+    } else {
+        m_qtTranslator.reset();
+    }
     QLocale::setDefault(locale);
 }
 
 ScopedLanguage::~ScopedLanguage() {
     if (m_translator && m_loaded) QCoreApplication::removeTranslator(m_translator.get());
+    if (m_qtTranslator) QCoreApplication::removeTranslator(m_qtTranslator.get());
     QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
 }
 

@@ -44,6 +44,7 @@ public:
 
 private:
     std::unique_ptr<QTranslator> m_translator;
+    std::unique_ptr<QTranslator> m_qtTranslator;
     bool m_loaded = false;
 };
 
