@@ -83,8 +83,9 @@ void RobotSimulator::pause(bool sayBye) {
 void RobotSimulator::resume() { m_paused = false; }
 
 double RobotSimulator::robotTimeOfSeq(std::uint32_t seq) const {
-    const auto it = m_seqTime.find(seq);
-    return it == m_seqTime.end() ? -1.0 : it->second;
+    if (m_seqTime.empty() || seq < m_seqTimeFirst) return -1.0;
+    const std::size_t i = seq - m_seqTimeFirst;
+    return i < m_seqTime.size() ? m_seqTime[i] : -1.0;
 }
 
 void RobotSimulator::sendNow(const std::vector<std::uint8_t>& bytes) {
@@ -167,8 +168,12 @@ void RobotSimulator::service(double now) {
         if (m_params.withForce) p.forceN = std::array<float, 3>{0.5f, -0.25f, 2.0f};
         p.buttons = 0u;
         const std::uint32_t seq = m_seq++;
-        m_seqTime[seq] = tTrue;
-        if (m_seqTime.size() > 200000) m_seqTime.erase(m_seqTime.begin());  // bounded: last ~30 min at 100 Hz
+        if (m_seqTime.empty()) m_seqTimeFirst = seq;
+        m_seqTime.push_back(tTrue);
+        while (m_seqTime.size() > std::max<std::size_t>(1, m_params.seqHistoryLimit)) {
+            m_seqTime.pop_front();
+            ++m_seqTimeFirst;
+        }
         if (u01(m_rng) < m_params.dropProbability) {
             ++m_dropped;
             continue;

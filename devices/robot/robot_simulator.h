@@ -50,6 +50,9 @@ struct RobotSimParams {
     std::uint64_t seed = 1;
     double speed = 1.0;             ///< true seconds per wall-clock second (without an EmulatedClock)
     LinkLatency latency;            ///< one-way delays of the emulated link (default none)
+    /// Poses whose sampling time robotTimeOfSeq() can still give (8 bytes each;
+    /// 200000 = the last ~33 min at 100 Hz, 1.6 MB). Older ones answer −1.
+    std::size_t seqHistoryLimit = 200000;
 };
 
 class RobotSimulator : public QObject {
@@ -73,7 +76,8 @@ public:
     [[nodiscard]] const std::vector<robot::EventPayload>& events() const { return m_events; }
     [[nodiscard]] std::uint64_t posesSent() const { return m_sent; }
     [[nodiscard]] std::uint64_t posesDropped() const { return m_dropped; }
-    /// Robot time (s) of the sample with sequence number `seq`.
+    /// Robot time (s) of the sample with sequence number `seq`; −1 for one not
+    /// sent yet or older than RobotSimParams::seqHistoryLimit poses.
     [[nodiscard]] double robotTimeOfSeq(std::uint32_t seq) const;
     [[nodiscard]] const RobotPath& path() const { return m_path; }
 
@@ -110,7 +114,11 @@ private:
     std::uint64_t m_sampleIndex = 0;  // next sample k at true time k / rate
     std::uint32_t m_ctrlSeq = 1;
     std::uint64_t m_sent = 0, m_dropped = 0;
-    std::map<std::uint32_t, double> m_seqTime;
+    // Sampling time of pose seq m_seqTimeFirst + i (sequence numbers are consecutive):
+    // a ring of doubles, not a map node of ~64 bytes per pose (the soak grew 4.5 MB
+    // in 15 min with the map, issue 11).
+    std::deque<double> m_seqTime;
+    std::uint32_t m_seqTimeFirst = 0;
     std::set<std::uint32_t> m_seenEvents;
     std::vector<robot::EventPayload> m_events;
     std::mt19937_64 m_rng;

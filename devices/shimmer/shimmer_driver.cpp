@@ -51,8 +51,7 @@ void ShimmerDriver::connectSerial(const QString& path) {
     m_useBluetooth = false;
     m_wantConnected = true;
     m_everStreamed = false;
-    m_backoffMs = 0;
-    m_lostClock.invalidate();
+    m_retryAttempt = 0;
     openLink();
 }
 
@@ -62,8 +61,7 @@ void ShimmerDriver::connectBluetooth(const QBluetoothAddress& address, quint16 c
     m_useBluetooth = true;
     m_wantConnected = true;
     m_everStreamed = false;
-    m_backoffMs = 0;
-    m_lostClock.invalidate();
+    m_retryAttempt = 0;
     openLink();
 }
 
@@ -191,15 +189,25 @@ void ShimmerDriver::onLinkError(const QString& message) {
 void ShimmerDriver::scheduleReconnect() {
     setState(State::Reconnecting);
     ++m_stats.reconnectAttempts;
-    if (!m_lostClock.isValid()) m_lostClock.start();
-    if (m_everStreamed && m_lostClock.elapsed() < m_config.sessionRetryForMs) {
-        // During a session a short fixed period: the exponential back-off (8 s at
-        // its longest) let samples resume up to seconds after the unit was back.
-        m_reconnectTimer.start(m_config.sessionRetryMs);
-        return;
-    }
-    m_backoffMs = m_backoffMs == 0 ? m_config.reconnectInitialMs : std::min(2 * m_backoffMs, m_config.reconnectMaxMs);
-    m_reconnectTimer.start(m_backoffMs);
+    // During a session a short fixed period first: the exponential back-off (8 s
+    // at its longest) let samples resume up to seconds after the unit was back.
+    const long long attempt = m_retryAttempt++;
+    const int delayMs = retryDelayMs(m_config, attempt);
+    m_stats.lastRetryDelayMs = delayMs;
+    m_reconnectTimer.start(delayMs);
+    emit reconnectScheduled(static_cast<int>(std::min<long long>(attempt, std::numeric_limits<int>::max())), delayMs);
+}
+
+int ShimmerDriver::retryDelayMs(const ShimmerConfig& config, long long attempt) {
+    attempt = std::max(0LL, attempt);
+    const long long period = std::max(1, config.sessionRetryMs);
+    const long long fixedAttempts = (std::max(0, config.sessionRetryForMs) + period - 1) / period;
+    if (attempt < fixedAttempts) return static_cast<int>(period);
+    const long long k = attempt - fixedAttempts;  // 0: the first back-off
+    const int maxMs = std::max(1, config.reconnectMaxMs);
+    long long delay = std::max(1, config.reconnectInitialMs);
+    for (long long i = 0; i < k && delay < maxMs; ++i) delay *= 2;
+    return static_cast<int>(std::min<long long>(delay, maxMs));
 }
 
 void ShimmerDriver::fail(const QString& message) {
@@ -387,8 +395,7 @@ void ShimmerDriver::queueStart() {
            [this](const StreamEvent&) {
                const bool restored = m_everStreamed;
                m_everStreamed = true;
-               m_backoffMs = 0;
-               m_lostClock.invalidate();
+               m_retryAttempt = 0;
                if (restored) ++m_stats.reconnects;
                setState(State::Streaming);
                emit streamingStarted();

@@ -52,9 +52,10 @@ struct ShimmerConfig {
     bool autoReconnect = true;
     /// After a loss during a session the link is retried every sessionRetryMs
     /// (so samples flow again within about half a second of the unit's return,
-    /// issue 11) for sessionRetryForMs; a unit gone longer than that falls back
-    /// to the exponential back-off below (reconnectInitialMs doubling up to
-    /// reconnectMaxMs), which also paces a unit that never streamed.
+    /// issue 11) for the first sessionRetryForMs / sessionRetryMs attempts (a
+    /// count: 480 attempts, 2 min of retries, with the defaults); a unit gone
+    /// longer than that falls back to the exponential back-off below
+    /// (reconnectInitialMs doubling up to reconnectMaxMs). See retryDelayMs().
     int sessionRetryMs = 250;
     int sessionRetryForMs = 120000;
     int reconnectInitialMs = 200;    ///< first backoff; doubles up to reconnectMaxMs
@@ -90,6 +91,7 @@ struct ShimmerLinkStats {
     std::uint64_t crcErrors = 0;
     std::uint64_t reconnects = 0;  ///< times the link was lost and came back (streaming again)
     std::uint64_t reconnectAttempts = 0;
+    int lastRetryDelayMs = 0;  ///< the delay before the latest reconnect attempt, ms
     /// Smoothed arrival − mapped time, ms: the packets' one-way delay once round
     /// trips measured the link (before that: the delay above the link minimum).
     double excessLatencyMs = 0.0;
@@ -176,6 +178,12 @@ public:
     [[nodiscard]] std::uint64_t bytesRead() const { return m_bytesRead; }
     /// Sensor bitmap for a role (§2.3).
     static std::uint32_t sensorsForRole(ShimmerRole role);
+    /// The delay before reconnect attempt `attempt` (0 = the first after the loss)
+    /// of a unit lost during a session, ms: sessionRetryMs while attempt ×
+    /// sessionRetryMs < sessionRetryForMs, then reconnectInitialMs doubling at each
+    /// attempt up to reconnectMaxMs. A schedule by counts, not by the wall clock,
+    /// so a busy machine retries as often as an idle one. attempt < 0 counts as 0.
+    static int retryDelayMs(const ShimmerConfig& config, long long attempt);
 
 signals:
     void stateChanged(armrehab::devices::ShimmerDriver::State state);
@@ -185,6 +193,9 @@ signals:
     void statsChanged();
     void linkLost();
     void linkRestored();
+    /// A reconnect attempt is scheduled `delayMs` from now; `attempt` counts the
+    /// attempts since the loss from 0 (retryDelayMs(config, attempt) == delayMs).
+    void reconnectScheduled(int attempt, int delayMs);
     void errorOccurred(const QString& message);
     /// One TOGGLE_LED acknowledged; `done` of `total` toggles of the running blink.
     void ledToggled(int done, int total);
@@ -245,8 +256,7 @@ private:
     bool m_inFlight = false;
     QTimer m_commandTimer;
     QTimer m_reconnectTimer;
-    int m_backoffMs = 0;
-    QElapsedTimer m_lostClock;  // since the loss being retried; invalid while streaming
+    long long m_retryAttempt = 0;  // attempts since the loss being retried (0 while streaming)
     bool m_wantConnected = false;
     bool m_everStreamed = false;
     std::function<double()> m_clock;

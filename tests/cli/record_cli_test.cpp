@@ -3,6 +3,8 @@
 // processes: two armrehab-shimmer-emu (byte-level Shimmer3 on ptys) and
 // armrehab-robot-sim (UDP) replay one simulated session in step (--epoch-ms).
 #include "cli_runner.h"
+#include "../common/emulated_devices.h"
+#include "../common/process_runner.h"
 #include "../common/wait_for.h"
 
 #include "core/io/json.h"
@@ -19,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <memory>
 
 namespace armrehab::test {
@@ -120,15 +123,17 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
     ASSERT_EQ(runCli({QStringLiteral("simulate"), data("simulate_short.json"), QStringLiteral("--out"), original}).exitCode, 0);
     const core::SessionData orig = core::readSession(original.toStdString());
 
-    const qint64 epoch = QDateTime::currentMSecsSinceEpoch() + 1500;  // the tools start replaying in step then
-    DeviceTools tools(tmp.path(), original, epoch);
-    ASSERT_TRUE(tools.ready());
-    const double durationS = orig.robot.back().t - 0.2;  // stop before the tools loop the session
-    const CliResult r = runCli({QStringLiteral("record"), live, QStringLiteral("--meta"), original + QStringLiteral("/meta.json"),
-                                QStringLiteral("--upper-arm"), tools.armLink, QStringLiteral("--shoulder"), tools.shoulderLink,
-                                QStringLiteral("--robot"), QStringLiteral("127.0.0.1:%1").arg(tools.robotPort),
-                                QStringLiteral("--epoch-ms"), QString::number(epoch), QStringLiteral("--duration"),
-                                QString::number(durationS)});
+    // The devices in this process (tests/common/emulated_devices.h), the record
+    // command a process that takes their epoch as its session clock: recorded
+    // time t is rig time t, which plays the original's time t + t0.
+    EmulatedDevices rig(orig, tmp.path());
+    const double durationS = orig.robot.back().t - orig.robot.front().t - 0.2;  // stop before the session ends
+    const ProcessResult r = runProcessServing(
+        cliPath(),
+        {QStringLiteral("record"), live, QStringLiteral("--meta"), original + QStringLiteral("/meta.json"), QStringLiteral("--upper-arm"),
+         rig.armPath(), QStringLiteral("--shoulder"), rig.shoulderPath(), QStringLiteral("--robot"), rig.robotAddress(),
+         QStringLiteral("--epoch-ms"), QString::number(rig.epochMs()), QStringLiteral("--duration"), QString::number(durationS)},
+        isolatedEnvironment());
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QStringLiteral("upper arm: "))) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QStringLiteral("shoulder: "))) << r.err.toStdString();
@@ -137,10 +142,40 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
 
     const core::SessionData rec = core::readSession(live.toStdString());
     EXPECT_TRUE(readAll(live + QStringLiteral("/meta.json")).contains(QStringLiteral("\"state\": \"complete\"")));
-    // The session clock is the tools' epoch: the recording starts near 0 and spans the session.
-    EXPECT_LT(rec.robot.front().t, 0.5);
+    // The session clock is the rig's epoch: where the robot handle is at each
+    // recorded instant is where the original had it at that instant (physics,
+    // not the wall clock: when the command got going on a busy machine does not
+    // matter). The handle moves at up to 0.35 m/s, so a clock off by 10 ms shows
+    // as ≈ 3.5 mm; measured ≈ 0.01 mm (the link's residual after round trips).
+    ASSERT_GT(rec.robot.size(), 300u);
+    const double t0 = orig.robot.front().t;
+    auto robotRmsM = [&](double offsetS) {
+        double sq = 0;
+        std::size_t n = 0;
+        for (const core::RobotSample& s : rec.robot) {
+            const double t = rig.originalTimeS(s.t) + offsetS;
+            if (t < t0 || t > orig.robot.back().t) continue;
+            auto it = std::lower_bound(orig.robot.begin(), orig.robot.end(), t,
+                                       [](const core::RobotSample& o, double x) { return o.t < x; });
+            if (it == orig.robot.begin()) ++it;
+            const double w = (t - (it - 1)->t) / (it->t - (it - 1)->t);
+            sq += (s.p_r_ee - ((1 - w) * (it - 1)->p_r_ee + w * it->p_r_ee)).squaredNorm();
+            ++n;
+        }
+        return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 1e9;
+    };
+    const double aligned = robotRmsM(0.0);
+    std::cout << "record: robot position RMS vs the original at the same time " << aligned * 1e3 << " mm ("
+              << robotRmsM(0.05) * 1e3 << " mm with the clock 50 ms off)\n";
+    EXPECT_LT(aligned, 0.002) << "the recording's clock is not the devices' epoch";
+    EXPECT_GT(robotRmsM(0.05), 5 * aligned) << "control: a clock 50 ms off must show";
+    // Nothing lost on a clean link: every stream holds rate × span + 1 samples (counts).
+    auto expectAllSamples = [](const char* name, double first, double last, std::size_t n, double rateHz) {
+        EXPECT_NEAR(static_cast<double>(n), rateHz * (last - first) + 1, 2.0) << name;
+    };
+    expectAllSamples("robot", rec.robot.front().t, rec.robot.back().t, rec.robot.size(), 100.0);
+    expectAllSamples("shoulder", rec.shoulderMarg.front().t, rec.shoulderMarg.back().t, rec.shoulderMarg.size(), 102.4);
     EXPECT_GT(rec.robot.back().t, durationS - 0.5);
-    EXPECT_NEAR(static_cast<double>(rec.shoulderMarg.size()), 102.4 * (rec.shoulderMarg.back().t - rec.shoulderMarg.front().t), 3.0);
 
     // The recording's analysis agrees with the original's (measured: ≤ 0.006 rad per joint).
     const auto a = romOf(original);

@@ -6,6 +6,8 @@
 // tree, so a test never reads or writes the user's data. Header-only: any test
 // target with Qt Core can include it (tests/cli, tests/ui, tests/db).
 
+#include "wait_for.h"
+
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QString>
@@ -44,6 +46,28 @@ inline ProcessResult runProcess(const QString& program, const QStringList& args,
         result.crashed = true;
     }
     result.crashed = result.crashed || process.exitStatus() != QProcess::NormalExit;
+    result.exitCode = result.crashed ? -1 : process.exitCode();
+    result.out = QString::fromUtf8(process.readAllStandardOutput());
+    result.err = QString::fromUtf8(process.readAllStandardError());
+    return result;
+}
+
+/// runProcess() that keeps this process's event loop running while the child
+/// runs, so that devices emulated in this process (tests/common/emulated_devices.h)
+/// keep serving it. `timeoutMs` is a hang detector.
+inline ProcessResult runProcessServing(const QString& program, const QStringList& args, const QProcessEnvironment& env,
+                                       int timeoutMs = 120000) {
+    QProcess process;
+    process.setProcessEnvironment(env);
+    process.start(program, args);
+    ProcessResult result;
+    const bool done = waitFor([&] { return process.state() == QProcess::NotRunning; }, timeoutMs, 5);
+    if (!done) {
+        process.kill();
+        process.waitForFinished();
+        result.crashed = true;
+    }
+    result.crashed = result.crashed || process.exitStatus() != QProcess::NormalExit || process.error() == QProcess::FailedToStart;
     result.exitCode = result.crashed ? -1 : process.exitCode();
     result.out = QString::fromUtf8(process.readAllStandardOutput());
     result.err = QString::fromUtf8(process.readAllStandardError());

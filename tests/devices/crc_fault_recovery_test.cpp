@@ -26,7 +26,10 @@ struct Outcome {
     std::uint64_t intact = 0, decoded = 0, missed = 0, invented = 0;
 };
 
-Outcome runSeed(std::uint64_t seed, double seconds, bool print) {
+/// `pingEveryS` > 0: the driver's clock pings (GET_RWC, ShimmerConfig::clockPingMs)
+/// interleaved as on the link: the reply lands between the packets sampled before
+/// and after the unit read the request, the decoder told to expect it.
+Outcome runSeed(std::uint64_t seed, double seconds, bool print, double pingEveryS = 0.0) {
     shimmer::EmulatorParams params;
     params.seed = seed;
     ShimmerEmulator emu(params);
@@ -54,14 +57,38 @@ Outcome runSeed(std::uint64_t seed, double seconds, bool print) {
     emu.setFaults(faults);
 
     std::mt19937_64 rng(seed * 7919);
+    double nextPingS = pingEveryS > 0 ? pingEveryS : 1e300;
+    bool pingInFlight = false;
+    std::size_t answered = 0;
     for (double t = 0.01; t <= seconds; t += 0.01) {
-        const auto bytes = emu.advance(t);
+        auto bytes = emu.advance(t);
+        if (t >= nextPingS && !pingInFlight) {
+            const std::vector<std::uint8_t> cmd{shimmer::op::kGetRwc};
+            const auto reply = emu.receive(cmd);
+            bytes.insert(bytes.end(), reply.begin(), reply.end());
+            decoder.setAckHint(shimmer::StreamDecoder::AckHint::Reply);
+            decoder.setExpectedReply(shimmer::op::kRwcRsp);
+            pingInFlight = true;
+        }
         std::size_t pos = 0;
         while (pos < bytes.size()) {
             const std::size_t n = std::min<std::size_t>(bytes.size() - pos, 1 + rng() % 64);
+            const std::size_t before = events.size();
             decoder.feed(std::span<const std::uint8_t>(bytes.data() + pos, n), events);
             pos += n;
+            for (std::size_t i = before; i < events.size() && pingInFlight; ++i) {
+                if (events[i].kind == shimmer::StreamEvent::Kind::Response && events[i].opcode == shimmer::op::kRwcRsp) {
+                    pingInFlight = false;  // as the driver: nothing in flight, an FF is a bare ACK again
+                    decoder.setAckHint(shimmer::StreamDecoder::AckHint::BareAck);
+                    decoder.setExpectedReply(0);
+                    nextPingS = t + pingEveryS;
+                    ++answered;
+                }
+            }
         }
+    }
+    if (pingEveryS > 0) {
+        EXPECT_GT(answered, static_cast<std::size_t>(seconds / pingEveryS / 4)) << "seed " << seed;
     }
     const double lastT = emu.history().back().trueTimeS;
     std::set<std::uint32_t> got;
@@ -104,6 +131,25 @@ TEST(CrcFaultRecovery, DecoderAloneRecoversEveryIntactPacketInAnyChunking) {
     }
     std::cout << "intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed << ", invented "
               << total.invented << "\n";
+    EXPECT_GT(total.intact, 50000u);
+    EXPECT_EQ(total.missed, 0u);
+    EXPECT_EQ(total.invented, 0u);
+}
+
+// The same stream with the driver's clock pings in it (a GET_RWC reply every
+// 20 ms of answered time, ShimmerConfig::clockPingMs): every intact packet next
+// to a reply still comes out.
+TEST(CrcFaultRecovery, DecoderRecoversEveryIntactPacketWithClockPingRepliesInTheStream) {
+    Outcome total;
+    for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+        const Outcome o = runSeed(seed, 25.0, true, 0.02);
+        total.intact += o.intact;
+        total.decoded += o.decoded;
+        total.missed += o.missed;
+        total.invented += o.invented;
+    }
+    std::cout << "with pings: intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed
+              << ", invented " << total.invented << "\n";
     EXPECT_GT(total.intact, 50000u);
     EXPECT_EQ(total.missed, 0u);
     EXPECT_EQ(total.invented, 0u);

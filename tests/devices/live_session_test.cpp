@@ -16,6 +16,8 @@
 #include "devices/shimmer/session_motion.h"
 #include "devices/shimmer/shimmer_emulator_pty.h"
 #include "devices/sources/live_device_source.h"
+#include "../common/emulated_devices.h"
+#include "../common/joint_rmse.h"
 #include "wait_for.h"
 
 #include <QTemporaryDir>
@@ -23,17 +25,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 namespace armrehab::devices {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// A short session: calibration phases of 9.5 s and four roulette movements (≈ 23 s).
 core::sim::Scenario shortScenario() {
@@ -78,34 +75,15 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     const core::SessionData& original = sim.session;
     QTemporaryDir dir;
 
-    // One epoch for every device: original session time = wall time − epoch.
-    const Clock::time_point epoch = Clock::now();
-    shimmer::EmulatorParams armParams, shoulderParams;
-    armParams.seed = 21;
-    shoulderParams.seed = 22;
-    shoulderParams.boardMajor = 7;  // second-generation board: the other magnetometer
-    auto armOffset = std::make_shared<double>(0.0), shoulderOffset = std::make_shared<double>(0.0),
-         robotOffset = std::make_shared<double>(0.0);
-    const auto armMotion = shimmer::sessionMotion(original, shimmer::MotionRole::UpperArm, false);
-    const auto shoulderMotion = shimmer::sessionMotion(original, shimmer::MotionRole::Shoulder, false);
-    const double t0 = original.robot.front().t;  // the motion's time 0 (session_motion.h)
-    shimmer::ShimmerEmulator armEmu(armParams, [&](double t) { return armMotion(t + *armOffset); });
-    shimmer::ShimmerEmulator shoulderEmu(shoulderParams, [&](double t) { return shoulderMotion(t + *shoulderOffset); });
-    shimmer::ShimmerEmulatorPty armPty(armEmu, 1.0), shoulderPty(shoulderEmu, 1.0);
-    *armOffset = secondsSince(epoch) - t0;
-    armPty.open(dir.filePath(QStringLiteral("arm")));
-    *shoulderOffset = secondsSince(epoch) - t0;
-    shoulderPty.open(dir.filePath(QStringLiteral("shoulder")));
-    const RobotPath robotPath = replayRobotSamples(original.robot, false);
-    RobotSimulator robot(RobotSimParams{}, [&](double t) { return robotPath(t + *robotOffset); });
-    *robotOffset = secondsSince(epoch) - t0;
-    robot.listen();
+    // One epoch for every device (tests/common/emulated_devices.h): at rig time r
+    // they play the original's time r + t0.
+    test::EmulatedDevices rig(original, dir.path());
 
     DeviceManager manager;
-    manager.assign(ShimmerRole::UpperArm, armPty.devicePath());
-    manager.assign(ShimmerRole::Shoulder, shoulderPty.devicePath());
+    manager.assign(ShimmerRole::UpperArm, rig.armPath());
+    manager.assign(ShimmerRole::Shoulder, rig.shoulderPath());
     RobotLinkParams rp;
-    rp.robotPort = robot.port();
+    rp.robotPort = rig.robotPort();
     manager.assignRobot(rp);
     LiveDeviceSource source(manager);
     QStringList errors;
@@ -115,11 +93,11 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     // become known during the session (here: the simulation's, on this clock).
     const std::filesystem::path out = dir.filePath(QStringLiteral("session")).toStdString();
     source.start();
-    const double shift = secondsSince(epoch) - source.sessionTimeS();  // original time = recorded time + shift
+    const double shift = rig.originalTimeS(rig.nowS()) - source.sessionTimeS();  // original time = recorded time + shift
     SessionRecording recording(source, out, original.meta);
     recording.updateMeta(shifted(original.meta, shift));
     const double endOriginalS = original.robot.back().t;
-    ASSERT_TRUE(test::waitFor([&] { return secondsSince(epoch) > endOriginalS + 0.3; }, 60000));
+    ASSERT_TRUE(test::waitFor([&] { return rig.originalTimeS(rig.nowS()) > endOriginalS + 0.3; }, 60000));
     recording.finish();
     source.stop();
     EXPECT_TRUE(errors.isEmpty()) << errors.join(QStringLiteral("; ")).toStdString();
@@ -237,16 +215,10 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     // The recording reconstructs like the original: joint angles against the truth.
     const core::ReconstructionResult result = core::reconstructSession(rec);
     ASSERT_GT(result.samples.size(), 500u);
-    double sq = 0;
-    std::size_t n = 0;
-    for (const auto& r : result.samples) {
-        if (!r.valid() || r.flags != core::kReconOk) continue;
-        const auto q = interpolate(sim.truth, r.tS + shift, [](const core::sim::TruthSample& o) -> Eigen::VectorXd { return o.qRad; });
-        sq += (r.qRad - q).squaredNorm() / core::kArmDof;
-        ++n;
-    }
-    ASSERT_GT(n, result.samples.size() * 9 / 10);
-    const double rmse = std::sqrt(sq / static_cast<double>(n));
+    const test::JointRmse joint = test::jointRmse(result.samples, sim.truth, shift);
+    ASSERT_GT(joint.compared, result.samples.size() * 9 / 10);
+    const double rmse = joint.rmseRad;
+    const std::size_t n = joint.compared;
     const auto track = core::toTrack(result);
     const core::ExerciseResult ex = core::analyseExercise(track, result.calibration.p_s_ref_r, core::rouletteLayout(rec.meta));
     std::cout << "live session: joint RMSE " << rmse << " rad over " << n << " samples, " << ex.movements.size() << " movements\n";

@@ -78,5 +78,52 @@ INSTANTIATE_TEST_SUITE_P(Outages, Reconnect, ::testing::Values(Outage{0.5, 1.0},
                              return "outage_" + std::to_string(static_cast<int>(i.param.seconds * 1000)) + "ms";
                          });
 
+// The schedule itself, by counts (issue 12: "200 ms doubling to 8 s" had no
+// test). With the defaults a lost unit is retried every 250 ms for 480 attempts
+// (2 min), then 200, 400, 800, 1600, 3200, 6400 ms and 8 s from then on.
+TEST(ReconnectSchedule, DefaultsAreAFixedQuarterSecondThenTwoHundredMsDoublingToEightSeconds) {
+    const ShimmerConfig c;
+    for (long long a : {0LL, 1LL, 100LL, 479LL}) EXPECT_EQ(ShimmerDriver::retryDelayMs(c, a), 250) << a;
+    const int expected[] = {200, 400, 800, 1600, 3200, 6400, 8000, 8000, 8000};
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(ShimmerDriver::retryDelayMs(c, 480 + i), expected[i]) << "back-off attempt " << i;
+    EXPECT_EQ(ShimmerDriver::retryDelayMs(c, 1'000'000'000LL), 8000);  // no overflow after days
+    EXPECT_EQ(ShimmerDriver::retryDelayMs(c, -3), 250);
+}
+
+// The driver follows that schedule: a unit that does not come back is retried
+// on the fixed period for sessionRetryForMs / sessionRetryMs attempts, then with
+// the doubling back-off, capped. Counted attempts and the delays the driver
+// scheduled, not elapsed time: a loaded machine gives the same sequence.
+TEST(ReconnectSchedule, ALostUnitIsRetriedOnTheFixedPeriodThenWithTheDoublingBackOff) {
+    QTemporaryDir dir;
+    shimmer::ShimmerEmulator emu;
+    shimmer::ShimmerEmulatorPty pty(emu, 1.0);
+    pty.open(dir.filePath(QStringLiteral("rfcomm-emu")));
+    ShimmerConfig config;
+    config.role = ShimmerRole::UpperArm;
+    config.sessionRetryMs = 10;
+    config.sessionRetryForMs = 50;  // 5 attempts on the fixed period
+    config.reconnectInitialMs = 20;
+    config.reconnectMaxMs = 160;
+    ShimmerDriver driver(config);
+    std::size_t samples = 0;
+    driver.setSampleSink([&](const ShimmerSample&) { ++samples; });
+    std::vector<std::pair<int, int>> scheduled;  // (attempt, delay ms)
+    QObject::connect(&driver, &ShimmerDriver::reconnectScheduled, [&](int a, int ms) { scheduled.emplace_back(a, ms); });
+    driver.connectSerial(pty.devicePath());
+    ASSERT_TRUE(test::waitFor([&] { return samples > 20; }, 20000)) << driver.lastError().toStdString();
+    pty.disconnectFor(3600.0);  // gone for good (as far as this test goes)
+    ASSERT_TRUE(test::waitFor([&] { return scheduled.size() >= 11; }, 30000)) << driver.lastError().toStdString();
+    driver.disconnectDevice();
+    const std::vector<int> expected{10, 10, 10, 10, 10, 20, 40, 80, 160, 160, 160};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(scheduled[i].first, static_cast<int>(i));
+        EXPECT_EQ(scheduled[i].second, expected[i]) << "attempt " << i;
+        EXPECT_EQ(ShimmerDriver::retryDelayMs(config, static_cast<long long>(i)), expected[i]);
+    }
+    EXPECT_GE(driver.stats().reconnectAttempts, expected.size());
+    EXPECT_EQ(driver.stats().reconnects, 0u);
+}
+
 }  // namespace
 }  // namespace armrehab::devices

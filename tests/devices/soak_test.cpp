@@ -23,6 +23,8 @@
 #include "devices/shimmer/session_motion.h"
 #include "devices/shimmer/shimmer_emulator_pty.h"
 #include "devices/sources/live_device_source.h"
+#include "../common/emulated_devices.h"
+#include "../common/joint_rmse.h"
 #include "wait_for.h"
 
 #include <QElapsedTimer>
@@ -34,7 +36,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace armrehab::devices {
 namespace {
@@ -71,6 +76,7 @@ struct Figures {
     std::uint64_t robotSent = 0, robotDropped = 0, robotLost = 0;
     std::uint64_t armLost = 0, margLost = 0;
     long rssWarmKiB = 0, rssEndKiB = 0, rssMaxKiB = 0;
+    std::vector<std::pair<double, long>> rssCurve;  ///< (emulated s, KiB) every 2.5 % of the run
     bool complete = false;
     std::size_t reconstructed = 0;
     double firstLoopRmseRad = -1, allLoopsRmseRad = -1;
@@ -84,46 +90,43 @@ Figures soak(double emulatedS) {
     QTemporaryDir dir;
     EmulatedClock clock(1000.0);  // as fast as the host keeps up
 
-    shimmer::EmulatorParams armP, margP;
-    armP.seed = 31;
-    armP.clockSkewPpm = 25;
-    armP.historyLimit = 4096;
-    margP.seed = 32;
-    margP.clockSkewPpm = -35;
-    margP.historyLimit = 4096;
-    margP.boardMajor = 7;
-    const auto armMotion = shimmer::sessionMotion(original, shimmer::MotionRole::UpperArm, true);
-    const auto margMotion = shimmer::sessionMotion(original, shimmer::MotionRole::Shoulder, true);
-    shimmer::ShimmerEmulator armEmu(armP, armMotion), margEmu(margP, margMotion);
+    test::EmulatedDevicesParams rigP;
+    rigP.loop = true;
+    rigP.clock = &clock;
+    rigP.arm.seed = 31;
+    rigP.arm.clockSkewPpm = 25;
+    rigP.arm.historyLimit = 4096;
+    rigP.shoulder.seed = 32;
+    rigP.shoulder.clockSkewPpm = -35;
+    rigP.shoulder.historyLimit = 4096;
+    rigP.armLatency = LinkLatency::symmetric(0.020, 0.005, 1);
+    rigP.shoulderLatency = LinkLatency::symmetric(0.020, 0.005, 2);
+    rigP.robot.dropProbability = 0.001;
+    rigP.robot.latency = LinkLatency::symmetric(0.001, 0.0002, 3);
+    // The emulators' test-side bookkeeping is capped like their packet histories
+    // (4096 ≈ 40 s): with the default 200000 poses the simulator's ring alone
+    // grew 1.6 MB over the first 33 min, which is the test, not the live path.
+    rigP.robot.seqHistoryLimit = 4096;
+    test::EmulatedDevices rig(original, dir.path(), rigP);  // rig time e plays original time e + t0
+    shimmer::ShimmerEmulator& armEmu = rig.armEmulator();
+    shimmer::ShimmerEmulator& margEmu = rig.shoulderEmulator();
+    RobotSimulator& robot = rig.robot();
     shimmer::FaultPlan faults;
     faults.dropProbability = 0.002;  // the radio loses a few: they must be the only ones missing
     armEmu.setFaults(faults);
     margEmu.setFaults(faults);
-    shimmer::ShimmerEmulatorPty armPty(armEmu), margPty(margEmu);
-    for (auto* p : {&armPty, &margPty}) {
-        p->setClock(&clock);
-        p->setLatency(LinkLatency::symmetric(0.020, 0.005, p == &armPty ? 1 : 2));
-    }
-    armPty.open(dir.filePath(QStringLiteral("arm")));
-    margPty.open(dir.filePath(QStringLiteral("shoulder")));
-    RobotSimParams rs;
-    rs.dropProbability = 0.001;
-    rs.latency = LinkLatency::symmetric(0.001, 0.0002, 3);
-    RobotSimulator robot(rs, replayRobotSamples(original.robot, true));
-    robot.setClock(&clock);
-    robot.listen();
 
     DeviceManager manager;
     ShimmerConfig sc;
     sc.crcBytes = 2;
-    manager.assign(ShimmerRole::UpperArm, armPty.devicePath(), sc);
-    manager.assign(ShimmerRole::Shoulder, margPty.devicePath(), sc);
+    manager.assign(ShimmerRole::UpperArm, rig.armPath(), sc);
+    manager.assign(ShimmerRole::Shoulder, rig.shoulderPath(), sc);
     RobotLinkParams rp;
     rp.robotPort = robot.port();
     manager.assignRobot(rp);
     clock.addHold([&manager] { return manager.robotLink()->hasPendingInput(); });
-    armPty.setHostReadCounter([&manager] { return manager.driver(ShimmerRole::UpperArm)->bytesRead(); });
-    margPty.setHostReadCounter([&manager] { return manager.driver(ShimmerRole::Shoulder)->bytesRead(); });
+    rig.armPty().setHostReadCounter([&manager] { return manager.driver(ShimmerRole::UpperArm)->bytesRead(); });
+    rig.shoulderPty().setHostReadCounter([&manager] { return manager.driver(ShimmerRole::Shoulder)->bytesRead(); });
     LiveDeviceSource source(manager);
     source.setClock([&clock] { return clock.nowS(); });
     QStringList errors;
@@ -144,15 +147,20 @@ Figures soak(double emulatedS) {
     Figures f;
     QElapsedTimer wall;
     wall.start();
-    double nextRssAt = 0.2 * emulatedS;
+    // The curve from the start; warm-up is the first 20 % (the aligners' windows,
+    // the emulators' capped histories and the recorder's buffers filling up).
+    double nextRssAt = 0.0;
     const bool ran = test::waitFor(
         [&] {
             const double now = clock.nowS();
             if (now >= nextRssAt) {
                 const long rss = rssKiB();
-                if (f.rssWarmKiB == 0) f.rssWarmKiB = rss;
-                f.rssMaxKiB = std::max(f.rssMaxKiB, rss);
-                nextRssAt += 0.05 * emulatedS;
+                f.rssCurve.emplace_back(now, rss);
+                if (now >= 0.2 * emulatedS) {
+                    if (f.rssWarmKiB == 0) f.rssWarmKiB = rss;
+                    f.rssMaxKiB = std::max(f.rssMaxKiB, rss);
+                }
+                nextRssAt += 0.025 * emulatedS;
             }
             return now > emulatedS;
         },
@@ -190,23 +198,17 @@ Figures soak(double emulatedS) {
 
     const core::ReconstructionResult result = core::reconstructSession(rec);
     f.reconstructed = result.samples.size();
-    double sqFirst = 0, sqAll = 0;
-    std::size_t nFirst = 0, nAll = 0;
-    for (const auto& r : result.samples) {
-        if (!r.valid() || r.flags != core::kReconOk) continue;
-        const double tOrig = r.tS + shift + t0;
-        const double inLoop = std::fmod(tOrig - t0, period) + t0;
-        if (inLoop - t0 < 1.0 || period - (inLoop - t0) < 1.0) continue;  // the loop's seam jumps
-        auto it = std::lower_bound(sim.truth.begin(), sim.truth.end(), inLoop,
-                                   [](const core::sim::TruthSample& s, double x) { return s.t < x; });
-        if (it == sim.truth.end() || it == sim.truth.begin()) continue;
-        const double e = (r.qRad - it->qRad).squaredNorm() / core::kArmDof;
-        sqAll += e;
-        ++nAll;
-        if (tOrig - t0 < period) sqFirst += e, ++nFirst;
-    }
-    if (nFirst) f.firstLoopRmseRad = std::sqrt(sqFirst / static_cast<double>(nFirst));
-    if (nAll) f.allLoopsRmseRad = std::sqrt(sqAll / static_cast<double>(nAll));
+    // Recorded time t is rig time t + shift, which plays original time t + shift + t0;
+    // folded into the first loop, without the loop's seams (the replay jumps there).
+    auto inFirstLoop = [&](double t, bool firstOnly) -> std::optional<double> {
+        const double sinceT0 = t + shift;
+        if (firstOnly && sinceT0 >= period) return std::nullopt;
+        const double inLoop = std::fmod(sinceT0, period);
+        if (inLoop < 1.0 || period - inLoop < 1.0) return std::nullopt;
+        return inLoop + t0;
+    };
+    f.firstLoopRmseRad = test::jointRmse(result.samples, sim.truth, [&](double t) { return inFirstLoop(t, true); }).rmseRad;
+    f.allLoopsRmseRad = test::jointRmse(result.samples, sim.truth, [&](double t) { return inFirstLoop(t, false); }).rmseRad;
 
     std::cout << "soak: " << f.emulatedS << " s emulated in " << f.wallS << " s wall\n"
               << "  rows: arm " << f.armRows << " (emulator delivered " << f.armDelivered << ", dropped " << f.armDropped
@@ -215,7 +217,10 @@ Figures soak(double emulatedS) {
               << f.robotDropped << ", lost " << f.robotLost << ")\n"
               << "  RSS after warm-up " << f.rssWarmKiB << " KiB, max " << f.rssMaxKiB << " KiB, end " << f.rssEndKiB << " KiB\n"
               << "  recording " << (f.complete ? "complete" : "NOT complete") << ", reconstructed " << f.reconstructed
-              << " samples, joint RMSE first loop " << f.firstLoopRmseRad << " rad, all loops " << f.allLoopsRmseRad << " rad\n";
+              << " samples, joint RMSE first loop " << f.firstLoopRmseRad << " rad, all loops " << f.allLoopsRmseRad << " rad\n"
+              << "  RSS curve (emulated s: KiB):";
+    for (const auto& [t, kib] : f.rssCurve) std::cout << ' ' << static_cast<long>(t) << ':' << kib;
+    std::cout << '\n';
     return f;
 }
 

@@ -7,10 +7,6 @@
 #include "core/simulation/virtual_patient.h"
 #include "db/database.h"
 #include "db/schema.h"
-#include "devices/robot/replay_path.h"
-#include "devices/robot/robot_simulator.h"
-#include "devices/shimmer/session_motion.h"
-#include "devices/shimmer/shimmer_emulator_pty.h"
 #include "ui/live/device_session_player.h"
 #include "ui/app_environment.h"
 #include "ui/live/simulated_patient_player.h"
@@ -20,6 +16,14 @@
 #include "ui/view3d/gl_support.h"
 #include "ui/view3d/view3d_panel.h"
 #include "ui/view3d/vtk_view_widget.h"
+#include "ui/settings/app_settings.h"
+
+#include "../common/emulated_devices.h"
+#include "../common/joint_rmse.h"
+
+#include <vtkActor.h>
+#include <vtkMatrix4x4.h>
+#include <vtkProperty.h>
 
 #include <QAction>
 #include <QFile>
@@ -32,8 +36,98 @@
 #include <cmath>
 
 using namespace armrehab;
+using armrehab::ui::SettingsValues;
 
 namespace {
+
+/// What the window shows for one frame, read right after the window handled it.
+struct Shown {
+    ui::ArmFrame frame;
+    Eigen::Vector3d shoulder_r, elbow_r, wrist_r;  ///< ends of the scene's upper-arm and forearm actors
+    ui::ArmScene::Compensation level = ui::ArmScene::Compensation::None;
+    ui::ArmScene::Rgb armColour{};                 ///< the forearm actor's colour
+    QString status;                                ///< the status bar's live text
+};
+
+/// Point `y` (−0.5 or 0.5) of the unit cylinder's axis placed by an actor's matrix.
+Eigen::Vector3d axisPoint(vtkActor* actor, double y) {
+    vtkMatrix4x4* m = actor->GetMatrix();
+    const double in[4] = {0.0, y, 0.0, 1.0};
+    double out[4];
+    m->MultiplyPoint(in, out);
+    return {out[0], out[1], out[2]};
+}
+
+Shown readShown(const ui::ArmFrame& f, ui::MainWindow& window) {
+    Shown s;
+    s.frame = f;
+    ui::ArmScene* scene = window.view3d()->scene();
+    s.shoulder_r = axisPoint(scene->upperArmActor(), -0.5);
+    s.elbow_r = axisPoint(scene->upperArmActor(), 0.5);
+    s.wrist_r = axisPoint(scene->forearmActor(), 0.5);
+    s.level = scene->compensationLevel();
+    double c[3];
+    scene->forearmActor()->GetProperty()->GetColor(c);
+    s.armColour = {c[0], c[1], c[2]};
+    s.status = window.findChild<QLabel*>(QStringLiteral("statusLive"))->text();
+    return s;
+}
+
+/// Position errors of the shown arm against the truth, m (RMS over the frames).
+struct ArmErrors {
+    double shoulder = 0, elbow = 0, wrist = 0;
+    std::size_t frames = 0;
+};
+
+ArmErrors armErrors(const std::vector<Shown>& shown, const core::sim::SimulationOutput& sim, double shiftS) {
+    ArmErrors e;
+    for (const Shown& s : shown) {
+        const auto t = test::truthAt(sim.truth, s.frame.tS + shiftS);
+        if (!t) continue;
+        e.shoulder += (s.shoulder_r - t->shoulder_r).squaredNorm();
+        e.elbow += (s.elbow_r - t->elbow_r).squaredNorm();
+        e.wrist += (s.wrist_r - t->wrist_r).squaredNorm();
+        ++e.frames;
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(e.frames, 1));
+    e.shoulder = std::sqrt(e.shoulder / n);
+    e.elbow = std::sqrt(e.elbow / n);
+    e.wrist = std::sqrt(e.wrist / n);
+    return e;
+}
+
+/// The colour and the words the clinician sees follow the true displacement of
+/// the shoulder from its reference: beyond a level (by more than what the
+/// reconstruction can be off, `marginM`) they must say so, well under it not.
+/// Counts the frames seen clearly above the alert level and clearly below caution.
+void checkAlerts(const std::vector<Shown>& shown, const core::sim::SimulationOutput& sim, double shiftS, double cautionM,
+                 double alertM, double marginM, int& above, int& below) {
+    above = 0;
+    below = 0;
+    for (const Shown& s : shown) {
+        const auto t = test::truthAt(sim.truth, s.frame.tS + shiftS);
+        if (!t) continue;
+        const double d = (t->shoulder_r - sim.facts.p_shoulder_ref_r).norm();
+        const bool alertText = s.status.contains(QStringLiteral("trunk compensation!"));
+        if (d > alertM + marginM) {
+            ++above;
+            QVERIFY2(s.level == ui::ArmScene::Compensation::Alert, qPrintable(QStringLiteral("no alert at %1 m").arg(d)));
+            QVERIFY2(s.armColour == ui::ArmScene::compensationColour(ui::ArmScene::Compensation::Alert), "the arm must be vermillion");
+            QVERIFY2(alertText, qPrintable(s.status));
+        } else if (d < alertM - marginM) {
+            QVERIFY2(s.level != ui::ArmScene::Compensation::Alert, qPrintable(QStringLiteral("alert at %1 m").arg(d)));
+            QVERIFY2(!alertText, qPrintable(s.status));
+            if (d < cautionM - marginM) {
+                ++below;
+                QVERIFY(s.level == ui::ArmScene::Compensation::None);
+                QVERIFY(s.armColour == ui::ArmScene::compensationColour(ui::ArmScene::Compensation::None));
+            } else if (d > cautionM + marginM) {
+                QVERIFY(s.level == ui::ArmScene::Compensation::Caution);
+            }
+        }
+    }
+}
+
 /// A therapist as the accounts feature logs one in (the log-in itself is
 /// tested in tests/ui/accounts).
 void logIn(ui::MainWindow& window) {
@@ -100,12 +194,30 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(player->framesEmitted() > 20, 60000);
         const ui::ArmFrame first = player->lastFrame();
         QTRY_VERIFY_WITH_TIMEOUT(player->lastFrame().tS > first.tS + 1.0, 20000);
-        const ui::ArmFrame f = player->lastFrame();
-        QVERIFY(f.valid);
-        // The reconstructed arm has the patient's segment lengths.
-        QVERIFY(std::abs((f.elbow_r - f.shoulder_r).norm() - 0.32) < 1e-9);
-        QVERIFY(std::abs((f.wrist_r - f.elbow_r).norm() - 0.25) < 1e-9);
-        QVERIFY(f.shoulderDisplacementM < 0.15);
+        // What the window shows from now on, frame by frame, against the virtual
+        // patient's truth at each frame's time (the demo replays its session's
+        // own times; simulating its scenario again gives the same truth).
+        std::vector<Shown> shown;
+        connect(player, &ui::SimulatedPatientPlayer::frameReady, &window, [&](const ui::ArmFrame& f) {
+            if (f.valid) shown.push_back(readShown(f, window));
+        });
+        const core::sim::SimulationOutput sim = core::sim::simulate(player->scenario());
+        const double from = player->lastFrame().tS;
+        QTRY_VERIFY_WITH_TIMEOUT(!shown.empty() && shown.back().frame.tS > from + 6.0, 60000);
+        const ArmErrors e = armErrors(shown, sim, 0.0);
+        qInfo("demo: %zu frames, shown arm vs truth RMS: shoulder %.1f mm, elbow %.1f mm, wrist %.1f mm", e.frames,
+              e.shoulder * 1e3, e.elbow * 1e3, e.wrist * 1e3);
+        QVERIFY(e.frames > 20);
+        // The reconstruction's accuracy (docs/reconstruction.md: shoulder ≤ 3.5 mm RMSE
+        // offline); a scene placed from the wrong frame or a mirrored arm is decimetres off.
+        QVERIFY2(e.shoulder < 0.010, "the scene's shoulder is not where the patient's is");
+        QVERIFY2(e.elbow < 0.020, "the scene's elbow is not where the patient's is");
+        QVERIFY2(e.wrist < 0.020, "the scene's wrist is not where the patient's is");
+        const SettingsValues levels = window.settings()->values();
+        int above = 0, below = 0;
+        checkAlerts(shown, sim, 0.0, levels.cautionDisplacementM, levels.alertDisplacementM, 0.01, above, below);
+        QVERIFY(below > 0);
+        if (QTest::currentTestFailed()) return;
         auto* status = window.findChild<QLabel*>(QStringLiteral("statusLive"));
         QVERIFY(status->text().contains(QStringLiteral("Simulated patient")));
         QVERIFY(status->text().contains(QStringLiteral("elbow")));
@@ -124,25 +236,25 @@ private slots:
         sc.timeline.settleS = 1.0;
         sc.timeline.referenceS = 2.0;
         sc.exercise.movements = 2;
+        sc.trunk.translationPeakM = 0.08;  // crosses the levels set below
         const core::sim::SimulationOutput sim = core::sim::simulate(sc);
         QTemporaryDir dir;
-        devices::shimmer::ShimmerEmulator armEmu({}, devices::shimmer::sessionMotion(sim.session, devices::shimmer::MotionRole::UpperArm, false));
-        devices::shimmer::ShimmerEmulator shoulderEmu({}, devices::shimmer::sessionMotion(sim.session, devices::shimmer::MotionRole::Shoulder, false));
-        devices::shimmer::ShimmerEmulatorPty armPty(armEmu), shoulderPty(shoulderEmu);
-        armPty.open(dir.filePath(QStringLiteral("arm")));
-        shoulderPty.open(dir.filePath(QStringLiteral("shoulder")));
-        devices::RobotSimulator robot({}, devices::replayRobotSamples(sim.session.robot, false));
-        robot.listen();
+        test::EmulatedDevices rig(sim.session, dir.path());  // tests/common: one epoch for the three devices
 
         db::Database database = db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
         const QString folder = dir.filePath(QStringLiteral("session"));
         {
             ui::MainWindow window(database);
             logIn(window);
+            // Levels this patient crosses: caution 2 cm, alert 4 cm.
+            SettingsValues levels = window.settings()->values();
+            levels.cautionDisplacementM = 0.02;
+            levels.alertDisplacementM = 0.04;
+            QVERIFY(window.settings()->apply(levels).empty());
             ui::DeviceSetup setup;
-            setup.upperArm = armPty.devicePath();
-            setup.shoulder = shoulderPty.devicePath();
-            setup.robot = QStringLiteral("127.0.0.1:%1").arg(robot.port());
+            setup.upperArm = rig.armPath();
+            setup.shoulder = rig.shoulderPath();
+            setup.robot = rig.robotAddress();
             setup.meta = sim.session.meta;
             setup.recordingDir = folder;
             window.startLiveSession(setup);
@@ -150,6 +262,13 @@ private slots:
             ui::DeviceSessionPlayer* live = window.liveSession();
             QVERIFY(live != nullptr);
             QVERIFY(live->recording());
+            // Original time = frame time + shift (one reading of two clocks; the
+            // handle refines it below).
+            const double shift0 = rig.originalTimeS(rig.nowS()) - live->sessionTimeS();
+            std::vector<Shown> shown;
+            connect(live, &ui::DeviceSessionPlayer::frameReady, &window, [&](const ui::ArmFrame& f) {
+                if (f.valid) shown.push_back(readShown(f, window));
+            });
             auto* status = window.findChild<QLabel*>(QStringLiteral("statusLive"));
             QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("Live session")), 5000);
             // Frames start once the reference pose (6.5 s of the session) is over.
@@ -162,11 +281,41 @@ private slots:
             QVERIFY2(links->text().contains(QStringLiteral("Upper arm")) && links->text().contains(QStringLiteral("Robot")),
                      qPrintable(links->text()));
             QVERIFY2(status->text().contains(QStringLiteral("Live session")), qPrintable(status->text()));
-            QTRY_VERIFY_WITH_TIMEOUT(live->lastFrame().valid, 5000);
-            const ui::ArmFrame f = live->lastFrame();
-            QVERIFY(std::abs((f.elbow_r - f.shoulder_r).norm() - 0.30) < 1e-9);  // this patient's segments
-            QVERIFY(std::abs((f.wrist_r - f.elbow_r).norm() - 0.27) < 1e-9);
-            QVERIFY(f.shoulderDisplacementM < 0.05);  // this patient keeps the trunk still
+            // Until the devices have played the whole session (their time, not the wall's).
+            const double endS = sim.session.robot.back().t;
+            QTRY_VERIFY_WITH_TIMEOUT(rig.originalTimeS(rig.nowS()) > endS + 0.3, 60000);
+            QVERIFY(shown.size() > 100);
+            // The handle is the robot's own position at the frame's time: the residual
+            // of the test's clock reading is the shift that puts it where the original
+            // had it (least squares over ±50 ms); the arm is then compared at that time.
+            auto handleSq = [&](double shift) {
+                double sq = 0;
+                for (const Shown& x : shown) {
+                    const auto t = test::truthAt(sim.truth, x.frame.tS + shift);
+                    sq += t ? (x.frame.handle_r - t->hand_r).squaredNorm() : 1.0;
+                }
+                return sq;
+            };
+            double shift = shift0, best = handleSq(shift0);
+            for (double d = -0.05; d <= 0.05; d += 0.0005) {
+                const double sq = handleSq(shift0 + d);
+                if (sq < best) best = sq, shift = shift0 + d;
+            }
+            const ArmErrors e = armErrors(shown, sim, shift);
+            qInfo("live: %zu frames (clock reading off by %.1f ms), shown arm vs truth RMS: handle %.2f mm, shoulder %.1f mm, "
+                  "elbow %.1f mm, wrist %.1f mm",
+                  e.frames, (shift - shift0) * 1e3, std::sqrt(best / static_cast<double>(shown.size())) * 1e3, e.shoulder * 1e3,
+                  e.elbow * 1e3, e.wrist * 1e3);
+            QVERIFY(e.frames > 100);
+            QVERIFY2(e.shoulder < 0.010, "the scene's shoulder is not where the patient's is");
+            QVERIFY2(e.elbow < 0.020, "the scene's elbow is not where the patient's is");
+            QVERIFY2(e.wrist < 0.020, "the scene's wrist is not where the patient's is");
+            int above = 0, below = 0;
+            checkAlerts(shown, sim, shift, 0.02, 0.04, 0.01, above, below);
+            if (QTest::currentTestFailed()) return;
+            qInfo("live: %d frames clearly beyond the alert level, %d clearly under caution", above, below);
+            QVERIFY2(above > 10, "the simulated compensation must cross the alert level");
+            QVERIFY2(below > 10, "and the patient must also be seen without compensation");
         }
         // Closing the window finished the recording: a complete contract session.
         const core::SessionData rec = core::readSession(folder.toStdString());

@@ -42,6 +42,8 @@ SimulatedPatientPlayer::SimulatedPatientPlayer(QObject* parent) : QObject(parent
 
 SimulatedPatientPlayer::~SimulatedPatientPlayer() = default;
 
+const core::sim::Scenario& SimulatedPatientPlayer::scenario() const { return m_source->scenario(); }
+
 void SimulatedPatientPlayer::setSpeed(double factor) {
     m_speed = factor > 0.0 ? factor : 1.0;
     if (m_haveMeta && m_source->replay().positionS() >= m_calibrationEndS) m_source->replay().setSpeed(m_speed);

@@ -10,6 +10,7 @@
 // so the arm moves as soon as the simulation is ready. Playback loops. GUI
 // thread only.
 
+#include "core/simulation/scenario.h"
 #include "ui/live/live_feed.h"
 
 #include <QObject>
@@ -34,6 +35,9 @@ public:
     void stop();
     bool isPlaying() const { return m_pace.isActive(); }
     quint64 framesEmitted() const { return m_feed->framesEmitted(); }
+    /// The virtual patient played (deterministic: simulating it again gives the
+    /// same session and its truth; frame times are the session's own).
+    const core::sim::Scenario& scenario() const;
     const ArmFrame& lastFrame() const { return m_feed->lastFrame(); }
 
 signals:

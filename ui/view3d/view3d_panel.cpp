@@ -61,9 +61,12 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
     bar->addWidget(m_legend, 1);
     layout->addLayout(bar);
 
+    // The scene exists in fallback mode too (VTK objects without a window: no
+    // OpenGL call): it keeps the pose and the colours a view would draw, so the
+    // window's behaviour (what it would show) is the same and testable offscreen.
+    m_scene = std::make_unique<ArmScene>();
     const OpenGlSupport& gl = openGlSupport();
     if (gl.available) {
-        m_scene = std::make_unique<ArmScene>();
         m_view = new VtkViewWidget(this);
         m_view->setObjectName(QStringLiteral("view3dLive"));
         m_view->setMinimumSize(320, 240);
@@ -164,7 +167,7 @@ void View3DPanel::requestRender() {
 void View3DPanel::setCameraPreset(ArmScene::CameraPreset preset) {
     if (!m_scene) return;
     m_scene->setCameraPreset(preset);
-    m_view->renderNow();
+    if (m_view) m_view->renderNow();
 }
 
 void View3DPanel::resetCamera() { setCameraPreset(ArmScene::CameraPreset::Therapist); }

@@ -34,7 +34,8 @@ public:
     bool hasLiveView() const { return m_view != nullptr; }
     /// The hosted view, or nullptr in fallback mode.
     VtkViewWidget* view() const { return m_view; }
-    /// The scene, or nullptr in fallback mode.
+    /// The scene; in fallback mode too (it is not drawn then, but holds the
+    /// pose and colours a view would show).
     ArmScene* scene() const { return m_scene.get(); }
 
     /// The three camera preset actions (Therapist, Side, Top), in that order;
@@ -43,7 +44,8 @@ public:
 
     /// Shows one reconstructed instant: places the scene and schedules a render.
     /// Frames arriving faster than the screen refreshes coalesce (the newest is
-    /// drawn). Invalid frames keep the last pose. GUI thread; no-op in fallback mode.
+    /// drawn). Invalid frames keep the last pose. GUI thread; in fallback mode
+    /// only the scene is placed (nothing is drawn).
     void showFrame(const ArmFrame& frame);
     /// Arm colour by compensation level (the thresholds are the caller's).
     void setCompensationLevel(ArmScene::Compensation level);
