@@ -146,7 +146,8 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
     // recorded instant is where the original had it at that instant (physics,
     // not the wall clock: when the command got going on a busy machine does not
     // matter). The handle moves at up to 0.35 m/s, so a clock off by 10 ms shows
-    // as ≈ 3.5 mm; measured ≈ 0.01 mm (the link's residual after round trips).
+    // as ≈ 3.5 mm; measured 0.56 mm RMS (the CLI's alignment residual and the
+    // epoch's millisecond on the system clock).
     ASSERT_GT(rec.robot.size(), 300u);
     const double t0 = orig.robot.front().t;
     auto robotRmsM = [&](double offsetS) {

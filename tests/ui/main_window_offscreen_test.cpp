@@ -49,6 +49,13 @@ struct Shown {
     QString status;                                ///< the status bar's live text
 };
 
+bool sameColour(const ui::ArmScene::Rgb& a, const ui::ArmScene::Rgb& b) {
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (std::abs(a[i] - b[i]) > 1e-6) return false;
+    }
+    return true;
+}
+
 /// Point `y` (−0.5 or 0.5) of the unit cylinder's axis placed by an actor's matrix.
 Eigen::Vector3d axisPoint(vtkActor* actor, double y) {
     vtkMatrix4x4* m = actor->GetMatrix();
@@ -112,7 +119,7 @@ void checkAlerts(const std::vector<Shown>& shown, const core::sim::SimulationOut
         if (d > alertM + marginM) {
             ++above;
             QVERIFY2(s.level == ui::ArmScene::Compensation::Alert, qPrintable(QStringLiteral("no alert at %1 m").arg(d)));
-            QVERIFY2(s.armColour == ui::ArmScene::compensationColour(ui::ArmScene::Compensation::Alert), "the arm must be vermillion");
+            QVERIFY2(sameColour(s.armColour, ui::ArmScene::compensationColour(ui::ArmScene::Compensation::Alert)), "the arm must be vermillion");
             QVERIFY2(alertText, qPrintable(s.status));
         } else if (d < alertM - marginM) {
             QVERIFY2(s.level != ui::ArmScene::Compensation::Alert, qPrintable(QStringLiteral("alert at %1 m").arg(d)));
@@ -120,7 +127,10 @@ void checkAlerts(const std::vector<Shown>& shown, const core::sim::SimulationOut
             if (d < cautionM - marginM) {
                 ++below;
                 QVERIFY(s.level == ui::ArmScene::Compensation::None);
-                QVERIFY(s.armColour == ui::ArmScene::compensationColour(ui::ArmScene::Compensation::None));
+                const ui::ArmScene::Rgb none = ui::ArmScene::compensationColour(ui::ArmScene::Compensation::None);
+                QVERIFY2(sameColour(s.armColour, none), qPrintable(QStringLiteral("arm colour %1 %2 %3, expected %4 %5 %6 at %7 m")
+                                                             .arg(s.armColour[0]).arg(s.armColour[1]).arg(s.armColour[2])
+                                                             .arg(none[0]).arg(none[1]).arg(none[2]).arg(d)));
             } else if (d > cautionM + marginM) {
                 QVERIFY(s.level == ui::ArmScene::Compensation::Caution);
             }
@@ -202,17 +212,17 @@ private slots:
             if (f.valid) shown.push_back(readShown(f, window));
         });
         const core::sim::SimulationOutput sim = core::sim::simulate(player->scenario());
-        const double from = player->lastFrame().tS;
-        QTRY_VERIFY_WITH_TIMEOUT(!shown.empty() && shown.back().frame.tS > from + 6.0, 60000);
+        // (Counts of frames: the calibration phases replay at 100×, the exercise at 4×.)
+        QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 80, 60000);
         const ArmErrors e = armErrors(shown, sim, 0.0);
         qInfo("demo: %zu frames, shown arm vs truth RMS: shoulder %.1f mm, elbow %.1f mm, wrist %.1f mm", e.frames,
               e.shoulder * 1e3, e.elbow * 1e3, e.wrist * 1e3);
-        QVERIFY(e.frames > 20);
-        // The reconstruction's accuracy (docs/reconstruction.md: shoulder ≤ 3.5 mm RMSE
-        // offline); a scene placed from the wrong frame or a mirrored arm is decimetres off.
-        QVERIFY2(e.shoulder < 0.010, "the scene's shoulder is not where the patient's is");
-        QVERIFY2(e.elbow < 0.020, "the scene's elbow is not where the patient's is");
-        QVERIFY2(e.wrist < 0.020, "the scene's wrist is not where the patient's is");
+        QVERIFY(e.frames >= 80);
+        // Measured: demo 3.1 / 0.5 / 0.5 mm, live 1.5 / 0.9 / 0.9 mm (shoulder / elbow / wrist RMS);
+        // a scene placed from the wrong frame, time or arm side is centimetres off.
+        QVERIFY2(e.shoulder < 0.008, "the scene's shoulder is not where the patient's is");
+        QVERIFY2(e.elbow < 0.005, "the scene's elbow is not where the patient's is");
+        QVERIFY2(e.wrist < 0.005, "the scene's wrist is not where the patient's is");
         const SettingsValues levels = window.settings()->values();
         int above = 0, below = 0;
         checkAlerts(shown, sim, 0.0, levels.cautionDisplacementM, levels.alertDisplacementM, 0.01, above, below);
@@ -288,12 +298,17 @@ private slots:
             // The handle is the robot's own position at the frame's time: the residual
             // of the test's clock reading is the shift that puts it where the original
             // had it (least squares over ±50 ms); the arm is then compared at that time.
+            // (Over the frames well inside the session: the devices hold its last
+            // instant after its end.)
+            std::vector<const Shown*> inside;
+            for (const Shown& x : shown) {
+                const double t = x.frame.tS + shift0;
+                if (t > sim.truth.front().t + 0.1 && t < sim.truth.back().t - 0.1) inside.push_back(&x);
+            }
+            QVERIFY(inside.size() > 100);
             auto handleSq = [&](double shift) {
                 double sq = 0;
-                for (const Shown& x : shown) {
-                    const auto t = test::truthAt(sim.truth, x.frame.tS + shift);
-                    sq += t ? (x.frame.handle_r - t->hand_r).squaredNorm() : 1.0;
-                }
+                for (const Shown* x : inside) sq += (x->frame.handle_r - test::truthAt(sim.truth, x->frame.tS + shift)->hand_r).squaredNorm();
                 return sq;
             };
             double shift = shift0, best = handleSq(shift0);
@@ -304,12 +319,13 @@ private slots:
             const ArmErrors e = armErrors(shown, sim, shift);
             qInfo("live: %zu frames (clock reading off by %.1f ms), shown arm vs truth RMS: handle %.2f mm, shoulder %.1f mm, "
                   "elbow %.1f mm, wrist %.1f mm",
-                  e.frames, (shift - shift0) * 1e3, std::sqrt(best / static_cast<double>(shown.size())) * 1e3, e.shoulder * 1e3,
+                  e.frames, (shift - shift0) * 1e3, std::sqrt(best / static_cast<double>(inside.size())) * 1e3, e.shoulder * 1e3,
                   e.elbow * 1e3, e.wrist * 1e3);
             QVERIFY(e.frames > 100);
-            QVERIFY2(e.shoulder < 0.010, "the scene's shoulder is not where the patient's is");
-            QVERIFY2(e.elbow < 0.020, "the scene's elbow is not where the patient's is");
-            QVERIFY2(e.wrist < 0.020, "the scene's wrist is not where the patient's is");
+            // (Measured and bounded as in the demo test above.)
+            QVERIFY2(e.shoulder < 0.008, "the scene's shoulder is not where the patient's is");
+            QVERIFY2(e.elbow < 0.005, "the scene's elbow is not where the patient's is");
+            QVERIFY2(e.wrist < 0.005, "the scene's wrist is not where the patient's is");
             int above = 0, below = 0;
             checkAlerts(shown, sim, shift, 0.02, 0.04, 0.01, above, below);
             if (QTest::currentTestFailed()) return;
