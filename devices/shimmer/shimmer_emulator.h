@@ -123,11 +123,13 @@ public:
     [[nodiscard]] int ledToggles() const { return static_cast<int>(m_ledToggleTimesS.size()); }
     [[nodiscard]] bool ledOn() const { return m_ledOn; }
     [[nodiscard]] const std::vector<double>& ledToggleTimesS() const { return m_ledToggleTimesS; }
+    /// What INQUIRY answers now (sensors, divider, channels): with history() it
+    /// re-encodes any packet byte for byte (tests' packet traces).
+    [[nodiscard]] InquiryInfo inquiry() const;
 
 private:
     void handleCommand(std::uint8_t opcode, std::span<const std::uint8_t> args, std::vector<std::uint8_t>& out);
     void reply(std::vector<std::uint8_t> msg, std::vector<std::uint8_t>& out) const;
-    [[nodiscard]] InquiryInfo inquiry() const;
     [[nodiscard]] RawSample quantise(const MotionSample& m, std::uint32_t timestamp) const;
     [[nodiscard]] DeviceCalibration calibrationForRanges() const;
 

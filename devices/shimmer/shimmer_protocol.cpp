@@ -688,7 +688,17 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
     events.push_back(std::move(ev));
     ++m_stats.packets;
     m_locked = true;
-    m_pos += total;
+    // Issue 11's rare missed packet: a packet truncated by exactly its last CRC
+    // byte, where that byte is 0x00, is completed by the next packet's header
+    // (0x00): the CRC holds and the bytes alone cannot tell. Both readings are
+    // kept: the shared 0x00 stays in the buffer as a candidate header, and if no
+    // packet starts there it is passed over without counting it as skipped.
+    if (m_crcBytes > 0 && p[total - 1] == op::kDataPacket) {
+        m_pos += total - 1;
+        m_sharedHeader = true;
+    } else {
+        m_pos += total;
+    }
     return Step::Consumed;
 }
 
@@ -807,6 +817,9 @@ StreamDecoder::Step StreamDecoder::tryNack(std::vector<StreamEvent>& events) {
 
 void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
     while (m_pos < m_buf.size()) {
+        // The byte here is the last one of the packet just accepted (see tryPacket).
+        const bool shared = m_sharedHeader;
+        m_sharedHeader = false;
         Step step = Step::Skip;
         switch (m_buf[m_pos]) {
         case op::kDataPacket: step = tryPacket(events, atEnd); break;
@@ -819,10 +832,19 @@ void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
         default: break;
         }
         if (step == Step::NeedMore) {
-            if (!atEnd) break;
+            if (!atEnd) {
+                m_sharedHeader = shared;
+                break;
+            }
             step = Step::Skip;
         }
-        if (step == Step::Skip) skip();
+        if (step == Step::Skip) {
+            if (shared) {
+                ++m_pos;  // no packet starts there: it was that packet's byte, not noise
+            } else {
+                skip();
+            }
+        }
     }
     if (m_pos > kCompactThreshold || m_pos == m_buf.size()) {
         m_buf.erase(m_buf.begin(), m_buf.begin() + static_cast<std::ptrdiff_t>(m_pos));

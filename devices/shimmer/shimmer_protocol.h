@@ -322,7 +322,10 @@ struct StreamStats {
 /// divider on (or the next byte is an FF/8A reply). In (b) and (c) a continuation
 /// starting inside the candidate (a truncated packet) rejects it. Otherwise one
 /// byte is skipped and the search goes on. In lock no look-ahead is needed, so a
-/// packet is delivered as soon as its last byte arrives. Never throws; bounded memory.
+/// packet is delivered as soon as its last byte arrives. With CRC, an accepted
+/// packet whose last byte is 0x00 leaves that byte as a candidate header too (a
+/// packet cut by exactly its last byte, 0x00, is completed by the next header:
+/// both are kept). Never throws; bounded memory.
 class StreamDecoder {
 public:
     /// What the decoder should assume follows an ACK (the driver knows; a capture
@@ -392,6 +395,7 @@ private:
     std::uint32_t m_lastRaw = 0;
     bool m_locked = false;
     bool m_skipping = false;
+    bool m_sharedHeader = false;  ///< m_pos is the last byte (0x00) of the packet just accepted
     StreamStats m_stats;
 };
 

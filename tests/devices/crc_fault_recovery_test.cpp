@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -153,6 +154,57 @@ TEST(CrcFaultRecovery, DecoderRecoversEveryIntactPacketWithClockPingRepliesInThe
     EXPECT_GT(total.intact, 50000u);
     EXPECT_EQ(total.missed, 0u);
     EXPECT_EQ(total.invented, 0u);
+}
+
+// The cause, found with the driver test's packet trace (1 run in ~70 under load:
+// "its bytes reached the host intact … fates 0 0 2 0"): a packet truncated by
+// exactly its last byte, when that byte (the CRC's high byte) is 0x00, is
+// completed by the next packet's header 0x00, so its CRC holds and the decoder
+// took the next packet's header with it, losing that packet. Built here by hand
+// from a clean stream: every such pair, the first packet cut by one byte.
+TEST(CrcFaultRecovery, APacketCutByItsLastByteWhenThatByteIsZeroLosesNeitherPacket) {
+    shimmer::EmulatorParams params;
+    params.seed = 7;
+    ShimmerEmulator emu(params);
+    shimmer::StreamDecoder configured;
+    configured.setCrcBytes(2);
+    std::vector<shimmer::StreamEvent> ignored;
+    const std::array<std::array<std::uint8_t, 3>, 4> commands{{{shimmer::op::kSetSamplingRate, 0x40, 0x01},
+                                                              {shimmer::op::kSetCrc, 2, 0},
+                                                              {shimmer::op::kInquiry, 0, 0},
+                                                              {shimmer::op::kStartStreaming, 0, 0}}};
+    const std::array<std::size_t, 4> lengths{3, 2, 1, 1};
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        configured.setAckHint(i == 2 ? shimmer::StreamDecoder::AckHint::Reply : shimmer::StreamDecoder::AckHint::BareAck);
+        configured.feed(emu.receive(std::span<const std::uint8_t>(commands[i].data(), lengths[i])), ignored);
+    }
+    ASSERT_TRUE(configured.hasLayout());
+    configured.setAckHint(shimmer::StreamDecoder::AckHint::BareAck);
+    const std::size_t total = configured.layout().packetBytes + 2;
+    const std::vector<std::uint8_t> clean = emu.advance(60.0);  // no faults: packets back to back
+    ASSERT_EQ(clean.size() % total, 0u);
+    const std::size_t n = clean.size() / total;
+    int pairs = 0;
+    for (std::size_t a = 0; a + 1 < n; ++a) {
+        if (clean[(a + 1) * total - 1] != shimmer::op::kDataPacket) continue;  // CRC high byte 0x00
+        ++pairs;
+        std::vector<std::uint8_t> cut(clean.begin(), clean.begin() + static_cast<std::ptrdiff_t>((a + 1) * total - 1));
+        cut.insert(cut.end(), clean.begin() + static_cast<std::ptrdiff_t>((a + 1) * total), clean.end());
+        for (std::size_t chunk : {std::size_t{1}, std::size_t{7}, total - 1, total, cut.size()}) {
+            shimmer::StreamDecoder d = configured;
+            std::vector<shimmer::StreamEvent> events;
+            for (std::size_t pos = 0; pos < cut.size(); pos += chunk) {
+                d.feed(std::span<const std::uint8_t>(cut.data() + pos, std::min(chunk, cut.size() - pos)), events);
+            }
+            std::size_t packets = 0;
+            for (const auto& ev : events) packets += ev.kind == shimmer::StreamEvent::Kind::Packet ? 1 : 0;
+            EXPECT_EQ(packets, n) << "packet " << a << " cut by its last byte, chunks of " << chunk;
+            EXPECT_EQ(d.stats().lostPackets, 0u) << a;
+            EXPECT_EQ(d.stats().skippedBytes, 0u) << a;
+        }
+    }
+    std::cout << pairs << " packets of " << n << " end in 0x00\n";
+    EXPECT_GT(pairs, 5);  // ≈ 1 in 256
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -163,6 +164,9 @@ TEST(ShimmerDriver, FaultsAndThreeSecondDisconnectResyncAndCountLoss) {
     faults.corruptProbability = 0.01;
     faults.dropProbability = 0.005;
     rig.emulator.setFaults(faults);
+    // Every byte of the link (the packet trace of issue 11's rare miss).
+    const QString capturePath = rig.dir.filePath(QStringLiteral("link.cap"));
+    rig.driver.startCapture(capturePath);
     rig.start();
     ASSERT_TRUE(test::waitFor([&] { return rig.driver.state() == ShimmerDriver::State::Streaming; }, 10000)) << rig.error.toStdString();
     const double t0 = rig.pty.trueTimeS();
@@ -173,6 +177,7 @@ TEST(ShimmerDriver, FaultsAndThreeSecondDisconnectResyncAndCountLoss) {
     const double t1 = rig.pty.trueTimeS();
     ASSERT_TRUE(test::waitFor([&] { return rig.pty.trueTimeS() > t1 + 20.0; }, 20000));
     rig.driver.disconnectDevice();
+    rig.driver.stopCapture();
 
     EXPECT_EQ(rig.linkLost, 1);
     EXPECT_EQ(rig.linkRestored, 1);
@@ -213,13 +218,41 @@ TEST(ShimmerDriver, FaultsAndThreeSecondDisconnectResyncAndCountLoss) {
             continue;
         }
         ++missedGood;
-        std::cerr << "note: intact packet " << i << " at " << h[i].trueTimeS << " s not received\n";
+        std::cerr << "note: intact packet " << i << " at " << h[i].trueTimeS << " s not received; fates";
+        for (std::size_t j = i >= 3 ? i - 3 : 0; j < std::min(h.size(), i + 4); ++j) std::cerr << ' ' << static_cast<int>(h[j].fate);
+        // Did its exact bytes reach the host? The packet as the emulator encoded it
+        // (Gen-1 layout, CRC-16), searched in everything the driver read.
+        const shimmer::PacketLayout layout = shimmer::makeLayout(rig.emulator.inquiry(), 3, shimmer::MagLayout::Dlhc);
+        std::vector<std::uint8_t> packet = shimmer::encodePacket(layout, h[i].raw);
+        const std::uint16_t crc = shimmer::crc16(packet);
+        packet.push_back(static_cast<std::uint8_t>(crc & 0xFF));
+        packet.push_back(static_cast<std::uint8_t>(crc >> 8));
+        std::vector<std::uint8_t> in;
+        for (const auto& rec : shimmer::readCaptureFile(capturePath.toStdString())) {
+            if (rec.direction == shimmer::CaptureRecord::Direction::DeviceToHost) in.insert(in.end(), rec.bytes.begin(), rec.bytes.end());
+        }
+        const auto at = std::search(in.begin(), in.end(), packet.begin(), packet.end());
+        if (at == in.end()) {
+            std::cerr << "; its bytes never reached the host (emulator/pty side)\n";
+        } else {
+            const auto from = at - std::min<std::ptrdiff_t>(24, at - in.begin());
+            const auto to = at + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(packet.size()) + 24, in.end() - at);
+            std::cerr << "; its bytes reached the host intact at offset " << (at - in.begin()) << " (driver side):";
+            for (auto b = from; b != to; ++b) {
+                if (b == at) std::cerr << " [";
+                std::cerr << ' ' << std::hex << static_cast<int>(*b) << std::dec;
+                if (b == at + static_cast<std::ptrdiff_t>(packet.size()) - 1) std::cerr << " ]";
+            }
+            std::cerr << "\n";
+        }
     }
     EXPECT_GT(missing, 50u);
     EXPECT_GE(outagePeriods, 300u);  // ≥ 3 s at 102.4 Hz
-    // Known weakness (docs/devices.md): rarely (< 1 run in 5) one good packet next to a
-    // fault is not recovered; it must stay rare and be counted as lost.
-    EXPECT_LE(missedGood, intact / 1000);
+    // Every intact packet arrives (issue 11: the rare single miss next to a fault was
+    // a packet cut by its last byte 0x00 completed by the next header, fixed in
+    // StreamDecoder; CrcFaultRecovery.APacketCutByItsLastByte… builds it by hand).
+    // A miss prints its packet trace above: whether its bytes reached the host.
+    EXPECT_EQ(missedGood, 0u);
     EXPECT_EQ(rig.samples.size() + inFlightLost + missedGood, intact);
     EXPECT_EQ(rig.driver.stats().lostPackets, missing + inFlightLost + missedGood + outagePeriods);
     EXPECT_GT(rig.driver.stats().skippedBytes, 0u);
