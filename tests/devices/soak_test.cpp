@@ -200,11 +200,16 @@ Figures soak(double emulatedS) {
     f.reconstructed = result.samples.size();
     // Recorded time t is rig time t + shift, which plays original time t + shift + t0;
     // folded into the first loop, without the loop's seams (the replay jumps there).
+    // Later loops replay the dock and the carry too, with the reconstruction long
+    // calibrated (the shoulder unit is on the dock then, not on the patient): the
+    // loops after the first are compared over their exercise only.
+    const double exerciseFromS = original.meta.exercise ? original.meta.exercise->startS : t0;
     auto inFirstLoop = [&](double t, bool firstOnly) -> std::optional<double> {
         const double sinceT0 = t + shift;
         if (firstOnly && sinceT0 >= period) return std::nullopt;
         const double inLoop = std::fmod(sinceT0, period);
         if (inLoop < 1.0 || period - inLoop < 1.0) return std::nullopt;
+        if (!firstOnly && inLoop + t0 < exerciseFromS) return std::nullopt;
         return inLoop + t0;
     };
     f.firstLoopRmseRad = test::jointRmse(result.samples, sim.truth, [&](double t) { return inFirstLoop(t, true); }).rmseRad;
@@ -246,6 +251,7 @@ void expectSound(const Figures& f) {
     EXPECT_GT(f.reconstructed, 1000u);
     EXPECT_GT(f.firstLoopRmseRad, 0.0);
     EXPECT_LT(f.firstLoopRmseRad, 0.01);  // the live session test's bound (measured 0.002)
+    EXPECT_LT(f.allLoopsRmseRad, 0.01);   // and no worse at the end of a long session
 }
 
 TEST(Soak, ShortRunsInCi) { expectSound(soak(40.0)); }
