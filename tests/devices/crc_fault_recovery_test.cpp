@@ -166,8 +166,7 @@ TEST(CrcFaultRecovery, APacketCutByItsLastByteWhenThatByteIsZeroLosesNeitherPack
     shimmer::EmulatorParams params;
     params.seed = 7;
     ShimmerEmulator emu(params);
-    shimmer::StreamDecoder configured;
-    configured.setCrcBytes(2);
+    shimmer::StreamDecoder configured;  // as the driver: CRC from SET_CRC's own ACK on
     std::vector<shimmer::StreamEvent> ignored;
     const std::array<std::array<std::uint8_t, 3>, 4> commands{{{shimmer::op::kSetSamplingRate, 0x40, 0x01},
                                                               {shimmer::op::kSetCrc, 2, 0},
@@ -176,9 +175,11 @@ TEST(CrcFaultRecovery, APacketCutByItsLastByteWhenThatByteIsZeroLosesNeitherPack
     const std::array<std::size_t, 4> lengths{3, 2, 1, 1};
     for (std::size_t i = 0; i < commands.size(); ++i) {
         configured.setAckHint(i == 2 ? shimmer::StreamDecoder::AckHint::Reply : shimmer::StreamDecoder::AckHint::BareAck);
+        if (i == 1) configured.setCrcBytes(2);
         configured.feed(emu.receive(std::span<const std::uint8_t>(commands[i].data(), lengths[i])), ignored);
     }
     ASSERT_TRUE(configured.hasLayout());
+    ASSERT_EQ(configured.crcBytes(), 2);
     configured.setAckHint(shimmer::StreamDecoder::AckHint::BareAck);
     const std::size_t total = configured.layout().packetBytes + 2;
     const std::vector<std::uint8_t> clean = emu.advance(60.0);  // no faults: packets back to back
@@ -199,8 +200,8 @@ TEST(CrcFaultRecovery, APacketCutByItsLastByteWhenThatByteIsZeroLosesNeitherPack
             std::size_t packets = 0;
             for (const auto& ev : events) packets += ev.kind == shimmer::StreamEvent::Kind::Packet ? 1 : 0;
             EXPECT_EQ(packets, n) << "packet " << a << " cut by its last byte, chunks of " << chunk;
-            EXPECT_EQ(d.stats().lostPackets, 0u) << a;
-            EXPECT_EQ(d.stats().skippedBytes, 0u) << a;
+            EXPECT_EQ(d.stats().lostPackets, configured.stats().lostPackets) << a;
+            EXPECT_EQ(d.stats().skippedBytes, configured.stats().skippedBytes) << "packet " << a << ", chunks of " << chunk;
         }
     }
     std::cout << pairs << " packets of " << n << " end in 0x00\n";
