@@ -815,6 +815,27 @@ StreamDecoder::Step StreamDecoder::tryNack(std::vector<StreamEvent>& events) {
     return Step::Consumed;
 }
 
+bool StreamDecoder::sharedMayStartPacket() const {
+    // Only a header whose timestamp continues the packet just accepted (1..2
+    // dividers on) is worth waiting for: anything else (an ACK, a reply) after a
+    // packet ending in 0x00 must not wait for a whole packet's worth of bytes.
+    const int tsBytes = m_layout.timestampBytes;
+    const std::size_t have = std::min<std::size_t>(static_cast<std::size_t>(tsBytes), m_buf.size() - m_pos - 1);
+    const std::uint64_t modulus = tsBytes == 2 ? (1u << 16) : (1u << 24);
+    for (std::uint64_t k = 1; k <= 2; ++k) {
+        const auto next = static_cast<std::uint32_t>((m_lastRaw + k * m_divider) % modulus);
+        bool match = true;
+        for (std::size_t i = 0; i < have && match; ++i) {
+            const std::uint32_t b = (next >> (8 * i)) & 0xFF;
+            // Within the timestamp tolerance only the low byte can differ.
+            match = i == 0 ? (m_buf[m_pos + 1] + 256 - b) % 256 <= kTsTolerance || (b + 256 - m_buf[m_pos + 1]) % 256 <= kTsTolerance
+                           : m_buf[m_pos + 1 + i] == b;
+        }
+        if (match) return true;
+    }
+    return false;
+}
+
 void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
     while (m_pos < m_buf.size()) {
         // The byte here is the last one of the packet just accepted (see tryPacket).
@@ -831,6 +852,7 @@ void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
             break;
         default: break;
         }
+        if (step == Step::NeedMore && shared && !sharedMayStartPacket()) step = Step::Skip;
         if (step == Step::NeedMore) {
             if (!atEnd) {
                 m_sharedHeader = shared;

@@ -375,6 +375,7 @@ private:
     bool crcOk(std::size_t start, std::size_t len) const;
     void parse(std::vector<StreamEvent>& events, bool atEnd);
     void observeResponse(const StreamEvent& ev);
+    [[nodiscard]] bool sharedMayStartPacket() const;
     void skip();
 
     std::vector<std::uint8_t> m_buf;

@@ -189,8 +189,10 @@ std::vector<LinkResult> runSession(bool busy) {
 void expectAligned(const std::vector<LinkResult>& links) {
     for (const auto& l : links) {
         EXPECT_GT(l.samples, 2200u) << l.name;  // ≥ 25 s at ≥ 100 Hz after the warm-up
-        EXPECT_LT(l.worstS, 0.5e-3) << l.name << ": expected every sample within 0.5 ms of its sampling instant, got "
-                                    << l.worstS * 1e3 << " ms";
+        // Issue 11's target: within 1 ms. The worst sample measured 0.05–0.44 ms in 9
+        // runs alone and 0.67 ms once under ctest -j2 (a 0.5 ms bound failed then).
+        EXPECT_LT(l.worstS, 1e-3) << l.name << ": expected every sample within 1 ms of its sampling instant, got "
+                                  << l.worstS * 1e3 << " ms";
     }
     for (std::size_t i = 0; i < links.size(); ++i) {
         for (std::size_t j = i + 1; j < links.size(); ++j) {
