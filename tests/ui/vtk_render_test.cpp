@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The VTK view hosted in a Qt 6 QOpenGLWidget, on a real X server (xvfb-run,
-// Mesa llvmpipe). Pixel checks use an unlit scene with multisampling off so
+// The VTK view hosted in a Qt 6 widget (a native child window with its own
+// OpenGL context), on a real X server (xvfb-run, Mesa llvmpipe). Pixel checks use an unlit scene with multisampling off so
 // that colours and edges are exact on every machine.
 #include "qtest_main.h"
 
@@ -14,9 +14,13 @@
 #include "ui/view3d/view3d_panel.h"
 #include "ui/view3d/vtk_view_widget.h"
 
+#include <QLabel>
 #include <QMouseEvent>
+#include <QOpenGLWidget>
+#include <QWindow>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QVBoxLayout>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -143,15 +147,91 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&widget));
         widget.renderNow();
         const double xBefore = renderer->GetActiveCamera()->GetPosition()[0];
+        // The mouse reaches the embedded native window, not the widget.
+        QWindow* window = widget.viewWindow();
+        QVERIFY(window != nullptr);
         const auto send = [&](QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons) {
-            QMouseEvent event(type, pos, widget.mapToGlobal(pos), button, buttons, Qt::NoModifier);
-            QApplication::sendEvent(&widget, &event);
+            QMouseEvent event(type, pos, window->mapToGlobal(pos), button, buttons, Qt::NoModifier);
+            QApplication::sendEvent(window, &event);
         };
         send(QEvent::MouseButtonPress, {150, 150}, Qt::LeftButton, Qt::LeftButton);
         for (int x = 150; x >= 90; x -= 10) send(QEvent::MouseMove, QPointF(x, 150), Qt::NoButton, Qt::LeftButton);
         send(QEvent::MouseButtonRelease, {90, 150}, Qt::LeftButton, Qt::NoButton);
         QVERIFY2(std::abs(renderer->GetActiveCamera()->GetPosition()[0] - xBefore) > 0.5,
                  qPrintable(QString::number(renderer->GetActiveCamera()->GetPosition()[0])));
+    }
+
+    // #10: the view presents its frames in its own native window, so a new
+    // frame makes Qt neither repaint nor re-compose the window around it (the
+    // whole-window composition of a QOpenGLWidget capped the frame rate).
+    void presenting_frames_does_not_update_the_window_around_the_view() {
+        QWidget host;
+        auto* layout = new QVBoxLayout(&host);
+        auto* label = new QLabel(QStringLiteral("sibling"), &host);
+        auto* widget = new ui::VtkViewWidget(&host);
+        layout->addWidget(label);
+        layout->addWidget(widget, 1);
+        auto renderer = makeKnownScene();
+        widget->renderWindow()->AddRenderer(renderer);
+        host.resize(400, 400);
+        host.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        QTRY_VERIFY(widget->framesPainted() > 0);
+        QVERIFY(host.findChildren<QOpenGLWidget*>().isEmpty());
+        QCoreApplication::processEvents();
+
+        struct Counter : QObject {
+            QObject* watchedA = nullptr;
+            QObject* watchedB = nullptr;
+            int updates = 0;
+            bool eventFilter(QObject* o, QEvent* e) override {
+                if ((o == watchedA || o == watchedB) &&
+                    (e->type() == QEvent::UpdateRequest || e->type() == QEvent::Paint)) {
+                    ++updates;
+                }
+                return false;
+            }
+        } counter;
+        counter.watchedA = &host;
+        counter.watchedB = host.windowHandle();
+        qApp->installEventFilter(&counter);
+        constexpr int kFrames = 20;
+        for (int i = 0; i < kFrames; ++i) {
+            const quint64 painted = widget->framesPainted();
+            renderer->SetBackground(0.0, (i % 2) ? 1.0 : 0.5, 1.0);
+            widget->requestRender();
+            QTRY_VERIFY(widget->framesPainted() > painted);
+        }
+        qApp->removeEventFilter(&counter);
+        // Each of the frames reached the screen, the top-level window was not
+        // asked to update for any of them (a stray event, e.g. from the X
+        // server, is tolerated).
+        QVERIFY2(counter.updates <= 2, qPrintable(QStringLiteral("expected at most 2 updates of the window around "
+                                                                 "the view for %1 frames, got %2")
+                                                      .arg(kFrames)
+                                                      .arg(counter.updates)));
+    }
+
+    // Screenshots (QWidget::grab) cannot see a native window: the widget paints
+    // its current picture into the pixmap instead.
+    void grabbing_the_widget_into_a_pixmap_shows_the_picture() {
+        QWidget host;
+        auto* layout = new QVBoxLayout(&host);
+        layout->setContentsMargins(10, 10, 10, 10);
+        auto* widget = new ui::VtkViewWidget(&host);
+        layout->addWidget(widget);
+        widget->renderWindow()->AddRenderer(makeKnownScene());
+        host.resize(300, 260);
+        host.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        const QImage image = host.grab().toImage();
+        const double dpr = image.devicePixelRatio();
+        const QPoint centre = widget->geometry().center();
+        const QPoint corner = widget->geometry().topLeft() + QPoint(3, 3);
+        const QRgb atCentre = image.pixel((QPointF(centre) * dpr).toPoint());
+        const QRgb atCorner = image.pixel((QPointF(corner) * dpr).toPoint());
+        QVERIFY2(near(atCentre, 255, 0, 0), qPrintable(describe(atCentre)));
+        QVERIFY2(near(atCorner, 0, 0, 255), qPrintable(describe(atCorner)));
     }
 
     void destroying_the_widget_releases_every_vtk_object() {

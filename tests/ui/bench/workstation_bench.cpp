@@ -9,8 +9,13 @@
 //   - frames per second of the 3D view (VTK renders, and swaps to the screen);
 //   - the longest stall of the GUI thread's event loop (a 1 ms precise timer
 //     that records the gaps between its timeouts; the 99th percentile too);
-//   - the delay from a frame's arrival (SessionRunner::frameReady) to the
-//     swap that first shows it in the 3D view (median, 95th percentile, max);
+//   - the delay from a sample's arrival to the swap that first shows it in
+//     the 3D view (median, 95th percentile, max), twice: from the arrival in
+//     the GUI thread of the newest device sample a frame was reconstructed
+//     from (the session's sample source, a child of the SessionRunner), and
+//     from the frame's own arrival (SessionRunner::frameReady; the live feed
+//     batches samples into frames on its display timer, so the first figure
+//     includes that wait and the reconstruction);
 //   - the CPU use of the whole process (getrusage: every thread, Mesa's
 //     rasteriser threads included), as % of one core and per rendered frame.
 //
@@ -18,15 +23,17 @@
 //   xvfb-run -a -s "-screen 0 1920x1080x24" env LIBGL_ALWAYS_SOFTWARE=1
 //     build/<preset>/bin/workstation_bench [--seconds 20] [--size 1280x800] [--scale S] [--speed 1]
 //
-// Arrival is taken in this benchmark's own slot on frameReady, connected after
-// the window's: the window's slots for that frame (status line, 3D scene
-// update, plots, monitor, game) have run already, so the delay excludes them
-// (they take well under a millisecond per frame; the stall figure includes
-// them). On a loaded machine the wall-clock figures fall with the CPU share the
+// A frame's arrival is taken in this benchmark's own slot on frameReady,
+// connected after the window's: the window's slots for that frame (status
+// line, 3D scene update, plots, monitor, game) have run already, so that delay
+// excludes them (they take well under a millisecond per frame; the stall
+// figure includes them). A sample's arrival is taken in a slot on the sample
+// source's signals, connected after the live feed's. On a loaded machine the wall-clock figures fall with the CPU share the
 // process gets; the CPU time per rendered frame does not.
 #include "db/database.h"
 #include "db/repository.h"
 #include "db/schema.h"
+#include "devices/sources/sample_source.h"
 #include "ui/accounts/accounts_controller.h"
 #include "ui/accounts/accounts_logic.h"
 #include "ui/accounts/account_session.h"
@@ -197,25 +204,63 @@ int main(int argc, char** argv) {
         double arrivalMs;
         quint64 renderedAtArrival;
     };
-    std::deque<Pending> pending;
+    std::deque<Pending> pending;        // frames: their own arrival
+    std::deque<Pending> pendingSample;  // frames: their newest sample's arrival
     std::vector<double> latencyMs;
+    std::vector<double> sampleLatencyMs;
     std::vector<double> gapMs;
-    quint64 arrived = 0, swapped = 0;
+    quint64 arrived = 0, swapped = 0, samples = 0;
     double lastTickMs = -1.0;
-    QObject::connect(runner, &ui::SessionRunner::frameReady, [&](const ui::ArmFrame&) {
+    // Sample arrivals (session time, wall time), in arrival order; every
+    // stream counts (a frame at time t needs all of them up to t).
+    struct Arrival {
+        double tS;
+        double arrivalMs;
+    };
+    std::deque<Arrival> arrivals;
+    const auto sampleArrived = [&](double tS) {
+        if (!measuring) return;
+        ++samples;
+        arrivals.push_back({tS, clock.nsecsElapsed() / 1e6});
+    };
+    auto* source = runner->findChild<devices::SampleSource*>();
+    if (source == nullptr) {
+        std::fprintf(stderr, "workstation_bench: the session runner has no sample source\n");
+        return 1;
+    }
+    QObject::connect(source, &devices::SampleSource::robotSample,
+                     [&](const core::RobotSample& x) { sampleArrived(x.t); });
+    QObject::connect(source, &devices::SampleSource::armAccSample, [&](const core::AccSample& x) { sampleArrived(x.t); });
+    QObject::connect(source, &devices::SampleSource::shoulderMargSample,
+                     [&](const core::MargSample& x) { sampleArrived(x.t); });
+    QObject::connect(runner, &ui::SessionRunner::frameReady, [&](const ui::ArmFrame& frame) {
         if (!measuring) return;
         ++arrived;
-        pending.push_back({clock.nsecsElapsed() / 1e6, view->framesRendered()});
+        const double nowMs = clock.nsecsElapsed() / 1e6;
+        pending.push_back({nowMs, view->framesRendered()});
+        // The newest sample this frame was reconstructed from: the last to
+        // arrive with a time up to the frame's.
+        double newestMs = -1.0;
+        while (!arrivals.empty() && arrivals.front().tS <= frame.tS + 1e-9) {
+            newestMs = arrivals.front().arrivalMs;
+            arrivals.pop_front();
+        }
+        if (newestMs >= 0.0) pendingSample.push_back({newestMs, view->framesRendered()});
     });
-    QObject::connect(view, &QOpenGLWidget::frameSwapped, [&] {
+    // (&VtkViewWidget::frameSwapped: the widget's own signal, or QOpenGLWidget's
+    // in the views that were one — the bench builds against both.)
+    QObject::connect(view, &ui::VtkViewWidget::frameSwapped, [&] {
         if (!measuring) return;
         ++swapped;
         const double nowMs = clock.nsecsElapsed() / 1e6;
         const quint64 rendered = view->framesRendered();
         // A frame is on screen once a render after its arrival has been swapped.
-        while (!pending.empty() && pending.front().renderedAtArrival < rendered) {
-            latencyMs.push_back(nowMs - pending.front().arrivalMs);
-            pending.pop_front();
+        for (auto* queue : {&pending, &pendingSample}) {
+            auto& out = queue == &pending ? latencyMs : sampleLatencyMs;
+            while (!queue->empty() && queue->front().renderedAtArrival < rendered) {
+                out.push_back(nowMs - queue->front().arrivalMs);
+                queue->pop_front();
+            }
         }
     });
     QTimer heartbeat;
@@ -264,7 +309,12 @@ int main(int argc, char** argv) {
                 swapped / elapsedS);
     std::printf("event loop stall:      longest %.1f ms, 99th percentile %.1f ms (1 ms timer gaps)\n",
                 gapMs.empty() ? 0.0 : *std::max_element(gapMs.begin(), gapMs.end()), percentile(gapMs, 0.99));
-    std::printf("arrival -> on screen:  median %.1f ms, 95th percentile %.1f ms, max %.1f ms (%zu frames)\n",
+    std::printf("samples arriving:      %.1f /s (all streams)\n", samples / elapsedS);
+    std::printf("sample -> on screen:   median %.1f ms, 95th percentile %.1f ms, max %.1f ms (%zu frames)\n",
+                percentile(sampleLatencyMs, 0.5), percentile(sampleLatencyMs, 0.95),
+                sampleLatencyMs.empty() ? 0.0 : *std::max_element(sampleLatencyMs.begin(), sampleLatencyMs.end()),
+                sampleLatencyMs.size());
+    std::printf("frame -> on screen:    median %.1f ms, 95th percentile %.1f ms, max %.1f ms (%zu frames)\n",
                 percentile(latencyMs, 0.5), percentile(latencyMs, 0.95),
                 latencyMs.empty() ? 0.0 : *std::max_element(latencyMs.begin(), latencyMs.end()), latencyMs.size());
     std::printf("process CPU:           %.0f %% of one core, %.2f ms per rendered frame\n", 100.0 * cpuS / elapsedS,

@@ -163,7 +163,7 @@ Result run(ui::View3DPanel& panel, double rateHz, bool maxMode, double seconds) 
             pendingArrivalsMs.push_back(nowMs);
         }
     });
-    const QMetaObject::Connection swap = QObject::connect(view, &QOpenGLWidget::frameSwapped, [&] {
+    const QMetaObject::Connection swap = QObject::connect(view, &ui::VtkViewWidget::frameSwapped, [&] {
         const double nowMs = clock.nsecsElapsed() / 1e6;
         if (measuring) {
             ++swapped;

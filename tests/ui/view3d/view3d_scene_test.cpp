@@ -24,6 +24,9 @@
 #include <QKeyEvent>
 #include <QStandardPaths>
 #include <QTest>
+#include <QToolButton>
+#include <QToolTip>
+#include <QWindow>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -554,6 +557,44 @@ private slots:
         QCOMPARE(view.panel.cameraActions().size(), 3);
         view.panel.cameraActions().at(0)->trigger();
         QVERIFY(view.camera()->GetDirectionOfProjection()[2] < -0.3);  // therapist: looking down obliquely
+    }
+
+    // The picture is a native window that never takes the keyboard focus
+    // itself: a click in it gives the focus to the view widget, so the
+    // panel's keys (1/2/3, sent as real key events to the focus window) work,
+    // and resting the pointer on it shows the view's tooltip.
+    void a_click_in_the_view_gives_it_the_keys_and_hovering_shows_its_tooltip() {
+        ShownPanel view;
+        QVERIFY(QTest::qWaitForWindowExposed(&view.panel));
+        view.panel.showFrame(poseFrame(qZero(), kShoulder_r));
+        view.panel.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&view.panel));
+        auto* button = view.panel.findChild<QToolButton*>();
+        QVERIFY(button != nullptr);
+        button->setFocus();
+        QTRY_VERIFY(button->hasFocus());
+        QWindow* picture = view.panel.view()->viewWindow();
+        QVERIFY(QTest::qWaitForWindowExposed(picture));
+        const QPoint middle(picture->width() / 2, picture->height() / 2);
+        QTest::mouseClick(picture, Qt::LeftButton, Qt::NoModifier, middle);
+        // What the X11 platform does on a real button press (QTest's synthetic
+        // click bypasses it): it asks the X server to activate the clicked
+        // window unless the window refuses the focus; the activation arrives
+        // after the press has been delivered.
+        if (!(picture->flags() & Qt::WindowDoesNotAcceptFocus)) {
+            picture->requestActivate();
+            QTRY_COMPARE(QGuiApplication::focusWindow(), picture);  // then the focus widget is gone
+        }
+        QTRY_VERIFY(view.panel.view()->hasFocus());
+        QCOMPARE(QGuiApplication::focusWindow(), view.panel.windowHandle());
+        QTest::keyClick(view.panel.windowHandle(), Qt::Key_3);
+        QTRY_VERIFY(std::abs(view.camera()->GetDirectionOfProjection()[2] + 1.0) < 1e-9);  // top: looking down
+        QTest::keyClick(view.panel.windowHandle(), Qt::Key_2);
+        QTRY_VERIFY(std::abs(view.camera()->GetDirectionOfProjection()[2]) < 1e-9);  // side: level
+
+        QTest::mouseMove(picture, middle + QPoint(5, 5));
+        QTRY_VERIFY(QToolTip::isVisible());
+        QCOMPARE(QToolTip::text(), view.panel.view()->toolTip());
     }
 
     void left_arm_puts_the_other_shoulder_on_the_right() {
