@@ -9,6 +9,7 @@
 #include <QChartView>
 #include <QEvent>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QHorizontalBarSeries>
 #include <QLabel>
 #include <QLineSeries>
@@ -212,6 +213,7 @@ RomChart::RomChart(const LivePlotModel& model, QWidget* parent) : QWidget(parent
     m_chart->addSeries(m_series);
     m_jointAxis = new QBarCategoryAxis;
     m_jointAxis->setReverse(true);  // q1 at the top, read like a table
+    m_jointLabelFont = m_jointAxis->labelsFont();
     m_degAxis = new QValueAxis;
     m_degAxis->setRange(0.0, 180.0);
     m_degAxis->setTickCount(7);
@@ -247,9 +249,7 @@ void RomChart::retranslate() {
     } else {
         m_previous->setLabel(tr("Previous session"));
     }
-    QStringList names;
-    for (int j = 0; j < core::kArmDof; ++j) names << jointDisplayName(j);
-    m_jointAxis->setCategories(names);
+    updateJointCategories();
     m_degAxis->setTitleText(tr("Range (°)"));
     QStringList entries;
     if (m_model.previousSession().has_value()) {
@@ -263,6 +263,60 @@ void RomChart::retranslate() {
 void RomChart::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) retranslate();
     QWidget::changeEvent(event);
+}
+
+void RomChart::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    updateJointCategories();
+}
+
+QStringList RomChart::jointCategories() const { return m_jointAxis->categories(); }
+
+QFont RomChart::jointAxisFont() const { return m_jointAxis->labelsFont(); }
+
+void RomChart::updateJointCategories() {
+    // Qt Charts gives a vertical axis at most 40 % of the chart's width
+    // (CartesianChartLayout's maxAxisPortion) and elides a label that does not
+    // fit ("Pronación de antebra…" in a third of a 1366 px window, #10). The
+    // joint names keep their full text: the labels' font shrinks to fit, down
+    // to kMinFontScale of its size; a name that still does not fit is broken
+    // at the space nearest its middle (the axis draws rich text: <br>).
+    constexpr double kMaxAxisPortion = 0.4;
+    constexpr double kMinFontScale = 0.75;
+    // The chart's inner margins and the axis's label padding (Qt Charts draws
+    // a label item with a 4 px document margin on each side).
+    const double chartWidthPx = std::max(1, m_view->width()) - 2.0 * 12.0;
+    const double maxLabelPx = kMaxAxisPortion * chartWidthPx - 16.0;
+    QStringList names;
+    for (int j = 0; j < core::kArmDof; ++j) names << jointDisplayName(j);
+    const auto widestIn = [&names](const QFont& f) {
+        const QFontMetricsF m(f);
+        double widest = 0.0;
+        for (const QString& name : names) widest = std::max(widest, m.horizontalAdvance(name));
+        return widest;
+    };
+    // Font widths do not scale exactly with the size (hinting): step down.
+    QFont font = m_jointLabelFont;
+    for (double scale = 1.0; widestIn(font) > maxLabelPx && scale - 0.025 >= kMinFontScale - 1e-9;) {
+        scale -= 0.025;
+        font.setPointSizeF(m_jointLabelFont.pointSizeF() * scale);
+    }
+    const QFontMetricsF metrics(font);
+    for (QString& name : names) {
+        if (metrics.horizontalAdvance(name) <= maxLabelPx) continue;
+        int best = -1;
+        for (int i = 0; i < name.size(); ++i) {
+            if (name.at(i) == QLatin1Char(' ') &&
+                (best < 0 || std::abs(i - name.size() / 2) < std::abs(best - name.size() / 2))) {
+                best = i;
+            }
+        }
+        if (best > 0) {
+            name = name.left(best).toHtmlEscaped() + QStringLiteral("<br>") + name.mid(best + 1).toHtmlEscaped();
+        }
+    }
+    if (font != m_jointAxis->labelsFont()) m_jointAxis->setLabelsFont(font);
+    if (names != m_jointAxis->categories()) m_jointAxis->setCategories(names);
 }
 
 void RomChart::refresh() {

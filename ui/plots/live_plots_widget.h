@@ -10,6 +10,7 @@
 
 #include "ui/plots/live_plot_model.h"
 
+#include <QFont>
 #include <QTimer>
 #include <QWidget>
 
@@ -81,12 +82,25 @@ public:
     [[nodiscard]] QLabel* legend() const { return m_legend; }
     /// The title above the chart (wraps; the chart's own title, which elides, is empty).
     [[nodiscard]] QLabel* title() const { return m_title; }
+    /// The chart (its scene holds the drawn axis labels).
+    [[nodiscard]] QChart* chart() const { return m_chart; }
+    /// The joint names as given to the category axis. They are never elided
+    /// (Qt Charts did: "Pronación de antebra…" at 1366 px, #10): in a narrow
+    /// chart their font shrinks (to 75 % at least), then a name that still
+    /// does not fit is broken onto two lines.
+    [[nodiscard]] QStringList jointCategories() const;
+    /// The font of the joint names before any shrinking.
+    [[nodiscard]] QFont jointLabelBaseFont() const { return m_jointLabelFont; }
+    /// The font the joint names are drawn in now.
+    [[nodiscard]] QFont jointAxisFont() const;
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void retranslate();
+    void updateJointCategories();
     const LivePlotModel& m_model;
     QChart* m_chart = nullptr;
     QChartView* m_view = nullptr;
@@ -96,6 +110,7 @@ private:
     bool m_previousShown = false;
     QDateTime m_previousStart;
     QBarCategoryAxis* m_jointAxis = nullptr;
+    QFont m_jointLabelFont;
     QValueAxis* m_degAxis = nullptr;
     QLabel* m_empty = nullptr;
     QLabel* m_legend = nullptr;

@@ -16,6 +16,9 @@
 #include "db/schema.h"
 
 #include <QBarSet>
+#include <QChart>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QHorizontalBarSeries>
 #include <QLabel>
 #include <QLineSeries>
@@ -351,6 +354,30 @@ private slots:
                                     .arg(title->heightForWidth(title->width()))
                                     .arg(title->height())));
         }
+        // The ROM chart's joint names, as drawn on its axis, are whole (Qt
+        // Charts elides a label that does not fit: "Pronación de antebra…").
+        {
+            QStringList drawn;
+            for (QGraphicsItem* item : panel.romChart()->chart()->scene()->items()) {
+                if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text != nullptr && text->isVisible()) {
+                    QString plain = text->toPlainText();
+                    plain.replace(QChar::LineSeparator, QLatin1Char(' ')).replace(QLatin1Char('\n'), QLatin1Char(' '));
+                    drawn << plain.simplified();
+                }
+            }
+            for (int j = 0; j < 5; ++j) {
+                const QString name = ui::jointDisplayName(j);
+                QVERIFY2(drawn.contains(name), qPrintable(QStringLiteral("ROM axis: expected \"%1\" drawn in full, "
+                                                                         "drawn labels: %2")
+                                                              .arg(name, drawn.join(QStringLiteral(" | ")))));
+            }
+        }
+        // ... in a font still readable: at least 75 % of the axis's own.
+        const QFont base = panel.romChart()->jointLabelBaseFont();
+        QVERIFY2(panel.romChart()->jointAxisFont().pointSizeF() >= 0.75 * base.pointSizeF() - 1e-9,
+                 qPrintable(QStringLiteral("ROM axis font %1 pt, expected at least 75 %% of %2 pt")
+                                .arg(panel.romChart()->jointAxisFont().pointSizeF())
+                                .arg(base.pointSizeF())));
         check(panel.anglesChart()->legend(), angleNames, "joint angles");
         check(panel.romChart()->legend(), romNames, "ROM");
         check(panel.displacementChart()->legend(), displacementNames, "displacement");
