@@ -47,7 +47,8 @@ QChart* makeChart() {
 QChartView* makeView(QChart* chart, QWidget* parent) {
     auto* view = new QChartView(chart, parent);
     view->setRenderHint(QPainter::Antialiasing, true);
-    view->setMinimumSize(320, 200);
+    // Small enough that the whole live area fits a 1366 × 768 screen.
+    view->setMinimumSize(240, 140);
     view->setCacheMode(QGraphicsView::CacheBackground);
     return view;
 }

@@ -15,6 +15,8 @@
 
 #include <vtkRenderer.h>
 
+#include <algorithm>
+
 namespace armrehab::ui {
 namespace {
 
@@ -57,6 +59,9 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
     m_legend = new QLabel(this);
     m_legend->setObjectName(QStringLiteral("view3dLegend"));
     m_legend->setTextFormat(Qt::RichText);
+    // Wraps: on one line the Spanish legend alone needed 822 px and widened
+    // the panel, squeezing the game beside it at 1366 px.
+    m_legend->setWordWrap(true);
     bar->addSpacing(12);
     bar->addWidget(m_legend, 1);
     layout->addLayout(bar);
@@ -101,12 +106,15 @@ void View3DPanel::retranslate() {
         m_cameraActions[i]->setText(texts[static_cast<std::size_t>(i)]);
         m_cameraActions[i]->setToolTip(tips[static_cast<std::size_t>(i)]);
     }
-    m_legend->setText(
+    QString legend =
         tr("Arm: %1 no compensation %2 caution %3 alert &nbsp; %4 reference shoulder and its displacement")
             .arg(swatch(ArmScene::compensationColour(ArmScene::Compensation::None)),
                  swatch(ArmScene::compensationColour(ArmScene::Compensation::Caution)),
                  swatch(ArmScene::compensationColour(ArmScene::Compensation::Alert)),
-                 swatch(ArmScene::ghostColour())));
+                 swatch(ArmScene::ghostColour()));
+    // The legend wraps; a swatch stays with the word after it.
+    legend.replace(QStringLiteral("</span> "), QStringLiteral("</span>&nbsp;"));
+    m_legend->setText(legend);
     if (m_view) {
         m_view->setToolTip(tr("Drag to rotate, right-drag or wheel to zoom, middle-drag to pan. "
                               "Press Home to reset the view."));
@@ -118,6 +126,11 @@ void View3DPanel::retranslate() {
                                "OpenGL 3.2 or later.")
                                 .arg(openGlSupport().reason.toHtmlEscaped()));
     }
+}
+
+QSize View3DPanel::sizeHint() const {
+    const int em = std::max(1, fontMetrics().averageCharWidth());
+    return QSize(100 * em, 70 * em).expandedTo(minimumSizeHint());
 }
 
 void View3DPanel::changeEvent(QEvent* event) {

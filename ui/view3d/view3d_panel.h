@@ -60,6 +60,10 @@ public slots:
     /// Resets the camera to the therapist's view (no-op in fallback mode).
     void resetCamera();
 
+    /// About 100 × 70 average characters: the share of a splitter the view
+    /// asks for (its wrapping legend no longer does).
+    QSize sizeHint() const override;
+
 protected:
     void changeEvent(QEvent* event) override;
 

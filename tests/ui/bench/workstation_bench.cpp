@@ -21,7 +21,7 @@
 //
 // Needs an X server like every VTK view:
 //   xvfb-run -a -s "-screen 0 1920x1080x24" env LIBGL_ALWAYS_SOFTWARE=1
-//     build/<preset>/bin/workstation_bench [--seconds 20] [--size 1280x800] [--scale S] [--speed 1]
+//     build/<preset>/bin/workstation_bench [--seconds 20] [--size 1280x800] [--scale S] [--speed 1] [--screenshot FILE.png]
 //
 // A frame's arrival is taken in this benchmark's own slot on frameReady,
 // connected after the window's: the window's slots for that frame (status
@@ -73,6 +73,7 @@ struct Options {
     int height = 800;
     double scale = -1.0;  ///< render scale of the 3D view; default: the panel's own
     double speed = 1.0;   ///< virtual patient's playback factor (1 = real time)
+    QString screenshot;   ///< PNG of the whole window at the end of the measurement (review, HiDPI)
 };
 
 Options parse(const QStringList& args) {
@@ -92,8 +93,10 @@ Options parse(const QStringList& args) {
             o.scale = value.toDouble();
         } else if (key == QLatin1String("--speed")) {
             o.speed = value.toDouble();
+        } else if (key == QLatin1String("--screenshot")) {
+            o.screenshot = value;
         } else {
-            std::fprintf(stderr, "workstation_bench: unknown option %s (expected --seconds, --size, --scale, --speed)\n",
+            std::fprintf(stderr, "workstation_bench: unknown option %s (expected --seconds, --size, --scale, --speed, --screenshot)\n",
                          qPrintable(key));
         }
     }
@@ -288,6 +291,9 @@ int main(int argc, char** argv) {
     measuring = false;
     heartbeat.stop();
     const bool stillRunning = runner->phase() == ui::SessionPhase::TrialRunning;
+    if (!options.screenshot.isEmpty() && !window.grab().save(options.screenshot, "PNG")) {
+        std::fprintf(stderr, "workstation_bench: cannot write %s\n", qPrintable(options.screenshot));
+    }
 
     const int* size = view->renderWindow()->GetSize();
     std::printf("workstation_bench: GL renderer %s (OpenGL %d.%d); window %d x %d, 3D view %d x %d px, "
