@@ -16,7 +16,10 @@ LiveFeed::LiveFeed(devices::SampleSource& source, QObject* parent) : QObject(par
     connect(&source, &devices::SampleSource::shoulderMargSample, this, [this](const core::MargSample& s) {
         if (m_online) m_online->addShoulderMarg(s);
     });
-    m_timer.setInterval(20);  // 50 Hz display
+    // ~67 Hz display: at least 60 new frames per second reach the 3D view
+    // (#10) from the ~100 Hz streams; precise, so the rate does not sag.
+    m_timer.setTimerType(Qt::PreciseTimer);
+    m_timer.setInterval(15);
     connect(&m_timer, &QTimer::timeout, this, &LiveFeed::tick);
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // From a SampleSource to frames for the 3D view: the samples go into an
-// OnlineReconstructor, and every display tick (50 Hz) its newest output
+// OnlineReconstructor, and every display tick (~67 Hz) its newest output
 // becomes an ArmFrame. One implementation for every source — the virtual
 // patient, real devices, a replay — so the view shows the same chain whatever
 // feeds it. GUI thread.
