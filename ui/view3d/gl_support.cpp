@@ -31,6 +31,14 @@ void preInitializeGraphics() {
     QSurfaceFormat::setDefaultFormat(format);
     QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
 
+    // Mesa's software rasteriser (llvmpipe) splits each frame over worker
+    // threads; for the view's quarter-size picture the hand-offs cost more
+    // than they save, most of all on a busy machine where each worker waits
+    // for a core (#10, view3d_bench at load 9: 33 → 56 frames per second at
+    // the same CPU time per frame). Only llvmpipe reads this; the user's
+    // setting wins.
+    if (qEnvironmentVariableIsEmpty("LP_NUM_THREADS")) qputenv("LP_NUM_THREADS", "0");
+
 #if defined(Q_OS_LINUX)
     // Native Wayland gives an EGL context and GLEW's glewInit() then fails;
     // XWayland/GLX is the tested path. The user's explicit choice wins.

@@ -12,7 +12,8 @@ namespace armrehab::ui {
 /// no multisampling on the window — VTK multisamples its own FBO), shares
 /// contexts between top-level windows (docking/reparenting keeps the view),
 /// and on Linux selects X11/GLX unless the user chose a platform: Debian's VTK
-/// loads GL through GLEW, which needs GLX.
+/// loads GL through GLEW, which needs GLX. Also runs Mesa's software
+/// rasteriser in the calling thread (LP_NUM_THREADS=0 unless set).
 void preInitializeGraphics();
 
 /// Result of probing whether the 3D view can run on this display.

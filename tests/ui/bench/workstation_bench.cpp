@@ -211,6 +211,7 @@ int main(int argc, char** argv) {
     std::deque<Pending> pendingSample;  // frames: their newest sample's arrival
     std::vector<double> latencyMs;
     std::vector<double> sampleLatencyMs;
+    std::vector<double> lagMs;  // newest sample's time − the frame's time, session clock
     std::vector<double> gapMs;
     quint64 arrived = 0, swapped = 0, samples = 0;
     double lastTickMs = -1.0;
@@ -244,6 +245,7 @@ int main(int argc, char** argv) {
         // The newest sample this frame was reconstructed from: the last to
         // arrive with a time up to the frame's.
         double newestMs = -1.0;
+        if (!arrivals.empty()) lagMs.push_back(1e3 * (arrivals.back().tS - frame.tS));
         while (!arrivals.empty() && arrivals.front().tS <= frame.tS + 1e-9) {
             newestMs = arrivals.front().arrivalMs;
             arrivals.pop_front();
@@ -320,6 +322,8 @@ int main(int argc, char** argv) {
                 percentile(sampleLatencyMs, 0.5), percentile(sampleLatencyMs, 0.95),
                 sampleLatencyMs.empty() ? 0.0 : *std::max_element(sampleLatencyMs.begin(), sampleLatencyMs.end()),
                 sampleLatencyMs.size());
+    std::printf("reconstruction lag:    median %.1f ms (the newest sample's time minus the frame's, session clock)\n",
+                percentile(lagMs, 0.5));
     std::printf("frame -> on screen:    median %.1f ms, 95th percentile %.1f ms, max %.1f ms (%zu frames)\n",
                 percentile(latencyMs, 0.5), percentile(latencyMs, 0.95),
                 latencyMs.empty() ? 0.0 : *std::max_element(latencyMs.begin(), latencyMs.end()), latencyMs.size());
