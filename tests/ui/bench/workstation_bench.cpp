@@ -48,6 +48,7 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QStringList>
@@ -118,16 +119,30 @@ double percentile(std::vector<double> v, double p) {
     return v[i];
 }
 
-/// Processes events until `done` or `timeoutS` of wall time; false on timeout.
+/// Runs the event loop until `done` or `timeoutS` of wall time; false on
+/// timeout. A real event loop that sleeps while there is nothing to do (a
+/// processEvents() loop would spin in poll() and take the CPU the measured
+/// window needs); `done` is checked every 20 ms.
 template <typename F>
 bool waitUntil(F done, double timeoutS) {
-    QElapsedTimer t;
-    t.start();
-    while (!done()) {
-        if (t.elapsed() > timeoutS * 1000.0) return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    }
-    return true;
+    if (done()) return true;
+    QEventLoop loop;
+    bool timedOut = false;
+    QTimer check;
+    check.setInterval(20);
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (done()) loop.quit();
+    });
+    QTimer deadline;
+    deadline.setSingleShot(true);
+    QObject::connect(&deadline, &QTimer::timeout, &loop, [&] {
+        timedOut = !done();
+        loop.quit();
+    });
+    check.start();
+    deadline.start(static_cast<int>(std::lround(timeoutS * 1000.0)));
+    loop.exec();
+    return !timedOut;
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QStringList>
 #include <QTimer>
 
@@ -134,6 +135,14 @@ struct Result {
     double latencyMsMedian = 0.0, latencyMsP95 = 0.0, latencyMsMax = 0.0;
 };
 
+/// Runs the event loop for `ms` of wall time, sleeping while idle (a
+/// processEvents() loop would spin in poll() and take the measured CPU).
+void runEventLoopFor(int ms) {
+    QEventLoop loop;
+    QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+    loop.exec();
+}
+
 Result run(ui::View3DPanel& panel, double rateHz, bool maxMode, double seconds) {
     ui::VtkViewWidget* view = panel.view();
     QElapsedTimer clock;
@@ -179,13 +188,13 @@ Result run(ui::View3DPanel& panel, double rateHz, bool maxMode, double seconds) 
     // One second of warm-up (shader compilation, first allocations), then measure.
     QElapsedTimer wall;
     wall.start();
-    while (wall.elapsed() < 1000) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    runEventLoopFor(1000);
     measuring = true;
     updateNs = 0.0;
     const quint64 renderedStart = view->framesRendered();
     const double cpuStart = processCpuS();
     wall.restart();
-    while (wall.elapsed() < seconds * 1000.0) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    runEventLoopFor(static_cast<int>(std::lround(seconds * 1000.0)));
     const double elapsedS = wall.elapsed() / 1000.0;
     const quint64 rendered = view->framesRendered() - renderedStart;
     const double cpuS = processCpuS() - cpuStart;
