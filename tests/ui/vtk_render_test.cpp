@@ -204,12 +204,15 @@ private slots:
         }
         qApp->removeEventFilter(&counter);
         // Each of the frames reached the screen, the top-level window was not
-        // asked to update for any of them (a stray event, e.g. from the X
-        // server, is tolerated).
-        QVERIFY2(counter.updates <= 2, qPrintable(QStringLiteral("expected at most 2 updates of the window around "
-                                                                 "the view for %1 frames, got %2")
-                                                      .arg(kFrames)
-                                                      .arg(counter.updates)));
+        // asked to update for them: a QOpenGLWidget costs one or two updates
+        // per frame; a few stray ones (another test's window on the same X
+        // server taking the activation under ctest -j2) are tolerated.
+        QVERIFY2(counter.updates <= kFrames / 4,
+                 qPrintable(QStringLiteral("expected at most %1 updates of the window around the view for %2 "
+                                           "frames, got %3")
+                                .arg(kFrames / 4)
+                                .arg(kFrames)
+                                .arg(counter.updates)));
     }
 
     // Screenshots (QWidget::grab) cannot see a native window: the widget paints

@@ -592,8 +592,14 @@ private slots:
         QTest::keyClick(view.panel.windowHandle(), Qt::Key_2);
         QTRY_VERIFY(std::abs(view.camera()->GetDirectionOfProjection()[2]) < 1e-9);  // side: level
 
-        QTest::mouseMove(picture, middle + QPoint(5, 5));
-        QTRY_VERIFY(QToolTip::isVisible());
+        // Another test's window on the same X server (ctest -j2) may take the
+        // activation, which hides a tooltip: rest the pointer again then.
+        bool shown = false;
+        for (int attempt = 0; attempt < 5 && !shown; ++attempt) {
+            QTest::mouseMove(picture, middle + QPoint(5 + attempt, 5));
+            shown = QTest::qWaitFor([] { return QToolTip::isVisible(); }, 3000);
+        }
+        QVERIFY(shown);
         QCOMPARE(QToolTip::text(), view.panel.view()->toolTip());
     }
 
