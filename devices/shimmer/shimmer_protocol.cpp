@@ -841,6 +841,7 @@ void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
         // The byte here is the last one of the packet just accepted (see tryPacket).
         const bool shared = m_sharedHeader;
         m_sharedHeader = false;
+        const auto crcErrorsBefore = m_stats.crcErrors;
         Step step = Step::Skip;
         switch (m_buf[m_pos]) {
         case op::kDataPacket: step = tryPacket(events, atEnd); break;
@@ -861,6 +862,11 @@ void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
             step = Step::Skip;
         }
         if (step == Step::Skip) {
+            // A candidate read at the shared byte that fails its checksum is the
+            // expected case (the byte was the previous packet's last): not a
+            // corrupt packet, so not a CRC error (an ACK or a reply right after
+            // such a packet made the driver report CRC errors on a clean link).
+            if (shared) m_stats.crcErrors = crcErrorsBefore;
             if (shared) {
                 ++m_pos;  // no packet starts there: it was that packet's byte, not noise
             } else {

@@ -4,6 +4,7 @@
 #include "core/kinematics/arm_model.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -146,12 +147,12 @@ QString GyroBiasStep::message() const {
     case Status::Refused:
         return tr("The gyroscope reads %1 °/s at rest (at most %2 °/s expected): the unit was turning "
                   "slowly or is faulty. Put it flat on the table and try again.")
-            .arg(deg(m_bias.norm()), 0, 'f', 2)
-            .arg(deg(m_p.maxBiasRadPerS), 0, 'f', 1);
+            .arg(QLocale().toString(deg(m_bias.norm()), 'f', 2))
+            .arg(QLocale().toString(deg(m_p.maxBiasRadPerS), 'f', 1));
     case Status::Counting: return tr("Hold still…");
     case Status::WaitingForStillness:
         if (m_reason == Reason::Moved)
-            return tr("The unit moved: put it down and leave it still for %1 s.").arg(m_p.holdS, 0, 'f', 0);
+            return tr("The unit moved: put it down and leave it still for %1 s.").arg(QLocale().toString(m_p.holdS, 'f', 0));
         return tr("Put the shoulder sensor flat on the table and do not touch it.");
     }
     return {};
@@ -225,20 +226,20 @@ QString MagCalibrationStep::message() const {
     case core::MagFitRefusal::LowCoverage:
         return tr("Too little of the sphere covered (%1 %, at least %2 % needed): point the unit's faces "
                   "towards the directions still shown in grey.")
-            .arg(100.0 * r.coverage, 0, 'f', 0)
-            .arg(100.0 * m_p.fit.minCoverage, 0, 'f', 0);
+            .arg(QLocale().toString(100.0 * r.coverage, 'f', 0))
+            .arg(QLocale().toString(100.0 * m_p.fit.minCoverage, 'f', 0));
     case core::MagFitRefusal::NotAnEllipsoid:
     case core::MagFitRefusal::ResidualTooLarge:
         return tr("The readings do not fit one field (residual %1 %, at most %2 %): move away from metal "
                   "and magnets (robot base, phones, bed) and start again.")
-            .arg(100.0 * r.relativeResidual, 0, 'f', 1)
-            .arg(100.0 * m_p.fit.maxRelativeResidual, 0, 'f', 1);
+            .arg(QLocale().toString(100.0 * r.relativeResidual, 'f', 1))
+            .arg(QLocale().toString(100.0 * m_p.fit.maxRelativeResidual, 'f', 1));
     case core::MagFitRefusal::FieldImplausible:
         return tr("The field strength is %1 µT, not the Earth's %2–%3 µT: a magnet or metal is close; "
                   "move away from it and start again.")
-            .arg(r.fieldStrengthUT, 0, 'f', 0)
-            .arg(m_p.fit.minFieldUT, 0, 'f', 0)
-            .arg(m_p.fit.maxFieldUT, 0, 'f', 0);
+            .arg(QLocale().toString(r.fieldStrengthUT, 'f', 0))
+            .arg(QLocale().toString(m_p.fit.minFieldUT, 'f', 0))
+            .arg(QLocale().toString(m_p.fit.maxFieldUT, 'f', 0));
     }
     return {};
 }
@@ -349,8 +350,8 @@ QString DockStep::message() const {
     case Status::Converging:
         if (m_haveResidual && m_residual > m_p.maxDriftDegPerS && m_lastT - m_startS >= m_p.minS)
             return tr("Waiting for the filter to settle (drift %1 °/s, at most %2 °/s).")
-                .arg(m_residual, 0, 'f', 2)
-                .arg(m_p.maxDriftDegPerS, 0, 'f', 2);
+                .arg(QLocale().toString(m_residual, 'f', 2))
+                .arg(QLocale().toString(m_p.maxDriftDegPerS, 'f', 2));
         return tr("Leave the sensor on the dock…");
     case Status::WaitingForStillness:
         if (m_moved) return tr("The sensor moved on the dock: seat it in the dock and let go; the dock starts again.");
@@ -446,20 +447,20 @@ QString AccSixPositionStep::message() const {
     switch (m_status) {
     case Status::Done:
         return tr("Accelerometer checked: offsets %1, %2, %3 m/s², scales %4, %5, %6.")
-            .arg(m_offset.x(), 0, 'f', 3).arg(m_offset.y(), 0, 'f', 3).arg(m_offset.z(), 0, 'f', 3)
-            .arg(m_scale.x(), 0, 'f', 3).arg(m_scale.y(), 0, 'f', 3).arg(m_scale.z(), 0, 'f', 3);
+            .arg(QLocale().toString(m_offset.x(), 'f', 3)).arg(QLocale().toString(m_offset.y(), 'f', 3)).arg(QLocale().toString(m_offset.z(), 'f', 3))
+            .arg(QLocale().toString(m_scale.x(), 'f', 3)).arg(QLocale().toString(m_scale.y(), 'f', 3)).arg(QLocale().toString(m_scale.z(), 'f', 3));
     case Status::Refused:
         return tr("The accelerometer's %1 axis is off (offset %2 m/s², scale %3): the unit needs service; use another unit.")
             .arg(QString(QChar(u'x' + m_badAxis)))
-            .arg(m_offset[m_badAxis], 0, 'f', 2)
-            .arg(m_scale[m_badAxis], 0, 'f', 3);
+            .arg(QLocale().toString(m_offset[m_badAxis], 'f', 2))
+            .arg(QLocale().toString(m_scale[m_badAxis], 'f', 3));
     case Status::Collecting: break;
     }
     QStringList missing;
     for (int k = 0; k < 6; ++k)
         if (!faceDone(k)) missing << faceName(k);
     if (m_holdFace >= 0 && !faceDone(m_holdFace))
-        return tr("Hold still with %1 up… (%2 s)").arg(faceName(m_holdFace)).arg(holdRemainingS(), 0, 'f', 1);
+        return tr("Hold still with %1 up… (%2 s)").arg(faceName(m_holdFace)).arg(QLocale().toString(holdRemainingS(), 'f', 1));
     return tr("Lay the unit still on each face in turn; still to do: %1.").arg(missing.join(QStringLiteral(", ")));
 }
 
@@ -515,30 +516,30 @@ std::vector<SegmentLengthStep::Finding> SegmentLengthStep::check() const {
         out.push_back({Problem::UpperArmOutOfRange,
                        tr("The upper-arm length %1 cm is outside %2–%3 cm: measure from the lateral acromion "
                           "to the radial head.")
-                           .arg(cm(m_upper), 0, 'f', 1)
-                           .arg(cm(m_p.upperArmMinM), 0, 'f', 0)
-                           .arg(cm(m_p.upperArmMaxM), 0, 'f', 0)});
+                           .arg(QLocale().toString(cm(m_upper), 'f', 1))
+                           .arg(QLocale().toString(cm(m_p.upperArmMinM), 'f', 0))
+                           .arg(QLocale().toString(cm(m_p.upperArmMaxM), 'f', 0))});
     if (!(m_fore >= m_p.forearmMinM && m_fore <= m_p.forearmMaxM))
         out.push_back({Problem::ForearmOutOfRange,
                        tr("The forearm length %1 cm is outside %2–%3 cm: measure from the radial head to the "
                           "radial styloid.")
-                           .arg(cm(m_fore), 0, 'f', 1)
-                           .arg(cm(m_p.forearmMinM), 0, 'f', 0)
-                           .arg(cm(m_p.forearmMaxM), 0, 'f', 0)});
+                           .arg(QLocale().toString(cm(m_fore), 'f', 1))
+                           .arg(QLocale().toString(cm(m_p.forearmMinM), 'f', 0))
+                           .arg(QLocale().toString(cm(m_p.forearmMaxM), 'f', 0))});
     if (const auto r = robotUpperArmM(); r && std::abs(*r - m_upper) > m_p.maxRobotDisagreementM)
         out.push_back({Problem::UpperArmDisagreesWithRobot,
                        tr("The upper-arm length disagrees with the robot by %1 cm (entered %2 cm, robot %3 cm): "
                           "measure again.")
-                           .arg(cm(std::abs(*r - m_upper)), 0, 'f', 0)
-                           .arg(cm(m_upper), 0, 'f', 1)
-                           .arg(cm(*r), 0, 'f', 1)});
+                           .arg(QLocale().toString(cm(std::abs(*r - m_upper)), 'f', 0))
+                           .arg(QLocale().toString(cm(m_upper), 'f', 1))
+                           .arg(QLocale().toString(cm(*r), 'f', 1))});
     if (const auto r = robotForearmM(); r && std::abs(*r - m_fore) > m_p.maxRobotDisagreementM)
         out.push_back({Problem::ForearmDisagreesWithRobot,
                        tr("The forearm length disagrees with the robot by %1 cm (entered %2 cm, robot %3 cm): "
                           "measure again.")
-                           .arg(cm(std::abs(*r - m_fore)), 0, 'f', 0)
-                           .arg(cm(m_fore), 0, 'f', 1)
-                           .arg(cm(*r), 0, 'f', 1)});
+                           .arg(QLocale().toString(cm(std::abs(*r - m_fore)), 'f', 0))
+                           .arg(QLocale().toString(cm(m_fore), 'f', 1))
+                           .arg(QLocale().toString(cm(*r), 'f', 1))});
     return out;
 }
 

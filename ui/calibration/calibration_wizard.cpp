@@ -4,21 +4,22 @@
 #include "db/repository.h"
 
 #include <QCheckBox>
-#include <QCoreApplication>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QImageReader>
 #include <QLabel>
 #include <QLineEdit>
-#include <QPainter>
+#include <QLocale>
 #include <QPaintEvent>
-#include <QPushButton>
+#include <QPainter>
 #include <QProgressBar>
-#include <QImageReader>
+#include <QPushButton>
 #include <QVBoxLayout>
 #include <QWizardPage>
 
@@ -70,7 +71,7 @@ struct StillnessCountdown {
     }
     void show(double stillnessLevel, double remainingS) {
         showStillness(still, stillnessLevel);
-        count->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(remainingS, 0, 'f', 1));
+        count->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(QLocale().toString(remainingS, 'f', 1)));
     }
 };
 
@@ -246,7 +247,7 @@ public:
             const bool up = m_pairing->streaming(role);
             QString state = up ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Streaming") : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Not connected");
             if (const double mv = m_pairing->batteryMilliVolt(role); mv > 0)
-                state += QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", " · battery %1 V").arg(mv / 1000.0, 0, 'f', 2);
+                state += QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", " · battery %1 V").arg(QLocale().toString(mv / 1000.0, 'f', 2));
             if (const QString fw = m_pairing->firmware(role); !fw.isEmpty()) state += QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", " · firmware %1").arg(fw);
             if (!m_blinkResult[i].isEmpty()) state += QStringLiteral("\n") + m_blinkResult[i];
             m_state[i]->setText(state);
@@ -320,10 +321,10 @@ public:
         if (g.status() == GyroBiasStep::Status::Done) {
             const Eigen::Vector3d b = g.biasRadPerS() * 180.0 / std::numbers::pi;
             m_result->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Bias: x %1, y %2, z %3 °/s (± %4 °/s)")
-                                  .arg(b.x(), 0, 'f', 3)
-                                  .arg(b.y(), 0, 'f', 3)
-                                  .arg(b.z(), 0, 'f', 3)
-                                  .arg(g.biasStdErrRadPerS() * 180.0 / std::numbers::pi, 0, 'f', 4));
+                                  .arg(QLocale().toString(b.x(), 'f', 3))
+                                  .arg(QLocale().toString(b.y(), 'f', 3))
+                                  .arg(QLocale().toString(b.z(), 'f', 3))
+                                  .arg(QLocale().toString(g.biasStdErrRadPerS() * 180.0 / std::numbers::pi, 'f', 4)));
             m_result->setStyleSheet(statusStyle(true));
         } else {
             m_result->setText(m_logic.usingStoredSelfChecks() ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "The stored self-checks will be used.") : QString());
@@ -379,8 +380,8 @@ public:
         const auto& r = m.result();
         if (r.points >= 10 && r.fieldStrengthUT > 0.0)
             m_quality->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Quality: residual %1 % · field %2 µT · %3 readings")
-                                   .arg(100.0 * r.relativeResidual, 0, 'f', 2)
-                                   .arg(r.fieldStrengthUT, 0, 'f', 1)
+                                   .arg(QLocale().toString(100.0 * r.relativeResidual, 'f', 2))
+                                   .arg(QLocale().toString(r.fieldStrengthUT, 'f', 1))
                                    .arg(r.points));
         else
             m_quality->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Quality: not enough readings yet."));
@@ -436,9 +437,9 @@ public:
         const auto& d = m_logic.dock();
         showStillness(m_still, d.stillnessLevel());
         m_residual->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 °/s (converged below %2 °/s)")
-                                .arg(d.residualDegPerS(), 0, 'f', 2)
-                                .arg(d.params().maxDriftDegPerS, 0, 'f', 2));
-        m_left->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(d.timeLeftS(), 0, 'f', 1));
+                                .arg(QLocale().toString(d.residualDegPerS(), 'f', 2))
+                                .arg(QLocale().toString(d.params().maxDriftDegPerS, 'f', 2)));
+        m_left->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s").arg(QLocale().toString(d.timeLeftS(), 'f', 1)));
         m_message->setText(d.message());
         m_message->setStyleSheet(statusStyle(d.status() == DockStep::Status::Converged));
     }
@@ -618,13 +619,13 @@ public:
     void refresh() override {
         auto& l = m_logic.lengths();
         const auto prev = [](std::optional<double> v) {
-            return v ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "previous: %1 cm").arg(100.0 * *v, 0, 'f', 1) : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "no previous value");
+            return v ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "previous: %1 cm").arg(QLocale().toString(100.0 * *v, 'f', 1)) : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "no previous value");
         };
         m_prev[0]->setText(prev(l.previousUpperArmM()));
         m_prev[1]->setText(prev(l.previousForearmM()));
         QStringList robot;
-        if (const auto r = l.robotUpperArmM()) robot << QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "robot upper arm %1 cm").arg(100.0 * *r, 0, 'f', 1);
-        if (const auto r = l.robotForearmM()) robot << QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "robot forearm %1 cm").arg(100.0 * *r, 0, 'f', 1);
+        if (const auto r = l.robotUpperArmM()) robot << QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "robot upper arm %1 cm").arg(QLocale().toString(100.0 * *r, 'f', 1));
+        if (const auto r = l.robotForearmM()) robot << QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "robot forearm %1 cm").arg(QLocale().toString(100.0 * *r, 'f', 1));
         if (!l.captureMessage().isEmpty()) robot << l.captureMessage();
         m_robotResult->setText(robot.join(QStringLiteral(" · ")));
         m_robotBox->setVisible(m_logic.setup().robotExpected);
@@ -707,8 +708,8 @@ public:
         if (passed || r.reason() == ReferencePoseStep::Reason::ArmSensorMounting ||
             r.reason() == ReferencePoseStep::Reason::ShoulderSensorMounting)
             m_figures->setText(QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Gravity vs expected: upper arm %1°, shoulder %2°")
-                                   .arg(r.armGravityMismatchDeg(), 0, 'f', 1)
-                                   .arg(r.shoulderGravityMismatchDeg(), 0, 'f', 1));
+                                   .arg(QLocale().toString(r.armGravityMismatchDeg(), 'f', 1))
+                                   .arg(QLocale().toString(r.shoulderGravityMismatchDeg(), 'f', 1)));
         else
             m_figures->clear();
         m_restart->setVisible(failed || passed);
@@ -755,24 +756,24 @@ public:
         } else {
             const double b = o.gyroBiasRadPerS ? o.gyroBiasRadPerS->norm() * 180.0 / std::numbers::pi : 0.0;
             row(o.gyroBiasRadPerS.has_value(), QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Gyroscope bias"),
-                o.gyroBiasRadPerS ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 °/s (± %2)").arg(b, 0, 'f', 3).arg(o.gyroBiasStdErrRadPerS * 180.0 / std::numbers::pi, 0, 'f', 4)
+                o.gyroBiasRadPerS ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 °/s (± %2)").arg(QLocale().toString(b, 'f', 3)).arg(QLocale().toString(o.gyroBiasStdErrRadPerS * 180.0 / std::numbers::pi, 'f', 4))
                                   : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "not measured"));
             row(o.magFit.has_value(), QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Magnetometer"),
                 o.magFit ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "coverage %1 %, residual %2 %, field %3 µT")
-                               .arg(100.0 * o.magFit->coverage, 0, 'f', 0)
-                               .arg(100.0 * o.magFit->relativeResidual, 0, 'f', 2)
-                               .arg(o.magFit->fieldStrengthUT, 0, 'f', 1)
+                               .arg(QLocale().toString(100.0 * o.magFit->coverage, 'f', 0))
+                               .arg(QLocale().toString(100.0 * o.magFit->relativeResidual, 'f', 2))
+                               .arg(QLocale().toString(o.magFit->fieldStrengthUT, 'f', 1))
                          : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "not calibrated"));
         }
         row(o.margDock.has_value(), QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Dock"),
-            o.margDock ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s, drift %2 °/s").arg(o.margDock->durationS(), 0, 'f', 1).arg(o.dockResidualDegPerS, 0, 'f', 2)
+            o.margDock ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "%1 s, drift %2 °/s").arg(QLocale().toString(o.margDock->durationS(), 'f', 1)).arg(QLocale().toString(o.dockResidualDegPerS, 'f', 2))
                        : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "not done"));
         row(m_logic.lengths().check().empty(), QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Segment lengths"),
-            QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "upper arm %1 cm, forearm %2 cm").arg(100.0 * o.upperArmLengthM, 0, 'f', 1).arg(100.0 * o.forearmLengthM, 0, 'f', 1));
+            QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "upper arm %1 cm, forearm %2 cm").arg(QLocale().toString(100.0 * o.upperArmLengthM, 'f', 1)).arg(QLocale().toString(100.0 * o.forearmLengthM, 'f', 1)));
         row(o.referencePose.has_value(), QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "Reference pose"),
             o.referencePose ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "gravity vs expected: upper arm %1°, shoulder %2°%3")
-                                  .arg(o.armGravityMismatchDeg, 0, 'f', 1)
-                                  .arg(o.shoulderGravityMismatchDeg, 0, 'f', 1)
+                                  .arg(QLocale().toString(o.armGravityMismatchDeg, 'f', 1))
+                                  .arg(QLocale().toString(o.shoulderGravityMismatchDeg, 'f', 1))
                                   .arg(o.referenceQRad ? QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", " (goniometer posture)") : QString())
                             : QCoreApplication::translate("armrehab::ui::calibration::CalibrationWizard", "not done"));
         html += QStringLiteral("</table>");

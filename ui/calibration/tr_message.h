@@ -12,6 +12,7 @@
 // with their own context when the outer message is.
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QString>
 
 #include <memory>
@@ -33,7 +34,15 @@ public:
         return *this;
     }
     TrMessage& arg(const QString& a) { return arg(literal(a)); }
-    TrMessage& arg(double v, int decimals) { return arg(literal(QString::number(v, 'f', decimals))); }
+    /// A number shown in the user's locale at display time (a decimal comma in
+    /// Spanish), so it follows a language switch like the text.
+    TrMessage& arg(double v, int decimals) {
+        TrMessage m;
+        m.m_number = v;
+        m.m_decimals = decimals;
+        m.m_isNumber = true;
+        return arg(m);
+    }
     TrMessage& arg(long long v) { return arg(literal(QString::number(v))); }
     /// Several arguments joined by a translated separator (" and the ").
     TrMessage& argJoined(const std::vector<TrMessage>& parts, const TrMessage& separator) {
@@ -43,7 +52,9 @@ public:
         return arg(m);
     }
 
-    [[nodiscard]] bool isEmpty() const { return m_source == nullptr && m_literal.isEmpty() && m_join.empty(); }
+    [[nodiscard]] bool isEmpty() const {
+        return m_source == nullptr && m_literal.isEmpty() && m_join.empty() && !m_isNumber;
+    }
     /// The context and source text (stable, for tests and logs).
     [[nodiscard]] const char* source() const { return m_source; }
     [[nodiscard]] const char* context() const { return m_context; }
@@ -54,6 +65,7 @@ public:
             for (const auto& p : m_join) parts << p.text();
             return parts.join(m_sep ? m_sep->text() : QStringLiteral(", "));
         }
+        if (m_isNumber) return QLocale().toString(m_number, 'f', m_decimals);
         if (m_source == nullptr) return m_literal;
         QString s = QCoreApplication::translate(m_context, m_source);
         for (const auto& a : m_args) s = s.arg(a.text());
@@ -68,6 +80,9 @@ private:
     std::vector<TrMessage> m_args;
     std::vector<TrMessage> m_join;
     std::shared_ptr<TrMessage> m_sep;
+    double m_number = 0.0;
+    int m_decimals = 0;
+    bool m_isNumber = false;
 };
 
 }  // namespace armrehab::ui::calibration
