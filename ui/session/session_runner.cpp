@@ -414,18 +414,7 @@ void SessionRunner::beginCalibration(const core::SessionMeta& nominal, const Cal
             qCWarning(lcRunner) << "virtual sensor not stored:" << e.what();
         }
     }
-    if (m_shoulderSensorId) {
-        try {
-            const auto stored = m_store->latestCalibration(*m_shoulderSensorId, QStringLiteral("marg_self_check"),
-                                                           m_plan.selfCheckMaxAgeDays);
-            if (stored) {
-                if (const auto info = calibration::CalibrationWizardLogic::selfCheckFromJson(stored->data))
-                    m_wizard->offerStoredSelfChecks(*info, stored->performedAt);
-            }
-        } catch (const std::exception& e) {
-            qCWarning(lcRunner) << "stored self-checks not read:" << e.what();
-        }
-    }
+    offerStoredSelfChecks();
     setPhase(SessionPhase::Calibrating);
     emit calibrationStarted();
 }
@@ -500,18 +489,7 @@ void SessionRunner::startDevices() {
         emit problem(tr("The recording stopped: %1").arg(message));
     });
     // The stored self-checks of the unit now known to be on the shoulder.
-    if (m_shoulderSensorId) {
-        try {
-            const auto stored = m_store->latestCalibration(*m_shoulderSensorId, QStringLiteral("marg_self_check"),
-                                                           m_plan.selfCheckMaxAgeDays);
-            if (stored) {
-                if (const auto info = calibration::CalibrationWizardLogic::selfCheckFromJson(stored->data))
-                    m_wizard->offerStoredSelfChecks(*info, stored->performedAt);
-            }
-        } catch (const std::exception& e) {
-            qCWarning(lcRunner) << "stored self-checks not read:" << e.what();
-        }
-    }
+    offerStoredSelfChecks();
     m_live->start();
 }
 
@@ -990,6 +968,22 @@ void SessionRunner::recordEvent(double tS, const char* kind, int target) {
 
 void SessionRunner::finishRecording() {
     if (m_recording && !m_recording->isFinished()) m_recording->finish();
+}
+
+void SessionRunner::offerStoredSelfChecks() {
+    // The shoulder unit's last self-checks (gyroscope bias, magnetometer fit),
+    // if recent enough, offered to the wizard for reuse.
+    if (!m_shoulderSensorId || !m_wizard) return;
+    try {
+        const auto stored = m_store->latestCalibration(*m_shoulderSensorId, QStringLiteral("marg_self_check"),
+                                                       m_plan.selfCheckMaxAgeDays);
+        if (stored) {
+            if (const auto info = calibration::CalibrationWizardLogic::selfCheckFromJson(stored->data))
+                m_wizard->offerStoredSelfChecks(*info, stored->performedAt);
+        }
+    } catch (const std::exception& e) {
+        qCWarning(lcRunner) << "stored self-checks not read:" << e.what();
+    }
 }
 
 }  // namespace armrehab::ui

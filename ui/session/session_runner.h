@@ -284,6 +284,7 @@ private:
     void beginPlayback();
     bool openSessionRecord(const QString& sourceName);
     void beginCalibration(const core::SessionMeta& nominal, const CalibrationPose& pose);
+    void offerStoredSelfChecks();
     void onWizardStep(calibration::WizardStep step);
     void startDevices();
     void connectSource(devices::SampleSource* source);
