@@ -327,16 +327,7 @@ void SessionRunner::onSimulationPoll() {
     m_source = m_scripted;
     const core::SessionMeta nominal = m_virtual->session.meta;
     if (!openSessionRecord(QStringLiteral("virtual patient"))) return;
-    try {
-        m_recording = std::make_unique<devices::SessionRecording>(
-            *m_scripted, std::filesystem::path(m_folder.toStdString()), nominal);
-    } catch (const std::exception& e) {
-        return fail(tr("cannot record the session: %1").arg(QString::fromUtf8(e.what())));
-    }
-    connect(m_recording.get(), &devices::SessionRecording::recordingFailed, this, [this](const QString& message) {
-        m_problem = message;
-        emit problem(tr("The recording stopped: %1").arg(message));
-    });
+    if (!recordFrom(*m_scripted, nominal)) return;
     const core::sim::Scenario sc = virtualPatientScenario(m_plan);
     CalibrationPose pose;
     pose.R_P_m = sc.marg.R_P_m;
@@ -632,16 +623,7 @@ void SessionRunner::beginPlayback() {
     const double start = m_meta->exercise ? m_meta->exercise->startS : m_meta->referencePose.tEndS;
     m_virtualTrials = {core::TimeInterval{start, std::numeric_limits<double>::infinity()}};
     if (!openSessionRecord(QStringLiteral("replay"))) return;
-    try {
-        m_recording = std::make_unique<devices::SessionRecording>(
-            *m_replay, std::filesystem::path(m_folder.toStdString()), *m_meta);
-    } catch (const std::exception& e) {
-        return fail(tr("cannot record the session: %1").arg(QString::fromUtf8(e.what())));
-    }
-    connect(m_recording.get(), &devices::SessionRecording::recordingFailed, this, [this](const QString& message) {
-        m_problem = message;
-        emit problem(tr("The recording stopped: %1").arg(message));
-    });
+    if (!recordFrom(*m_replay, *m_meta)) return;
     startLiveFeed();
     connectSource(m_replay);
     m_replay->setSpeed(m_plan.speed);
@@ -968,6 +950,23 @@ void SessionRunner::recordEvent(double tS, const char* kind, int target) {
 
 void SessionRunner::finishRecording() {
     if (m_recording && !m_recording->isFinished()) m_recording->finish();
+}
+
+bool SessionRunner::recordFrom(devices::SampleSource& source, const core::SessionMeta& meta) {
+    // The recording of a source the runner plays (virtual patient, replay);
+    // devices are recorded by their LiveSession.
+    try {
+        m_recording =
+            std::make_unique<devices::SessionRecording>(source, std::filesystem::path(m_folder.toStdString()), meta);
+    } catch (const std::exception& e) {
+        fail(tr("cannot record the session: %1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    connect(m_recording.get(), &devices::SessionRecording::recordingFailed, this, [this](const QString& message) {
+        m_problem = message;
+        emit problem(tr("The recording stopped: %1").arg(message));
+    });
+    return true;
 }
 
 void SessionRunner::offerStoredSelfChecks() {

@@ -285,6 +285,7 @@ private:
     bool openSessionRecord(const QString& sourceName);
     void beginCalibration(const core::SessionMeta& nominal, const CalibrationPose& pose);
     void offerStoredSelfChecks();
+    bool recordFrom(devices::SampleSource& source, const core::SessionMeta& meta);
     void onWizardStep(calibration::WizardStep step);
     void startDevices();
     void connectSource(devices::SampleSource* source);

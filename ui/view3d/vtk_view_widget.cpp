@@ -92,6 +92,9 @@ private:
     QSize targetSizePx() const;
     /// Renders if the scene changed; VTK's GL state is pushed by the caller.
     void renderIfPending();
+    /// updateSize, VTK's GL state reset and pushed for the scene, then
+    /// renderIfPending; the caller pops the returned state after its blit.
+    vtkOpenGLState* renderInPushedState();
     /// Blits VTK's last frame into `fbo` (0: the window's back buffer),
     /// stretched to `sizePx`, then makes alpha opaque unless the scene is.
     void blitTo(unsigned int fbo, const QSize& sizePx);
@@ -312,9 +315,10 @@ void VtkViewWidget::Surface::blitTo(unsigned int fbo, const QSize& sizePx) {
     }
 }
 
-void VtkViewWidget::Surface::present() {
-    if (!isExposed() || !m_surfaceAlive || !ensureGl()) return;
-    if (!m_context->makeCurrent(this)) return;
+vtkOpenGLState* VtkViewWidget::Surface::renderInPushedState() {
+    // The context is current. VTK's cached GL state is reset (Qt may have
+    // touched the context), pushed with the depth test the scene needs, and
+    // the pending render done; the caller blits and then pops the state.
     updateSize();
     vtkOpenGLState* state = m_renderWindow->GetState();
     state->Reset();
@@ -322,6 +326,13 @@ void VtkViewWidget::Surface::present() {
     state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglEnable(GL_DEPTH_TEST);
     renderIfPending();
+    return state;
+}
+
+void VtkViewWidget::Surface::present() {
+    if (!isExposed() || !m_surfaceAlive || !ensureGl()) return;
+    if (!m_context->makeCurrent(this)) return;
+    vtkOpenGLState* state = renderInPushedState();
     // A render may have switched contexts (e.g. a progress dialog repainting).
     m_context->makeCurrent(this);
     blitTo(m_context->defaultFramebufferObject(), targetSizePx());
@@ -333,13 +344,7 @@ void VtkViewWidget::Surface::present() {
 
 QImage VtkViewWidget::Surface::grab() {
     if (!ensureGl() || !makeContextCurrent()) return {};
-    updateSize();
-    vtkOpenGLState* state = m_renderWindow->GetState();
-    state->Reset();
-    state->Push();
-    state->vtkglDepthFunc(GL_LEQUAL);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    renderIfPending();
+    vtkOpenGLState* state = renderInPushedState();
     makeContextCurrent();
     const QSize sizePx = targetSizePx();
     // An FBO of our own: the window's back buffer is undefined after a swap
