@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The whole ctest suite several times in a row with every core kept busy by a
+# competing process: the suite must not depend on the machine's load (#12).
+# Builds the dev preset, starts the services the tests need (the same
+# scripts/test.d/pre-*.sh hooks as scripts/test.sh), then, while one busy loop
+# per core runs at the same priority as the tests, runs `ctest -j2` RUNS times.
+#
+#   scripts/stress.sh                 10 runs, one busy loop per core
+#   RUNS=3 scripts/stress.sh          fewer runs
+#   HOGS=4 scripts/stress.sh          more competing processes
+#   scripts/stress.sh -R REGEX        extra arguments go to ctest
+#
+# The result: build/dev/stress/run-N.log per run, and build/dev/stress/summary.txt
+# with one line per run (passed, failed, the failed tests, wall time, load)
+# and a closing line. Exit 0 only when every run passed without a skip.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+runs=${RUNS:-10}
+hogs=${HOGS:-$(nproc)}
+
+if [[ ! -f build/dev/CMakeCache.txt ]]; then
+  cmake --preset dev >/dev/null
+fi
+cmake --build --preset dev
+
+cleanups=()
+armrehab_on_exit() { cleanups+=("$1"); }
+hog_pids=()
+stop_hogs() { for p in "${hog_pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+run_cleanups() { stop_hogs; for c in "${cleanups[@]}"; do eval "$c" || true; done; }
+trap run_cleanups EXIT
+shopt -s nullglob
+for hook in scripts/test.d/pre-*.sh; do
+  echo "stress.sh: $hook"
+  # shellcheck source=/dev/null
+  source "$hook"
+done
+
+for ((i = 0; i < hogs; ++i)); do
+  ( while :; do :; done ) &
+  hog_pids+=("$!")
+done
+echo "stress.sh: $hogs busy loops running (pids ${hog_pids[*]})"
+
+export LIBGL_ALWAYS_SOFTWARE=1
+out=build/dev/stress
+mkdir -p "$out"
+summary=$out/summary.txt
+: >"$summary"
+failedRuns=0
+for ((run = 1; run <= runs; ++run)); do
+  log=$out/run-$run.log
+  start=$(date +%s)
+  set +e
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset dev -j2 "$@" >"$log" 2>&1
+  rc=$?
+  set -e
+  wall=$(( $(date +%s) - start ))
+  line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -n 1 || true)
+  skips=$(grep -c -E "\*\*\*Skipped|Not Run" "$log" || true)
+  failed=$(sed -n '/The following tests FAILED/,$p' "$log" | grep -E '^\s+[0-9]+ - ' | sed -E 's/^\s+[0-9]+ - //' | tr '\n' ';' || true)
+  load=$(cut -d' ' -f1-3 /proc/loadavg)
+  if [[ $rc -ne 0 || $skips -gt 0 ]]; then failedRuns=$((failedRuns + 1)); fi
+  echo "run $run: rc=$rc, ${line:-no ctest summary}, skipped $skips, ${wall} s, load $load${failed:+, failed: $failed}" | tee -a "$summary"
+done
+echo "stress.sh: $((runs - failedRuns)) of $runs runs passed with $hogs busy loops" | tee -a "$summary"
+[[ $failedRuns -eq 0 ]]
