@@ -736,7 +736,8 @@ SessionStreams memoryStreams(const SessionData& session) {
 }
 
 StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, const SessionStreams& streams,
-                                           const ReconstructedSampleSink& sink, const ReconstructionParams& params) {
+                                           const ReconstructedSampleSink& sink, const ReconstructionParams& params,
+                                           const CalibrationSink& onCalibrated) {
     const bool left = originalMeta.side == ArmSide::Left;
     const SessionMeta meta = rightArmMeta(originalMeta);
     const ArmGeometry nominal = nominalGeometry(meta);
@@ -804,6 +805,11 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& originalMeta, cons
         stats.calibration = calibrateSession(prefix, nominal, marg, robotT, accT, params.refineAccMounting);
     }
     const Calibration& cal = stats.calibration;
+    if (onCalibrated) {
+        Calibration reported = cal;  // as returned at the end (the arm's side undone)
+        if (left) reported.p_s_ref_r = mirrorVector(reported.p_s_ref_r);
+        onCalibrated(reported);
+    }
     std::vector<RobotSample> robot = std::move(prefix.robot);
     std::vector<AccSample> acc = std::move(prefix.armAcc);
     std::vector<double> margT = std::move(marg.t);

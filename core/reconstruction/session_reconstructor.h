@@ -173,11 +173,18 @@ double offlineWindowMarginS(const ReconstructionParams& params);
 /// reference pose, then gives every output sample (the same samples, in the
 /// same order, as reconstructSession) to `sink` as soon as it is final. Holds
 /// at most the calibration prefix and one window with its margins.
+/// `onCalibrated`, when given, is called once with the calibration (the
+/// StreamedReconstruction's, as returned at the end) as soon as it is known,
+/// before the first sample: a consumer that needs it per sample (e.g. the
+/// shoulder's displacement from its reference, StreamingExerciseAnalyser)
+/// can then stream too.
 /// @throws std::invalid_argument as reconstructSession; whatever the streams
 ///         or the sink throw (e.g. io::FileFormatError) passes through.
+using CalibrationSink = std::function<void(const Calibration&)>;
 StreamedReconstruction reconstructStreamed(const SessionMeta& meta, const SessionStreams& streams,
                                            const ReconstructedSampleSink& sink,
-                                           const ReconstructionParams& params = {});
+                                           const ReconstructionParams& params = {},
+                                           const CalibrationSink& onCalibrated = {});
 
 /// Live reconstruction, sample by sample (the application's path).
 ///

@@ -3,6 +3,7 @@
 // (../shared/spec/session-format.md is the contract for input and output).
 
 #include "core/analysis/movement_analysis.h"
+#include "core/analysis/streaming_analysis.h"
 #include "core/io/csv_reader.h"
 #include "core/io/csv_writer.h"
 #include "core/io/json.h"
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 namespace armrehab::cli {
@@ -68,7 +71,8 @@ struct DirResult {
 /// samples: the caller writes to a temporary file) unless `force`; then the
 /// problems are reported on stderr and the caller marks its output.
 DirResult reconstructDir(const QString& dir, const core::ReconstructionParams& params, bool force, CliIo& io,
-                         core::SessionMeta* metaOut, const core::ReconstructedSampleSink& sink) {
+                         core::SessionMeta* metaOut, const core::ReconstructedSampleSink& sink,
+                         const std::function<void(const core::SessionMeta&, const core::Calibration&)>& onCalibrated = {}) {
     const std::filesystem::path folder(dir.toStdString());
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
@@ -98,7 +102,9 @@ DirResult reconstructDir(const QString& dir, const core::ReconstructionParams& p
     const std::string name = dir.toStdString();
     std::string reconstructionError;
     try {
-        out.result = core::reconstructStreamed(meta, streams, sink, params);
+        out.result = core::reconstructStreamed(meta, streams, sink, params, [&](const core::Calibration& c) {
+            if (onCalibrated) onCalibrated(meta, c);
+        });
     } catch (const std::invalid_argument& e) {
         reconstructionError = name + ": " + e.what();
     }
@@ -256,16 +262,21 @@ int runRom(const QStringList& args, CliIo& io) {
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("rom"), args, 1, 1);
     core::SessionMeta meta;
-    // The analysis needs the whole track, but only what it reads of each
-    // sample (core::ArmTrackPoint, as core::toTrack gives it).
-    std::vector<core::ArmTrackPoint> track;
-    const DirResult dr = reconstructDir(parser.positionalArguments().first(),
-                                        paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
-                                        parser.isSet(common.force), io, &meta,
-                                        [&](const core::ReconstructedSample& s) { track.push_back(core::toTrackPoint(s)); });
+    // The analysis streams (core/analysis/streaming_analysis.h): each sample
+    // is analysed as the reconstruction produces it, once the calibration
+    // has given the shoulder's reference position, so memory stays flat in
+    // the session's length.
+    std::optional<core::StreamingExerciseAnalyser> analyser;
+    const DirResult dr = reconstructDir(
+        parser.positionalArguments().first(), paramsFrom(parser, common.filter, common.noIntegrate, common.maxGap),
+        parser.isSet(common.force), io, &meta,
+        [&](const core::ReconstructedSample& s) { analyser->add(core::toTrackPoint(s)); },
+        [&](const core::SessionMeta& m, const core::Calibration& c) {
+            analyser.emplace(c.p_s_ref_r, core::rouletteLayout(m));
+        });
     const core::StreamedReconstruction& result = dr.result;
-    const core::ExerciseResult ex =
-        core::analyseExercise(track, result.calibration.p_s_ref_r, core::rouletteLayout(meta));
+    if (!analyser) analyser.emplace(result.calibration.p_s_ref_r, core::rouletteLayout(meta));
+    const core::ExerciseResult ex = analyser->finish();
 
     core::io::JsonValue doc = core::io::JsonValue::object();
     doc.set("format", "armrehab-rom");

@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/analysis/streaming_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace armrehab::core {
+namespace {
+
+// The same helpers as movement_analysis.cpp's, so that the arithmetic is the
+// batch analysis's to the bit.
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
+std::array<JointRange, kArmDof> emptyRanges() {
+    std::array<JointRange, kArmDof> r{};
+    for (auto& j : r) {
+        j.minRad = std::numeric_limits<double>::infinity();
+        j.maxRad = -std::numeric_limits<double>::infinity();
+    }
+    return r;
+}
+
+void include(std::array<JointRange, kArmDof>& ranges, const JointVector& q) {
+    for (int i = 0; i < kArmDof; ++i) {
+        auto& r = ranges[static_cast<std::size_t>(i)];
+        r.minRad = std::min(r.minRad, q[i]);
+        r.maxRad = std::max(r.maxRad, q[i]);
+    }
+}
+
+void finalize(std::array<JointRange, kArmDof>& ranges) {
+    for (auto& r : ranges) {
+        if (!std::isfinite(r.minRad)) r.minRad = r.maxRad = std::numeric_limits<double>::quiet_NaN();
+    }
+}
+
+}  // namespace
+
+StreamingExerciseAnalyser::StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_ref_r, const RouletteLayout& layout,
+                                                     const SegmentationParams& segmentation,
+                                                     const CompensationParams& compensation)
+    : m_p_s_ref_r(p_s_ref_r), m_layout(layout), m_segmentation(segmentation), m_compensation(compensation) {
+    m_result.joints = emptyRanges();
+    m_keepWhole = !layout.center_r || !layout.radiusM;
+    if (!m_keepWhole) {
+        m_center = *layout.center_r;
+        const double radius = *layout.radiusM;
+        m_segment = radius > 1e-3;
+        m_leaveM = segmentation.leaveFraction * radius;
+        m_backM = segmentation.returnFraction * radius;
+    }
+}
+
+void StreamingExerciseAnalyser::add(const ArmTrackPoint& point) {
+    if (m_finished) throw std::logic_error("StreamingExerciseAnalyser::add: expected before finish(), got after");
+    if (!m_started) {
+        // analyseExercise's exercise part: from the first sample at or after the start on.
+        if (m_layout.startS && point.tS < *m_layout.startS) return;
+        m_started = true;
+    }
+    ++m_result.totalSamples;
+    if (m_keepWhole) {
+        m_kept.push_back(point);
+        noteRetained();
+        return;
+    }
+    addToPipeline(point);
+}
+
+void StreamingExerciseAnalyser::addToPipeline(const ArmTrackPoint& p) {
+    Settled s;
+    s.tS = p.tS;
+    s.valid = p.valid;
+    s.robust = JointVector::Constant(std::numeric_limits<double>::quiet_NaN());
+    s.displacementM = (p.p_s_r - m_p_s_ref_r).norm();
+    s.hand_xy = p.p_hand_r.head<2>();
+    m_pending.push_back({s, !p.valid});
+    if (p.valid) {
+        m_unsettledValid.push_back(m_released + m_pending.size() - 1);
+        if (m_validSeen < kRomMedianSamples) {
+            m_lastValid[m_validSeen] = p.qRad;
+        } else {
+            std::rotate(m_lastValid.begin(), m_lastValid.begin() + 1, m_lastValid.end());
+            m_lastValid.back() = p.qRad;
+        }
+        ++m_validSeen;
+        // The centred window of valid sample j is [j - 2, j + 2], shifted
+        // inwards at the ends: the 5th valid sample settles the first three,
+        // each later one the one two before it (romJointValues).
+        constexpr std::size_t half = kRomMedianSamples / 2;
+        if (m_validSeen == kRomMedianSamples) {
+            settleValid(half + 1);
+        } else if (m_validSeen > kRomMedianSamples) {
+            settleValid(1);
+        }
+    }
+    release();
+    noteRetained();
+}
+
+void StreamingExerciseAnalyser::settleValid(std::size_t count) {
+    const std::size_t size = std::min(kRomMedianSamples, m_validSeen);
+    JointVector med;
+    std::array<double, kRomMedianSamples> w{};
+    for (int d = 0; d < kArmDof; ++d) {
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < size; ++k) w[n++] = m_lastValid[k][d];
+        std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(n / 2), w.begin() + static_cast<std::ptrdiff_t>(n));
+        med[d] = w[n / 2];
+    }
+    for (std::size_t c = 0; c < count && !m_unsettledValid.empty(); ++c) {
+        Pending& p = m_pending[m_unsettledValid.front() - m_released];
+        p.s.robust = med;
+        p.ready = true;
+        m_unsettledValid.pop_front();
+    }
+}
+
+void StreamingExerciseAnalyser::release() {
+    while (!m_pending.empty() && m_pending.front().ready) {
+        process(m_pending.front().s);
+        m_pending.pop_front();
+        ++m_released;
+    }
+}
+
+void StreamingExerciseAnalyser::process(const Settled& s) {
+    const std::size_t i = m_index++;
+    if (s.valid) {
+        ++m_result.validSamples;
+        include(m_result.joints, s.robust);
+        m_result.maxShoulderDisplacementM = std::max(m_result.maxShoulderDisplacementM, s.displacementM);
+    }
+    if (!m_segment) return;
+    // segmentMovements' hysteresis; the candidate sums from the last sample
+    // near the centre on (the start of a movement if the hand leaves next).
+    const Eigen::Vector2d d = s.hand_xy - m_center;
+    const double dist = d.norm();
+    if (!m_out) {
+        if (dist < m_backM || i == 0) {
+            m_candidate = MovementSums();
+            m_candidate.joints = emptyRanges();
+            m_candidate.movement.firstIndex = i;
+            m_candidate.movement.startS = s.tS;
+        }
+        sumInto(m_candidate, s);
+        if (dist > m_leaveM) {
+            m_out = true;
+            m_candidate.movement.peakDistanceM = dist;
+            m_candidate.movement.peakS = s.tS;
+        }
+    } else {
+        sumInto(m_candidate, s);
+        if (dist > m_candidate.movement.peakDistanceM) {
+            m_candidate.movement.peakDistanceM = dist;
+            m_candidate.movement.peakS = s.tS;
+            m_candidate.movement.directionRad = std::atan2(d.y(), d.x());
+        }
+        if (dist < m_backM) {
+            m_out = false;
+            m_candidate.movement.lastIndex = i;
+            m_candidate.movement.endS = s.tS;
+            closeMovement(m_candidate);
+            // This sample is the next candidate's first (segmentMovements' lastNear).
+            m_candidate = MovementSums();
+            m_candidate.joints = emptyRanges();
+            m_candidate.movement.firstIndex = i;
+            m_candidate.movement.startS = s.tS;
+            sumInto(m_candidate, s);
+        }
+    }
+}
+
+void StreamingExerciseAnalyser::sumInto(MovementSums& m, const Settled& s) const {
+    if (m.newest) applySample(m, *m.newest, s.tS - m.newest->tS);
+    m.newest = s;
+}
+
+void StreamingExerciseAnalyser::applySample(MovementSums& m, const Settled& s, double dt) const {
+    if (!s.valid) return;
+    include(m.joints, s.robust);
+    const double disp = s.displacementM;
+    m.maxDisplacementM = std::max(m.maxDisplacementM, disp);
+    m.total += dt;
+    if (disp > m_compensation.alertDisplacementM) {
+        m.aboveAlert += dt;
+        if (!m.anyAlert) m.alertStart = s.tS;
+        m.alertEnd = s.tS;
+        m.anyAlert = true;
+    }
+    if (disp > m_compensation.cautionDisplacementM) {
+        m.aboveCaution += dt;
+        if (!m.anyCaution) m.cautionStart = s.tS;
+        m.cautionEnd = s.tS;
+        m.anyCaution = true;
+    }
+}
+
+void StreamingExerciseAnalyser::closeMovement(MovementSums& m) {
+    if (!(m.movement.endS - m.movement.startS >= m_segmentation.minDurationS)) return;
+    if (m.newest) applySample(m, *m.newest, 0.0);  // a movement's last sample has no duration
+    m.newest.reset();
+    finalize(m.joints);
+    const std::size_t index = m_result.movements.size();
+    const double total = m.total;
+    if (total > 0.0) {
+        if (m.anyAlert && m.aboveAlert / total > m_compensation.alertFraction) {
+            m_result.compensationEvents.push_back({index, m.alertStart, m.alertEnd, m.maxDisplacementM,
+                                                   m.aboveAlert / total, CompensationLevel::Alert});
+        } else if (m.anyCaution && m.aboveCaution / total > m_compensation.cautionFraction) {
+            m_result.compensationEvents.push_back({index, m.cautionStart, m.cautionEnd, m.maxDisplacementM,
+                                                   m.aboveCaution / total, CompensationLevel::Caution});
+        }
+    }
+    MovementResult mr;
+    mr.movement = m.movement;
+    mr.joints = m.joints;
+    mr.maxShoulderDisplacementM = m.maxDisplacementM;
+    m_result.movements.push_back(mr);
+}
+
+void StreamingExerciseAnalyser::noteRetained() { m_maxRetained = std::max(m_maxRetained, retainedSamples()); }
+
+ExerciseResult StreamingExerciseAnalyser::finish() {
+    if (m_finished) throw std::logic_error("StreamingExerciseAnalyser::finish: expected once, got twice");
+    m_finished = true;
+    if (m_keepWhole) {
+        // segmentMovements' geometry without a layout: the median hand position
+        // and the 90th percentile of the distance from it, over the whole exercise.
+        std::vector<ArmTrackPoint> kept;
+        kept.swap(m_kept);
+        if (kept.size() >= 3) {
+            if (m_layout.center_r) {
+                m_center = *m_layout.center_r;
+            } else {
+                std::vector<double> xs, ys;
+                for (const auto& p : kept) {
+                    xs.push_back(p.p_hand_r.x());
+                    ys.push_back(p.p_hand_r.y());
+                }
+                m_center = {median(xs), median(ys)};
+            }
+            double radius = 0.0;
+            if (m_layout.radiusM) {
+                radius = *m_layout.radiusM;
+            } else {
+                std::vector<double> dist(kept.size());
+                for (std::size_t i = 0; i < kept.size(); ++i) dist[i] = (kept[i].p_hand_r.head<2>() - m_center).norm();
+                radius = percentile(dist, 0.9);
+            }
+            m_segment = radius > 1e-3;
+            m_leaveM = m_segmentation.leaveFraction * radius;
+            m_backM = m_segmentation.returnFraction * radius;
+        }
+        for (const ArmTrackPoint& p : kept) addToPipeline(p);
+    }
+    // The last valid samples' window is shifted inwards (the last
+    // kRomMedianSamples valid samples, or all of them when fewer).
+    settleValid(m_unsettledValid.size());
+    release();
+    if (m_result.totalSamples < 3) {  // segmentMovements finds none in so short a track
+        m_result.movements.clear();
+        m_result.compensationEvents.clear();
+    }
+    finalize(m_result.joints);
+    ExerciseResult out = std::move(m_result);
+    m_result = ExerciseResult();
+    return out;
+}
+
+}  // namespace armrehab::core

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// analyseExercise (movement_analysis.h) one sample at a time, for sessions of
+// any length (issue 9, memory): the offline reconstruction gives its samples
+// as they are produced, and the analysis keeps only what it still needs —
+// the few samples the ROM's running median has not settled yet (at most
+// kRomMedianSamples / 2 valid ones and the invalid ones between them), the
+// open movement's running ranges and durations, and the results.
+//
+// The result is the same, to the bit, as analyseExercise over the whole
+// track (same arithmetic in the same order; tests/core/analysis checks it).
+// One case needs the whole track: a layout without a centre or a radius
+// (meta.json without its `exercise` description), because then the centre is
+// the hand's median position and the radius a percentile of its distance
+// from it, which are known only at the end. Such sessions are kept (one
+// ArmTrackPoint per exercise sample, as the batch analysis does) and analysed
+// at finish(); retainedSamples() says so.
+//
+// Units: seconds, radians, metres.
+
+#include "core/analysis/movement_analysis.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <deque>
+#include <optional>
+#include <vector>
+
+namespace armrehab::core {
+
+class StreamingExerciseAnalyser {
+public:
+    /// `p_s_ref_r`: the shoulder's reference position (calibration), robot frame, m.
+    StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_ref_r, const RouletteLayout& layout,
+                              const SegmentationParams& segmentation = {}, const CompensationParams& compensation = {});
+
+    /// The next sample of the track (time order, as the reconstruction gives
+    /// them; samples before layout.startS are skipped as analyseExercise does).
+    /// @throws std::logic_error after finish().
+    void add(const ArmTrackPoint& point);
+
+    /// The analysis of every sample added: equal to analyseExercise over them.
+    /// Once; later calls throw std::logic_error.
+    ExerciseResult finish();
+
+    /// Samples held now (not yet settled by the running median, or kept
+    /// whole for a layout without centre or radius) and the most held at once.
+    std::size_t retainedSamples() const { return m_pending.size() + m_kept.size(); }
+    std::size_t maxRetainedSamples() const { return m_maxRetained; }
+
+    /// True when the layout lacks a centre or a radius: the track is kept whole.
+    bool keepsWholeTrack() const { return m_keepWhole; }
+
+private:
+    /// A sample of the exercise with what the per-movement sums need.
+    struct Settled {
+        double tS = 0.0;
+        bool valid = false;
+        JointVector robust;   ///< running-median joints (NaN when not valid)
+        double displacementM = 0.0;
+        Eigen::Vector2d hand_xy = Eigen::Vector2d::Zero();
+    };
+
+    /// One movement being summed, as analyseTrimmed sums it: a sample's
+    /// duration (to the next sample of the movement; 0 for its last) is
+    /// known when the next sample comes, so the newest one waits.
+    struct MovementSums {
+        Movement movement;
+        std::array<JointRange, kArmDof> joints{};
+        double maxDisplacementM = 0.0;
+        double total = 0.0, aboveAlert = 0.0, aboveCaution = 0.0;
+        double alertStart = 0.0, alertEnd = 0.0, cautionStart = 0.0, cautionEnd = 0.0;
+        bool anyAlert = false, anyCaution = false;
+        std::optional<Settled> newest;
+    };
+
+    void addToPipeline(const ArmTrackPoint& point);
+    void settleValid(std::size_t count);
+    void release();
+    void process(const Settled& s);
+    void sumInto(MovementSums& m, const Settled& s) const;
+    void applySample(MovementSums& m, const Settled& s, double dtS) const;
+    void closeMovement(MovementSums& m);
+    void noteRetained();
+
+    Eigen::Vector3d m_p_s_ref_r;
+    RouletteLayout m_layout;
+    SegmentationParams m_segmentation;
+    CompensationParams m_compensation;
+    bool m_keepWhole = false;
+    bool m_started = false;
+    bool m_finished = false;
+    std::vector<ArmTrackPoint> m_kept;  ///< only when m_keepWhole
+
+    // Segmentation geometry (set at construction, or at finish() when kept whole).
+    bool m_segment = false;  ///< a usable radius (> 1 mm)
+    Eigen::Vector2d m_center = Eigen::Vector2d::Zero();
+    double m_leaveM = 0.0, m_backM = 0.0;
+
+    // Running median: pending samples in order, the valid ones' joints.
+    struct Pending {
+        Settled s;
+        bool ready = false;
+    };
+    std::deque<Pending> m_pending;
+    std::array<JointVector, kRomMedianSamples> m_lastValid{};  ///< the newest valid joints, oldest first
+    std::size_t m_validSeen = 0;                                 ///< valid samples added so far
+    std::deque<std::size_t> m_unsettledValid;  ///< positions (count since the start) of valid samples not settled
+    std::size_t m_released = 0;                ///< samples released from m_pending's front so far
+
+    // Segmentation state over settled samples (analyseTrimmed's indices).
+    std::size_t m_index = 0;  ///< index of the next settled sample
+    bool m_out = false;
+    MovementSums m_candidate;  ///< from the last sample near the centre on
+
+    ExerciseResult m_result;
+    std::size_t m_maxRetained = 0;
+};
+
+}  // namespace armrehab::core
