@@ -12,14 +12,50 @@
 #include "ui/cli/command.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
 #include <sstream>
 
+#if defined(__GLIBC__) && defined(__linux__)
+#include <malloc.h>
+#include <sys/mman.h>
+#endif
+
 namespace armrehab::cli {
 namespace {
+
+/// The offline commands fill and free buffers of a few MB per window (input
+/// samples, closed-form and fit workspaces). With glibc's defaults the large
+/// ones are fresh mmaps given back at each free, and every 4 KiB page of them
+/// costs a page fault (≈ 4800 on a 2-minute session, a third of its CPU time,
+/// docs/performance.md). Keep freed memory in the heap for the next window
+/// (no trimming, no mmap per buffer) and let the kernel back the heap with
+/// 2 MiB pages: ≈ 1000 faults. Peak RSS grows by at most the heap's rounding
+/// to huge pages. Only glibc on Linux; elsewhere the defaults stay.
+void prepareHeapForWindows() {
+#if defined(__GLIBC__) && defined(__linux__)
+    constexpr std::size_t kMiB = std::size_t{1} << 20;
+    mallopt(M_MMAP_THRESHOLD, static_cast<int>(256 * kMiB));
+    mallopt(M_TRIM_THRESHOLD, static_cast<int>(512 * kMiB));
+    mallopt(M_TOP_PAD, static_cast<int>(16 * kMiB));
+    // Grow the heap once by what a window needs and mark it for huge pages;
+    // freed, it stays the heap's top for the buffers that follow (untouched
+    // pages cost nothing).
+    constexpr std::size_t kArena = 48 * kMiB;
+    if (void* block = std::malloc(kArena)) {
+        constexpr std::uintptr_t kHuge = 2 * kMiB;
+        const auto at = reinterpret_cast<std::uintptr_t>(block);
+        const std::uintptr_t begin = (at + kHuge - 1) & ~(kHuge - 1);
+        const std::uintptr_t end = (at + kArena) & ~(kHuge - 1);
+        if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+        std::free(block);
+    }
+#endif
+}
 
 core::ReconstructionParams paramsFrom(const QCommandLineParser& parser, const QCommandLineOption& filter,
                                       const QCommandLineOption& noIntegrate, const QCommandLineOption& maxGap) {
@@ -187,6 +223,7 @@ int runReconstruct(const QStringList& args, CliIo& io) {
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("reconstruct"), args, 1, 1);
     if (!parser.isSet(out)) throw UsageError("reconstruct: expected --out FILE.csv");
+    prepareHeapForWindows();
     // Rows are written as they are produced, to a temporary file that takes
     // the output's name once the session has been read and checked whole.
     const std::filesystem::path outPath(parser.value(out).toStdString());
@@ -261,6 +298,7 @@ int runRom(const QStringList& args, CliIo& io) {
     const CommonOptions common;
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("rom"), args, 1, 1);
+    prepareHeapForWindows();
     core::SessionMeta meta;
     // The analysis streams (core/analysis/streaming_analysis.h): each sample
     // is analysed as the reconstruction produces it, once the calibration
