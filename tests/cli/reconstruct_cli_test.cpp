@@ -7,8 +7,10 @@
 // (Madgwick: within the paper's figure) against the simulator's own truth.csv.
 #include "cli_runner.h"
 
+#include "core/analysis/movement_analysis.h"
 #include "core/io/csv_reader.h"
 #include "core/io/json.h"
+#include "core/reconstruction/session_reconstructor.h"
 #include "core/session/session_io.h"
 #include "core/simulation/scenario.h"
 #include "core/simulation/virtual_patient.h"
@@ -271,6 +273,65 @@ TEST(ReconstructCliTruth, every_option_at_once_meets_the_goal) {
     EXPECT_LE(e.shoulderRmseM, 0.0035);
     EXPECT_EQ(e.nanInGap, 0U);
     EXPECT_LE(e.nanRows, 2U);
+}
+
+/// A JSON number of `rom` against the whole-track analysis' value, exactly
+/// (the JSON writes the shortest form that reads back the same double; NaN is null).
+void expectNumber(const core::io::JsonValue& v, double expected, const std::string& what) {
+    if (std::isnan(expected)) {
+        EXPECT_TRUE(v.isNull()) << what;
+    } else {
+        EXPECT_EQ(v.asNumber(), expected) << what;
+    }
+}
+
+void expectJoints(const core::io::JsonValue& j, const std::array<core::JointRange, core::kArmDof>& r, const std::string& what) {
+    for (int i = 0; i < core::kArmDof; ++i) {
+        const core::io::JsonValue& q = j.at("q" + std::to_string(i + 1));
+        expectNumber(q.at("min"), r[static_cast<std::size_t>(i)].minRad, what + " q" + std::to_string(i + 1) + " min");
+        expectNumber(q.at("max"), r[static_cast<std::size_t>(i)].maxRad, what + " q" + std::to_string(i + 1) + " max");
+    }
+}
+
+// `rom` analyses the samples as the reconstruction streams them
+// (core::StreamingExerciseAnalyser): its JSON holds exactly what the
+// whole-track analysis (core::analyseExercise over core::reconstructSession)
+// finds on the same session read back, gap (flagged samples) and trunk lean included.
+TEST(ReconstructCliTruth, rom_streams_to_the_whole_track_analysis) {
+    const SimulatedSession& sim = simulatedSession();
+    const CliResult r = runCli({QStringLiteral("rom"), sim.dir});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const core::io::JsonValue doc = core::io::parseJson(r.out.toStdString(), "rom");
+
+    const core::SessionData session = core::readSession(sim.dir.toStdString());
+    const core::ReconstructionResult rec = core::reconstructSession(session);
+    const core::ExerciseResult ex =
+        core::analyseExercise(core::toTrack(rec), rec.calibration.p_s_ref_r, core::rouletteLayout(session.meta));
+    ASSERT_GE(ex.movements.size(), 4U);
+    ASSERT_LT(ex.validSamples, ex.totalSamples) << "the gap's samples are flagged";
+
+    expectJoints(doc.at("joints"), ex.joints, "exercise");
+    EXPECT_EQ(doc.at("movements").asNumber(), static_cast<double>(ex.movements.size()));
+    expectNumber(doc.at("max_shoulder_displacement"), ex.maxShoulderDisplacementM, "displacement");
+    EXPECT_EQ(doc.at("quality").at("samples").asNumber(), static_cast<double>(ex.totalSamples));
+    EXPECT_EQ(doc.at("quality").at("valid_samples").asNumber(), static_cast<double>(ex.validSamples));
+    const core::io::JsonValue& per = doc.at("per_movement");
+    ASSERT_EQ(per.size(), ex.movements.size());
+    for (std::size_t m = 0; m < ex.movements.size(); ++m) {
+        const std::string what = "movement " + std::to_string(m + 1);
+        const core::io::JsonValue& mv = per.at(m);
+        expectNumber(mv.at("start"), ex.movements[m].movement.startS, what + " start");
+        expectNumber(mv.at("end"), ex.movements[m].movement.endS, what + " end");
+        expectNumber(mv.at("direction"), ex.movements[m].movement.directionRad, what + " direction");
+        expectJoints(mv.at("joints"), ex.movements[m].joints, what);
+        expectNumber(mv.at("max_shoulder_displacement"), ex.movements[m].maxShoulderDisplacementM, what + " displacement");
+    }
+    const core::io::JsonValue& events = doc.at("compensation_events");
+    ASSERT_EQ(events.size(), ex.compensationEvents.size());
+    for (std::size_t e = 0; e < ex.compensationEvents.size(); ++e) {
+        expectNumber(events.at(e).at("start"), ex.compensationEvents[e].startS, "event start");
+        expectNumber(events.at(e).at("fraction_above"), ex.compensationEvents[e].fractionAbove, "event fraction");
+    }
 }
 
 }  // namespace
