@@ -48,7 +48,52 @@ void finalize(std::array<JointRange, kArmDof>& ranges) {
     }
 }
 
+/// A sample as the temporary file holds it: t, q1..q5, shoulder, hand, valid.
+constexpr std::size_t kSpillDoubles = 13;
+
+std::array<double, kSpillDoubles> toRecord(const ArmTrackPoint& p) {
+    return {p.tS,         p.qRad[0],     p.qRad[1],     p.qRad[2],     p.qRad[3],     p.qRad[4],         p.p_s_r.x(),
+            p.p_s_r.y(),  p.p_s_r.z(),   p.p_hand_r.x(), p.p_hand_r.y(), p.p_hand_r.z(), p.valid ? 1.0 : 0.0};
+}
+
+ArmTrackPoint fromRecord(const double* r) {
+    ArmTrackPoint p;
+    p.tS = r[0];
+    for (int i = 0; i < kArmDof; ++i) p.qRad[i] = r[1 + i];
+    p.p_s_r = Eigen::Vector3d(r[6], r[7], r[8]);
+    p.p_hand_r = Eigen::Vector3d(r[9], r[10], r[11]);
+    p.valid = r[12] != 0.0;
+    return p;
+}
+
 }  // namespace
+
+void StreamingExerciseAnalyser::FileCloser::operator()(std::FILE* f) const { std::fclose(f); }
+
+template <class F>
+void StreamingExerciseAnalyser::forEachSpilled(F&& f) const {
+    std::FILE* file = m_spill.get();
+    std::rewind(file);
+    constexpr std::size_t kChunk = 512;
+    std::vector<double> buf(kChunk * kSpillDoubles);
+    std::size_t left = m_spilled;
+    while (left > 0) {
+        const std::size_t n = std::min(left, kChunk);
+        if (std::fread(buf.data(), sizeof(double) * kSpillDoubles, n, file) != n) {
+            throw std::runtime_error("StreamingExerciseAnalyser: expected to read back " + std::to_string(m_spilled) +
+                                     " samples from its temporary file, got a read error");
+        }
+        for (std::size_t i = 0; i < n; ++i) f(fromRecord(buf.data() + i * kSpillDoubles));
+        left -= n;
+    }
+}
+
+std::vector<ArmTrackPoint> StreamingExerciseAnalyser::readSpill() const {
+    std::vector<ArmTrackPoint> out;
+    if (!m_spill) return out;
+    forEachSpilled([&](const ArmTrackPoint& p) { out.push_back(p); });
+    return out;
+}
 
 StreamingExerciseAnalyser::StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_ref_r, const RouletteLayout& layout,
                                                      const SegmentationParams& segmentation,
@@ -56,6 +101,7 @@ StreamingExerciseAnalyser::StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_
     : m_p_s_ref_r(p_s_ref_r), m_layout(layout), m_segmentation(segmentation), m_compensation(compensation) {
     m_result.joints = emptyRanges();
     m_keepWhole = !layout.center_r || !layout.radiusM;
+    if (m_keepWhole) m_spill.reset(std::tmpfile());
     if (!m_keepWhole) {
         m_center = *layout.center_r;
         const double radius = *layout.radiusM;
@@ -74,6 +120,19 @@ void StreamingExerciseAnalyser::add(const ArmTrackPoint& point) {
     }
     ++m_result.totalSamples;
     if (m_keepWhole) {
+        m_handX.push_back(point.p_hand_r.x());
+        m_handY.push_back(point.p_hand_r.y());
+        if (m_spill) {
+            const std::array<double, kSpillDoubles> rec = toRecord(point);
+            if (std::fwrite(rec.data(), sizeof(double), rec.size(), m_spill.get()) == rec.size()) {
+                ++m_spilled;
+                return;
+            }
+            // A full disk: what the file holds back into memory, the rest there too.
+            m_kept = readSpill();
+            m_spill.reset();
+            m_spilled = 0;
+        }
         m_kept.push_back(point);
         noteRetained();
         return;
@@ -243,30 +302,32 @@ ExerciseResult StreamingExerciseAnalyser::finish() {
         // and the 90th percentile of the distance from it, over the whole exercise.
         std::vector<ArmTrackPoint> kept;
         kept.swap(m_kept);
-        if (kept.size() >= 3) {
+        const std::size_t count = m_handX.size();
+        if (count >= 3) {
             if (m_layout.center_r) {
                 m_center = *m_layout.center_r;
             } else {
-                std::vector<double> xs, ys;
-                for (const auto& p : kept) {
-                    xs.push_back(p.p_hand_r.x());
-                    ys.push_back(p.p_hand_r.y());
-                }
-                m_center = {median(xs), median(ys)};
+                m_center = {median(m_handX), median(m_handY)};
             }
             double radius = 0.0;
             if (m_layout.radiusM) {
                 radius = *m_layout.radiusM;
             } else {
-                std::vector<double> dist(kept.size());
-                for (std::size_t i = 0; i < kept.size(); ++i) dist[i] = (kept[i].p_hand_r.head<2>() - m_center).norm();
-                radius = percentile(dist, 0.9);
+                std::vector<double> dist(count);
+                for (std::size_t i = 0; i < count; ++i) {
+                    dist[i] = (Eigen::Vector3d(m_handX[i], m_handY[i], 0.0).head<2>() - m_center).norm();
+                }
+                radius = percentile(std::move(dist), 0.9);
             }
             m_segment = radius > 1e-3;
             m_leaveM = m_segmentation.leaveFraction * radius;
             m_backM = m_segmentation.returnFraction * radius;
         }
+        m_handX = {};
+        m_handY = {};
+        if (m_spill) forEachSpilled([&](const ArmTrackPoint& p) { addToPipeline(p); });
         for (const ArmTrackPoint& p : kept) addToPipeline(p);
+        m_spill.reset();
     }
     // The last valid samples' window is shifted inwards (the last
     // kRomMedianSamples valid samples, or all of them when fewer).

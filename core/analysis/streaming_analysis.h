@@ -12,9 +12,11 @@
 // One case needs the whole track: a layout without a centre or a radius
 // (meta.json without its `exercise` description), because then the centre is
 // the hand's median position and the radius a percentile of its distance
-// from it, which are known only at the end. Such sessions are kept (one
-// ArmTrackPoint per exercise sample, as the batch analysis does) and analysed
-// at finish(); retainedSamples() says so.
+// from it, which are known only at the end. Then the analyser keeps the
+// hand's x and y in memory (16 B per sample, for the exact median) and the
+// samples in an anonymous temporary file (std::tmpfile, 104 B per sample,
+// removed when the analyser goes), and analyses them at finish(); if no
+// temporary file can be made, the samples are kept in memory instead.
 //
 // Units: seconds, radians, metres.
 
@@ -24,6 +26,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdio>
+#include <memory>
 #include <deque>
 #include <optional>
 #include <vector>
@@ -45,13 +49,16 @@ public:
     /// Once; later calls throw std::logic_error.
     ExerciseResult finish();
 
-    /// Samples held now (not yet settled by the running median, or kept
-    /// whole for a layout without centre or radius) and the most held at once.
+    /// Samples held whole in memory now (not yet settled by the running
+    /// median, or kept for a layout without centre or radius when no
+    /// temporary file could be made) and the most held at once.
     std::size_t retainedSamples() const { return m_pending.size() + m_kept.size(); }
     std::size_t maxRetainedSamples() const { return m_maxRetained; }
 
-    /// True when the layout lacks a centre or a radius: the track is kept whole.
+    /// True when the layout lacks a centre or a radius: the track is kept
+    /// whole until finish(), in the temporary file (spilledSamples()) or in memory.
     bool keepsWholeTrack() const { return m_keepWhole; }
+    std::size_t spilledSamples() const { return m_spilled; }
 
 private:
     /// A sample of the exercise with what the per-movement sums need.
@@ -84,6 +91,9 @@ private:
     void applySample(MovementSums& m, const Settled& s, double dtS) const;
     void closeMovement(MovementSums& m);
     void noteRetained();
+    std::vector<ArmTrackPoint> readSpill() const;
+    template <class F>
+    void forEachSpilled(F&& f) const;
 
     Eigen::Vector3d m_p_s_ref_r;
     RouletteLayout m_layout;
@@ -92,7 +102,15 @@ private:
     bool m_keepWhole = false;
     bool m_started = false;
     bool m_finished = false;
-    std::vector<ArmTrackPoint> m_kept;  ///< only when m_keepWhole
+    // Only when m_keepWhole: the hand's x–y, the samples in a temporary file
+    // (or in memory without one).
+    std::vector<double> m_handX, m_handY;
+    struct FileCloser {
+        void operator()(std::FILE* f) const;
+    };
+    std::unique_ptr<std::FILE, FileCloser> m_spill;
+    std::size_t m_spilled = 0;
+    std::vector<ArmTrackPoint> m_kept;
 
     // Segmentation geometry (set at construction, or at finish() when kept whole).
     bool m_segment = false;  ///< a usable radius (> 1 mm)

@@ -231,11 +231,14 @@ TEST(StreamingAnalysis, holds_a_number_of_samples_bounded_by_the_median_and_the_
     EXPECT_LE(heldClean, kRomMedianSamples);
     EXPECT_EQ(heldCleanLonger, heldClean);
 
-    // The layout-less case keeps the track whole, and says so.
+    // The layout-less case keeps the track whole until finish(): in its
+    // temporary file, not in memory.
     StreamingExerciseAnalyser whole(ref, RouletteLayout{});
-    for (const auto& p : clean) whole.add(p);
+    for (const auto& p : longer) whole.add(p);
     EXPECT_TRUE(whole.keepsWholeTrack());
-    EXPECT_EQ(whole.retainedSamples(), clean.size());
+    EXPECT_EQ(whole.spilledSamples(), longer.size());
+    EXPECT_EQ(whole.maxRetainedSamples(), 0U);
+    expectSame(whole.finish(), analyseExercise(longer, ref, RouletteLayout{}), "four times, no layout");
 }
 
 TEST(StreamingAnalysis, refuses_samples_after_finish) {
