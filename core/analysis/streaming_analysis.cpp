@@ -101,8 +101,9 @@ StreamingExerciseAnalyser::StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_
     : m_p_s_ref_r(p_s_ref_r), m_layout(layout), m_segmentation(segmentation), m_compensation(compensation) {
     m_result.joints = emptyRanges();
     m_keepWhole = !layout.center_r || !layout.radiusM;
-    if (m_keepWhole) m_spill.reset(std::tmpfile());
-    if (!m_keepWhole) {
+    if (m_keepWhole) {
+        m_spill.reset(std::tmpfile());  // nullptr (no temporary folder): kept in memory
+    } else {
         m_center = *layout.center_r;
         const double radius = *layout.radiusM;
         m_segment = radius > 1e-3;
