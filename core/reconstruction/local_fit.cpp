@@ -68,11 +68,24 @@ std::vector<LocalFit> localQuadraticFit(std::span<const double> t, std::span<con
 
 void localQuadraticFit(std::span<const double> t, std::span<const Eigen::Vector3d> x, double halfWindowS,
                        double maxGapS, std::span<const bool> usable, std::vector<LocalFit>& out) {
+    out.assign(t.size(), LocalFit());
+    localQuadraticFitRange(t, x, halfWindowS, maxGapS, usable, 0, t.size(), out);
+}
+
+void localQuadraticFitRange(std::span<const double> t, std::span<const Eigen::Vector3d> x, double halfWindowS,
+                            double maxGapS, std::span<const bool> usable, std::size_t from, std::size_t to,
+                            std::span<LocalFit> out) {
     const std::size_t n = t.size();
-    out.assign(n, LocalFit());
-    std::size_t lo = 0;  // first index of the current window
-    std::size_t hi = 0;  // one past the last index
-    for (std::size_t i = 0; i < n; ++i) {
+    to = std::min(to, n);
+    if (from >= to) return;
+    // The window's first index as the loop from 0 would have left it: the
+    // first sample at or after t[from] − halfWindowS (never past `from`).
+    std::size_t lo = static_cast<std::size_t>(
+        std::lower_bound(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(from), t[from] - halfWindowS) -
+        t.begin());
+    std::size_t hi = from;  // one past the last index
+    for (std::size_t i = from; i < to; ++i) {
+        out[i] = LocalFit();
         const double t0 = t[i];
         while (lo < i && t[lo] < t0 - halfWindowS) ++lo;
         if (hi < i + 1) hi = i + 1;

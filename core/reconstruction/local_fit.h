@@ -47,5 +47,12 @@ std::vector<LocalFit> localQuadraticFit(std::span<const double> timesS, std::spa
 /// fit the same lengths again and again).
 void localQuadraticFit(std::span<const double> timesS, std::span<const Eigen::Vector3d> values, double halfWindowS,
                        double maxGapS, std::span<const bool> usable, std::vector<LocalFit>& out);
+/// The fits of samples [from, to) only, into out[from, to) (out.size() ≥ to;
+/// the rest of `out` is left alone): each equals, bit for bit, the fit of the
+/// same sample by localQuadraticFit over the same arrays. The live path
+/// (issue 9) refits only the samples whose window is still open.
+void localQuadraticFitRange(std::span<const double> timesS, std::span<const Eigen::Vector3d> values,
+                            double halfWindowS, double maxGapS, std::span<const bool> usable, std::size_t from,
+                            std::size_t to, std::span<LocalFit> out);
 
 }  // namespace armrehab::core

@@ -365,46 +365,79 @@ struct Pass {
     std::vector<bool> ok;
 };
 
+/// What one closed-form pass carries from one instant to the next: the
+/// shoulder position predicted for the branch choice and the last elbow
+/// orientation (the sensor's orientation where the previous pass has none).
+struct ClosedFormChain {
+    Eigen::Vector3d predicted = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R_r_e_prev = Eigen::Matrix3d::Identity();
+    bool havePrev = false;
+};
+
+ClosedFormChain startChain(const Calibration& cal) {
+    ClosedFormChain chain;
+    chain.predicted = cal.p_s_ref_r;
+    return chain;
+}
+
+/// The closed form of one instant (the body of closedFormPass, shared with the
+/// incremental live path). `previous`: the first pass's estimate of the same
+/// instant when that pass solved it (else nullptr); `shoulderFit`: the first
+/// pass's shoulder fit there (nullptr in the first pass). `g` is the geometry
+/// with the calibrated accelerometer mounting.
+void closedFormStep(const Instant& x, const ArmGeometry& g, const Calibration& cal, const ReconstructionParams& params,
+                    const ArmPoseEstimate* previous, const LocalFit* shoulderFit, ClosedFormChain& chain,
+                    ArmPoseEstimate& est, bool& ok) {
+    est = ArmPoseEstimate();
+    ok = false;
+    if (x.flags & (kReconAccMissing | kReconMargMissing)) return;
+    const double lambda = std::clamp(params.accSensorFraction, 0.0, 1.0);
+    Eigen::Vector3d spec = x.spec;
+    if (params.compensateSensorAcceleration) {
+        Eigen::Vector3d a_sensor = (1.0 - lambda) * x.a_elbow;
+        // Only a two-sided fit's second derivative is trusted (see LocalFit).
+        if (shoulderFit != nullptr && shoulderFit->balanced(kShoulderAccHalfWindowS)) {
+            a_sensor += lambda * shoulderFit->secondDerivative;
+        }
+        // A sensor strapped to a patient's upper arm in slow therapy
+        // reaching does not accelerate by more than this; a larger
+        // estimate is a numerical artefact and is clipped.
+        const double aNorm = a_sensor.norm();
+        if (aNorm > kMaxSensorAccMPerS2) a_sensor *= kMaxSensorAccMPerS2 / aNorm;
+        // The sensor's orientation: this instant's from the previous pass, or the last one.
+        if (previous != nullptr || chain.havePrev) {
+            const Eigen::Matrix3d R_r_acc = (previous != nullptr ? previous->R_r_e : chain.R_r_e_prev) * cal.R_e_acc;
+            spec -= R_r_acc.transpose() * a_sensor;
+        }
+    }
+    est = solveArmClosedForm(g, x.T_r_ee, spec, x.R_r_s0, chain.predicted);
+    if (est.flags & kArmSolveNoGravity) return;
+    ok = true;
+    chain.predicted = est.p_s_r;
+    chain.R_r_e_prev = est.R_r_e;
+    chain.havePrev = true;
+}
+
+ArmGeometry calibratedGeometry(const ArmGeometry& geometry, const Calibration& cal) {
+    ArmGeometry g = geometry;
+    g.R_e_acc = cal.R_e_acc;
+    return g;
+}
+
 /// One closed-form pass over the window into `pass` (its storage reused).
 void closedFormPass(const std::vector<Instant>& in, const ArmGeometry& geometry, const Calibration& cal,
                     const ReconstructionParams& params, const Pass* previous,
                     const std::vector<LocalFit>* shoulderFit, Pass& pass) {
     pass.est.assign(in.size(), ArmPoseEstimate());
     pass.ok.assign(in.size(), false);
-    Eigen::Vector3d predicted = cal.p_s_ref_r;
-    Eigen::Matrix3d R_r_e_prev = Eigen::Matrix3d::Identity();
-    bool havePrev = false;
-    const double lambda = std::clamp(params.accSensorFraction, 0.0, 1.0);
-    ArmGeometry g = geometry;
-    g.R_e_acc = cal.R_e_acc;
+    ClosedFormChain chain = startChain(cal);
+    const ArmGeometry g = calibratedGeometry(geometry, cal);
     for (std::size_t k = 0; k < in.size(); ++k) {
-        const Instant& x = in[k];
-        if (x.flags & (kReconAccMissing | kReconMargMissing)) continue;
-        Eigen::Vector3d spec = x.spec;
-        if (params.compensateSensorAcceleration) {
-            Eigen::Vector3d a_sensor = (1.0 - lambda) * x.a_elbow;
-            // Only a two-sided fit's second derivative is trusted (see LocalFit).
-            if (shoulderFit != nullptr && (*shoulderFit)[k].balanced(kShoulderAccHalfWindowS)) {
-                a_sensor += lambda * (*shoulderFit)[k].secondDerivative;
-            }
-            // A sensor strapped to a patient's upper arm in slow therapy
-            // reaching does not accelerate by more than this; a larger
-            // estimate is a numerical artefact and is clipped.
-            const double aNorm = a_sensor.norm();
-            if (aNorm > kMaxSensorAccMPerS2) a_sensor *= kMaxSensorAccMPerS2 / aNorm;
-            // The sensor's orientation: this instant's from the previous pass, or the last one.
-            const bool fromPrevious = previous != nullptr && previous->ok[k];
-            if (fromPrevious || havePrev) {
-                const Eigen::Matrix3d R_r_acc = (fromPrevious ? previous->est[k].R_r_e : R_r_e_prev) * cal.R_e_acc;
-                spec -= R_r_acc.transpose() * a_sensor;
-            }
-        }
-        pass.est[k] = solveArmClosedForm(g, x.T_r_ee, spec, x.R_r_s0, predicted);
-        if (pass.est[k].flags & kArmSolveNoGravity) continue;
-        pass.ok[k] = true;
-        predicted = pass.est[k].p_s_r;
-        R_r_e_prev = pass.est[k].R_r_e;
-        havePrev = true;
+        const ArmPoseEstimate* prev = previous != nullptr && previous->ok[k] ? &previous->est[k] : nullptr;
+        bool ok = false;
+        closedFormStep(in[k], g, cal, params, prev, shoulderFit != nullptr ? &(*shoulderFit)[k] : nullptr, chain,
+                       pass.est[k], ok);
+        pass.ok[k] = ok;
     }
 }
 
@@ -941,6 +974,309 @@ struct OnlineReconstructor::Buffers {
     WindowWorkspace workspace;
 };
 
+namespace {
+
+/// Where t falls in `times` (sorted), as Cursor::at gives it, by bisection.
+Bracket bracketAt(std::span<const double> times, double t, double maxGapS) {
+    Bracket b;
+    if (times.empty() || t < times.front() || t > times.back()) return b;
+    b.lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    b.hi = std::min(b.lo + 1, times.size() - 1);
+    const double span = times[b.hi] - times[b.lo];
+    if (b.hi == b.lo || span <= 0.0) {
+        b.valid = true;
+        return b;
+    }
+    b.alpha = (t - times[b.lo]) / span;
+    b.valid = span <= maxGapS;
+    return b;
+}
+
+/// First index of `times` (sorted) whose time is greater than t.
+std::size_t firstAfter(const std::vector<double>& times, double t) {
+    return static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+}
+
+}  // namespace
+
+/// The incremental live path (issue 9). It computes what processWindow
+/// computes, stage by stage, over one growing history instead of a window
+/// re-processed at every update: each stage's results are kept from the first
+/// sample on and recomputed only from the first one that can still change
+/// (the provisional tail: a result whose inputs are all final and whose fit
+/// window has closed — a sample past it has arrived — is final). Per update
+/// every stage refits or re-solves only its tail, and only as far as the
+/// samples emitted by this update need it (the final shoulder fit of those
+/// samples and of the next one, for the CLIK step).
+///
+/// Dependencies (every one looks back or ahead in time, never further):
+///  * the accelerometer fit of an acc sample: acc samples within ±accSmoothing;
+///  * an instant (robot sample k): the elbow fit (robot samples within
+///    ±elbowAcc), the smoothed acc samples around t_k and the MARG samples
+///    around t_k (the interpolation and the gap flags need the sample after);
+///  * the first closed form at k: instant k and the first pass at k − 1 (the
+///    predicted shoulder and the last elbow orientation);
+///  * the first shoulder fit at k: first-pass shoulders within ±0.25 s;
+///  * the second closed form at k: instant k, the first pass and its shoulder
+///    fit at k, and the second pass at k − 1;
+///  * the final shoulder fit at k: second-pass shoulders within
+///    ±shoulderSmoothing.
+/// The closed-form chains run from the reference pose on instead of from each
+/// window's start: the chained state (predicted shoulder, last elbow
+/// orientation) forgets its start within a few samples, so the emitted samples
+/// equal the window path's to rounding (the test bounds it).
+struct OnlineReconstructor::Incremental {
+    // Robot instants from the start of the reference pose on (front dropped in chunks).
+    std::vector<double> robotT;
+    std::vector<Eigen::Vector3d> elbowPos;  ///< Eq. 13 from the robot alone
+    std::vector<LocalFit> elbowFit, shoulder1;
+    Pass pass1;
+    std::vector<Eigen::Vector3d> p1Pos, p2Pos;  ///< shoulders of the passes (0 where not solved)
+    WindowResult w;                             ///< inst, pass (the second), shoulder, T_s0_w, usable
+    // Sensor streams.
+    std::vector<double> accT;
+    std::vector<Eigen::Vector3d> accRaw, accSmoothed;
+    std::vector<LocalFit> accFit;
+    std::vector<double> margT;
+    std::vector<Eigen::Quaterniond> margQ;
+    // How many leading results of each stage are final.
+    std::size_t nAcc = 0, nInst = 0, nP1 = 0, nS1 = 0, nP2 = 0, nS = 0;
+    ClosedFormChain chain1, chain2;  ///< each pass's chain after its last final result
+    std::unique_ptr<bool[]> flagBuf;
+    std::size_t flagCap = 0;
+    std::size_t recomputed = 0;  ///< closed forms solved (both passes), for the tests' bound
+
+    const bool* flags(const Pass& pass, std::size_t n) {
+        if (flagCap < n) {
+            flagCap = std::max<std::size_t>(2 * n, 256);
+            flagBuf.reset(new bool[flagCap]);
+        }
+        for (std::size_t k = 0; k < n; ++k) flagBuf[k] = pass.ok[k];
+        return flagBuf.get();
+    }
+
+    void addRobot(const RobotSample& r, const ArmGeometry& nominal) {
+        robotT.push_back(r.t);
+        Instant x;
+        x.t = r.t;
+        x.T_r_ee = r.T_r_ee();
+        elbowPos.push_back(x.T_r_ee * nominal.T_ee_w * Eigen::Vector3d(0.0, 0.0, -nominal.model.forearmLengthM));
+        w.inst.push_back(x);
+        elbowFit.emplace_back();
+        shoulder1.emplace_back();
+        pass1.est.emplace_back();
+        pass1.ok.push_back(false);
+        p1Pos.emplace_back(Eigen::Vector3d::Zero());
+        p2Pos.emplace_back(Eigen::Vector3d::Zero());
+        w.pass.est.emplace_back();
+        w.pass.ok.push_back(false);
+        w.shoulder.emplace_back();
+        w.T_s0_w.emplace_back(Eigen::Isometry3d::Identity());
+        w.usable.push_back(false);
+    }
+    void addAcc(const AccSample& a) {
+        accT.push_back(a.t);
+        accRaw.push_back(a.accMPerS2);
+        accSmoothed.push_back(a.accMPerS2);
+        accFit.emplace_back();
+    }
+    void addMarg(double t, const Eigen::Quaterniond& q) {
+        margT.push_back(t);
+        margQ.push_back(q);
+    }
+
+    /// Brings the final shoulder fit and the wrist poses of instants [0, sEnd)
+    /// up to date with the samples held (what processWindow over them gives).
+    void process(std::size_t sEnd, const ArmGeometry& nominal, const Calibration& cal, const ReconstructionParams& p) {
+        const std::size_t n = robotT.size();
+        if (sEnd == 0 || n == 0) return;
+        const double hS = std::max(0.0, p.shoulderSmoothingHalfWindowS);
+        const double h1 = kShoulderAccHalfWindowS;
+        // What the fits of [0, sEnd) reach: the second pass up to e2, the first up to e1.
+        const std::size_t e2 = std::max(sEnd, firstAfter(robotT, robotT[sEnd - 1] + hS));
+        const std::size_t e1 = std::max(e2, firstAfter(robotT, robotT[e2 - 1] + h1));
+        const std::size_t nA = accT.size();
+
+        // Accelerometer smoothing of the acc samples the instants < e1 interpolate.
+        const std::size_t aNeed = std::min(nA, firstAfter(accT, robotT[e1 - 1]) + 1);
+        const bool accFits = p.accSmoothingHalfWindowS > 0.0;
+        if (accFits && nAcc < aNeed) {
+            localQuadraticFitRange(accT, accRaw, p.accSmoothingHalfWindowS, p.maxSensorGapS, {}, nAcc, aNeed, accFit);
+            for (std::size_t i = nAcc; i < aNeed; ++i) accSmoothed[i] = accFit[i].valid ? accFit[i].value : accRaw[i];
+        }
+        std::size_t nAccNew = nAcc;
+        if (!accFits) {
+            nAccNew = nA;
+        } else {
+            while (nAccNew < aNeed && accT.back() > accT[nAccNew] + p.accSmoothingHalfWindowS) ++nAccNew;
+        }
+
+        // Instants [nInst, e1).
+        if (nInst < e1) {
+            localQuadraticFitRange(robotT, elbowPos, p.elbowAccHalfWindowS, p.maxSensorGapS, {}, nInst, e1, elbowFit);
+        }
+        for (std::size_t k = nInst; k < e1; ++k) {
+            Instant& x = w.inst[k];
+            x.spec.setZero();
+            x.a_elbow.setZero();
+            x.R_r_s0.setIdentity();
+            x.flags = kReconOk;
+            if (elbowFit[k].balanced(p.elbowAccHalfWindowS)) x.a_elbow = elbowFit[k].secondDerivative;
+            const Bracket a = bracketAt(accT, x.t, p.maxSensorGapS);
+            if (a.valid) {
+                x.spec = (1.0 - a.alpha) * accSmoothed[a.lo] + a.alpha * accSmoothed[a.hi];
+            } else {
+                x.flags |= kReconAccMissing;
+            }
+            const Bracket g = bracketAt(margT, x.t, p.maxSensorGapS);
+            if (g.valid) {
+                const Eigen::Quaterniond q = margQ[g.lo].slerp(g.alpha, margQ[g.hi]);
+                x.R_r_s0 = cal.shoulderOrientation(q);
+            } else {
+                x.flags |= kReconMargMissing;
+            }
+        }
+        // An instant is final when its elbow fit has closed, and the acc and
+        // MARG samples after it have arrived (the acc one's fit closed too).
+        const double hE = std::max(0.0, p.elbowAccHalfWindowS);
+        std::size_t nInstNew = nInst;
+        while (nInstNew < e1) {
+            const double t = robotT[nInstNew];
+            if (!(robotT.back() > t + hE) || margT.empty() || !(margT.back() > t)) break;
+            const std::size_t hiA = firstAfter(accT, t);
+            if (hiA >= nA || hiA >= nAccNew) break;
+            ++nInstNew;
+        }
+
+        const ArmGeometry g = calibratedGeometry(nominal, cal);
+        // First pass [nP1, e1), chained from its last final result.
+        const std::size_t nP1New = std::min(nInstNew, e1);
+        {
+            ClosedFormChain chain = chain1;
+            for (std::size_t k = nP1; k < e1; ++k) {
+                bool ok = false;
+                closedFormStep(w.inst[k], g, cal, p, nullptr, nullptr, chain, pass1.est[k], ok);
+                pass1.ok[k] = ok;
+                p1Pos[k] = ok ? pass1.est[k].p_s_r : Eigen::Vector3d::Zero();
+                ++recomputed;
+                if (k + 1 == nP1New) chain1 = chain;
+            }
+        }
+        // First shoulder fit [nS1, e2).
+        if (nS1 < e2) {
+            localQuadraticFitRange(std::span<const double>(robotT).first(e1),
+                                   std::span<const Eigen::Vector3d>(p1Pos).first(e1), h1, p.maxSensorGapS,
+                                   std::span<const bool>(flags(pass1, e1), e1), nS1, e2, shoulder1);
+        }
+        const auto closedFit = [&](std::size_t k, double h, std::size_t nFinalValues) {
+            const double t = robotT[k];
+            return robotT.back() > t + h && (nFinalValues >= n || robotT[nFinalValues] > t + h);
+        };
+        std::size_t nS1New = nS1;
+        while (nS1New < e2 && closedFit(nS1New, h1, nP1New)) ++nS1New;
+        // Second pass [nP2, e2).
+        const std::size_t nP2New = std::min(nP1New, nS1New);
+        {
+            ClosedFormChain chain = chain2;
+            for (std::size_t k = nP2; k < e2; ++k) {
+                bool ok = false;
+                closedFormStep(w.inst[k], g, cal, p, pass1.ok[k] ? &pass1.est[k] : nullptr, &shoulder1[k], chain,
+                               w.pass.est[k], ok);
+                w.pass.ok[k] = ok;
+                p2Pos[k] = ok ? w.pass.est[k].p_s_r : Eigen::Vector3d::Zero();
+                ++recomputed;
+                if (k + 1 == nP2New) chain2 = chain;
+            }
+        }
+        // Final shoulder fit and wrist poses [nS, sEnd).
+        if (nS < sEnd) {
+            if (p.shoulderSmoothingHalfWindowS > 0.0) {
+                localQuadraticFitRange(std::span<const double>(robotT).first(e2),
+                                       std::span<const Eigen::Vector3d>(p2Pos).first(e2),
+                                       p.shoulderSmoothingHalfWindowS, p.maxSensorGapS,
+                                       std::span<const bool>(flags(w.pass, e2), e2), nS, sEnd, w.shoulder);
+            } else {
+                for (std::size_t k = nS; k < sEnd; ++k) {
+                    w.shoulder[k] = LocalFit();
+                    w.shoulder[k].value = p2Pos[k];
+                    w.shoulder[k].valid = w.pass.ok[k];
+                }
+            }
+        }
+        for (std::size_t k = nS; k < sEnd; ++k) {
+            w.T_s0_w[k] = Eigen::Isometry3d::Identity();
+            w.usable[k] = false;
+            if (!w.pass.ok[k] || !w.shoulder[k].valid) continue;
+            Eigen::Isometry3d T_r_s0 = Eigen::Isometry3d::Identity();
+            T_r_s0.linear() = w.inst[k].R_r_s0;
+            T_r_s0.translation() = w.shoulder[k].value;
+            w.T_s0_w[k] = T_r_s0.inverse() * w.pass.est[k].T_r_w;
+            w.usable[k] = true;
+        }
+        std::size_t nSNew = nS;
+        while (nSNew < sEnd && closedFit(nSNew, hS, nP2New)) ++nSNew;
+        nAcc = nAccNew;
+        nInst = nInstNew;
+        nP1 = nP1New;
+        nS1 = nS1New;
+        nP2 = nP2New;
+        nS = nSNew;
+    }
+
+    /// Drops what no later update reads: everything more than a second
+    /// before the oldest result that can still change or be emitted
+    /// (`nextEmit`), in chunks (an erase moves the whole buffer).
+    void trim(std::size_t nextEmit) {
+        constexpr std::size_t kChunk = 256;
+        constexpr double kKeepS = 1.0;
+        if (robotT.empty()) return;
+        const std::size_t kMin = std::min({nS, nextEmit, robotT.size() - 1});
+        const double tKeep = robotT[kMin] - kKeepS;
+        const std::size_t dropR = firstAtOrAfterT(robotT, tKeep);
+        if (dropR >= kChunk) {
+            const auto cut = [dropR](auto& v) { v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(dropR)); };
+            cut(robotT);
+            cut(elbowPos);
+            cut(elbowFit);
+            cut(shoulder1);
+            cut(pass1.est);
+            cut(pass1.ok);
+            cut(p1Pos);
+            cut(p2Pos);
+            cut(w.inst);
+            cut(w.pass.est);
+            cut(w.pass.ok);
+            cut(w.shoulder);
+            cut(w.T_s0_w);
+            cut(w.usable);
+            nInst -= dropR;
+            nP1 -= dropR;
+            nS1 -= dropR;
+            nP2 -= dropR;
+            nS -= dropR;
+        }
+        const double tKeepAcc = nAcc < accT.size() ? std::min(tKeep, accT[nAcc] - kKeepS) : tKeep;
+        const std::size_t dropA = firstAtOrAfterT(accT, tKeepAcc);
+        if (dropA >= kChunk) {
+            const auto cut = [dropA](auto& v) { v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(dropA)); };
+            cut(accT);
+            cut(accRaw);
+            cut(accSmoothed);
+            cut(accFit);
+            nAcc -= dropA;
+        }
+        const std::size_t dropM = firstAtOrAfterT(margT, tKeep);
+        if (dropM >= kChunk) {
+            margT.erase(margT.begin(), margT.begin() + static_cast<std::ptrdiff_t>(dropM));
+            margQ.erase(margQ.begin(), margQ.begin() + static_cast<std::ptrdiff_t>(dropM));
+        }
+    }
+    static std::size_t firstAtOrAfterT(const std::vector<double>& v, double t) {
+        return static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), t) - v.begin());
+    }
+    std::size_t held() const { return robotT.size() + accT.size() + margT.size(); }
+};
+
 OnlineReconstructor::OnlineReconstructor(const SessionMeta& meta, Params params)
     : m_meta(rightArmMeta(meta)),
       m_left(meta.side == ArmSide::Left),
@@ -1073,6 +1409,7 @@ void OnlineReconstructor::trim(double beforeS) {
 }
 
 std::vector<ReconstructedSample> OnlineReconstructor::update() {
+    if (m_params.incremental) return updateIncremental();
     std::vector<ReconstructedSample> out;
     if (!m_calibrated) tryCalibrate();
     if (!m_calibrated || m_robot.size() < 2) return out;
@@ -1098,6 +1435,62 @@ std::vector<ReconstructedSample> OnlineReconstructor::update() {
     trim(tEmitUntil - m_params.windowS - 1.0);
     return out;
 }
+
+std::vector<ReconstructedSample> OnlineReconstructor::updateIncremental() {
+    std::vector<ReconstructedSample> out;
+    if (!m_calibrated) {
+        tryCalibrate();
+        if (!m_calibrated) return out;
+        m_inc = std::make_shared<Incremental>();
+    }
+    Incremental& inc = *m_inc;
+    // Take over what arrived since the last update; the owner's buffers keep
+    // only their last sample (the order check of add*()).
+    const double robotFrom = inc.robotT.empty() ? m_meta.referencePose.tStartS : inc.robotT.back();
+    for (const RobotSample& r : m_robot) {
+        if (inc.robotT.empty() ? r.t >= robotFrom : r.t > robotFrom) inc.addRobot(r, m_nominal);
+    }
+    for (const AccSample& a : m_acc) {
+        if (inc.accT.empty() || a.t > inc.accT.back()) inc.addAcc(a);
+    }
+    for (std::size_t i = 0; i < m_margT.size(); ++i) {
+        if (inc.margT.empty() || m_margT[i] > inc.margT.back()) inc.addMarg(m_margT[i], m_margQ[i]);
+    }
+    const auto keepLast = [](auto& v) {
+        if (v.size() > 1) v.erase(v.begin(), v.end() - 1);
+    };
+    keepLast(m_robot);
+    keepLast(m_acc);
+    keepLast(m_marg);
+    keepLast(m_margT);
+    keepLast(m_margQ);
+    const std::size_t n = inc.robotT.size();
+    if (n < 2) return out;
+    const double tEmitUntil = inc.robotT.back() - m_params.latencyS;
+    if (tEmitUntil <= m_lastEmittedS) return out;
+    const std::size_t nextEmit = firstAfter(inc.robotT, m_lastEmittedS);
+    const std::size_t kEnd = firstAfter(inc.robotT, tEmitUntil);
+    if (kEnd > nextEmit) {
+        inc.process(std::min(n, kEnd + 1), m_nominal, m_calibration, m_params.reconstruction);
+        for (std::size_t k = nextEmit; k < kEnd; ++k) {
+            ReconstructedSample s = emitSample(inc.w, k, m_nominal, m_params.reconstruction, *m_emitter);
+            m_lastEmittedS = inc.robotT[k];
+            if (s.tS < m_meta.referencePose.tEndS) continue;
+            if (m_left) mirrorOutput(s);
+            out.push_back(s);
+        }
+    }
+    inc.trim(firstAfter(inc.robotT, m_lastEmittedS));
+    return out;
+}
+
+std::size_t OnlineReconstructor::heldSamples() const {
+    std::size_t held = m_robot.size() + m_acc.size() + m_marg.size();
+    if (m_inc) held += m_inc->held();
+    return held;
+}
+
+std::size_t OnlineReconstructor::closedFormsSolved() const { return m_inc ? m_inc->recomputed : 0; }
 
 ArmTrackPoint toTrackPoint(const ReconstructedSample& s) {
     ArmTrackPoint p;

@@ -204,7 +204,16 @@ public:
     struct Params {
         ReconstructionParams reconstruction;
         double latencyS = 0.15;  ///< output delay behind the newest robot sample, s, ≥ 0
-        double windowS = 2.5;    ///< history re-processed per update, s, ≥ 1
+        double windowS = 2.5;    ///< history re-processed per update, s, ≥ 1 (window path only)
+        /// true (default): the incremental path (issue 9) — every stage's
+        /// results are kept and only the provisional tail (what samples that
+        /// have not arrived yet can still change: ≈ 0.4 s with the default
+        /// fits) is recomputed per update, so a robot sample costs a few of
+        /// its own closed forms instead of a window's. Its output equals the
+        /// window path's to rounding (tests/core/reconstruction/online_incremental_test.cpp).
+        /// false: the window path — each update re-processes the last windowS
+        /// of history with the offline algorithm; kept as the reference.
+        bool incremental = true;
     };
 
     /// @throws std::invalid_argument for an implausible arm model or bad params.
@@ -231,8 +240,15 @@ public:
     InputFlags inputFlags() const { return m_input.flags(); }
     /// The same with one message per problem ("shoulder_marg.csv: expected …").
     std::vector<InputProblem> inputProblems() const { return m_input.problems(); }
+    /// Samples of all streams held now (the memory of the live path; bounded
+    /// by a few seconds of every stream whatever the session's length).
+    std::size_t heldSamples() const;
+    /// Closed forms solved so far by the incremental path (both passes; 0 on
+    /// the window path): the work per robot sample, for tests and benches.
+    std::size_t closedFormsSolved() const;
 
 private:
+    std::vector<ReconstructedSample> updateIncremental();
     void tryCalibrate();
     void trim(double beforeS);
 
@@ -255,6 +271,8 @@ private:
     std::shared_ptr<Emitter> m_emitter;  ///< CLIK state and MARG-gap time, carried between updates
     struct Buffers;
     std::shared_ptr<Buffers> m_buffers;  ///< the window's storage, reused by every update
+    struct Incremental;
+    std::shared_ptr<Incremental> m_inc;  ///< the incremental path's history, from calibration on
     double m_lastEmittedS = -1e300;
     std::size_t m_dropped = 0;
     StreamInputChecker m_input;

@@ -11,6 +11,7 @@ target_sources(core_tests PRIVATE
   reconstruction/session_accuracy_test.cpp
   reconstruction/streaming_test.cpp
   reconstruction/live_rom_test.cpp
+  reconstruction/online_incremental_test.cpp
 )
 
 if(ARMREHAB_BUILD_BENCHMARKS)

@@ -92,11 +92,13 @@ void BM_FullStep(benchmark::State& state) {
 BENCHMARK(BM_FullStep);
 
 /// The live path as the application drives it (ui/live/live_feed.cpp): every
-/// sample of a simulated 2-minute session (still_trunk) added to an
-/// OnlineReconstructor as it arrives, update() every range(0) ms of session
-/// time (20: the 50 Hz display timer). Reported per robot sample: the whole
-/// cost of the live reconstruction (calibration, MARG filter, the re-processed
-/// window and the CLIK step) divided by the robot samples.
+/// sample of a simulated 2-minute session (still_trunk: 100 Hz robot, 102.4 Hz
+/// sensors, with their jitter) added to an OnlineReconstructor as it arrives,
+/// update() every range(0) ms of session time (15: the live feed's timer);
+/// range(1) = 1: the incremental path (the default), 0: the window path it
+/// replaced (Params::incremental = false). Reported per robot sample: the
+/// whole cost of the live reconstruction (calibration, MARG filter, fits,
+/// both closed forms, the CLIK step) divided by the robot samples.
 void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
     static const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(
         std::filesystem::path(ARMREHAB_TEST_DATA_DIR) / "scenarios" / "still_trunk.json"));
@@ -105,7 +107,9 @@ void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
     const double tEnd = std::max({s.robot.back().t, s.armAcc.back().t, s.shoulderMarg.back().t});
     std::size_t emitted = 0;
     for (auto _ : state) {
-        OnlineReconstructor online(s.meta);
+        OnlineReconstructor::Params params;
+        params.incremental = state.range(1) != 0;
+        OnlineReconstructor online(s.meta, params);
         std::size_t ir = 0, ia = 0, im = 0;
         for (double t = every; t < tEnd + every; t += every) {
             while (ir < s.robot.size() && s.robot[ir].t <= t) online.addRobot(s.robot[ir++]);
@@ -122,7 +126,32 @@ void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.robot.size()));
 }
-BENCHMARK(BM_OnlineReconstructorPerRobotSample)->Arg(20)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnlineReconstructorPerRobotSample)
+    ->ArgNames({"update_ms", "incremental"})
+    ->Args({15, 1})
+    ->Args({15, 0})
+    ->Args({5, 1})
+    ->Args({100, 1})
+    ->Unit(benchmark::kMillisecond);
+
+/// The floor of the live path: the same session reconstructed offline in one
+/// window, forward filter only (every robot sample processed once: the MARG
+/// filter, two closed forms, the four fits, the CLIK step), per robot sample.
+void BM_OfflineForwardPerRobotSample(benchmark::State& state) {
+    static const sim::SimulationOutput sim = sim::simulate(sim::readScenarioFile(
+        std::filesystem::path(ARMREHAB_TEST_DATA_DIR) / "scenarios" / "still_trunk.json"));
+    ReconstructionParams p;
+    p.margForwardBackward = false;
+    p.offlineWindowS = 0.0;
+    for (auto _ : state) {
+        const ReconstructionResult r = reconstructSession(sim.session, p);
+        benchmark::DoNotOptimize(r.samples.data());
+    }
+    state.counters["s_per_robot_sample"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * sim.session.robot.size()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_OfflineForwardPerRobotSample)->Unit(benchmark::kMillisecond);
 
 void BM_SessionEndToEnd(benchmark::State& state) {
     const char* dir = std::getenv("ARMREHAB_BENCH_SESSION");
