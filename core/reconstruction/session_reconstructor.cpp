@@ -1085,9 +1085,11 @@ struct OnlineReconstructor::Incremental {
         margQ.push_back(q);
     }
 
-    /// Brings the final shoulder fit and the wrist poses of instants [0, sEnd)
-    /// up to date with the samples held (what processWindow over them gives).
-    void process(std::size_t sEnd, const ArmGeometry& nominal, const Calibration& cal, const ReconstructionParams& p) {
+    /// Brings the final shoulder fit and the wrist poses of instants
+    /// [sFrom, sEnd) up to date with the samples held (what processWindow over
+    /// them gives), and every earlier stage as far as those need it.
+    void process(std::size_t sFrom, std::size_t sEnd, const ArmGeometry& nominal, const Calibration& cal,
+                 const ReconstructionParams& p) {
         const std::size_t n = robotT.size();
         if (sEnd == 0 || n == 0) return;
         const double hS = std::max(0.0, p.shoulderSmoothingHalfWindowS);
@@ -1188,22 +1190,24 @@ struct OnlineReconstructor::Incremental {
                 if (k + 1 == nP2New) chain2 = chain;
             }
         }
-        // Final shoulder fit and wrist poses [nS, sEnd).
-        if (nS < sEnd) {
+        // Final shoulder fit and wrist poses [max(nS, sFrom), sEnd): the
+        // samples before sFrom are emitted and read no more.
+        const std::size_t s0 = std::max(nS, sFrom);
+        if (s0 < sEnd) {
             if (p.shoulderSmoothingHalfWindowS > 0.0) {
                 localQuadraticFitRange(std::span<const double>(robotT).first(e2),
                                        std::span<const Eigen::Vector3d>(p2Pos).first(e2),
                                        p.shoulderSmoothingHalfWindowS, p.maxSensorGapS,
-                                       std::span<const bool>(flags(w.pass, e2), e2), nS, sEnd, w.shoulder);
+                                       std::span<const bool>(flags(w.pass, e2), e2), s0, sEnd, w.shoulder);
             } else {
-                for (std::size_t k = nS; k < sEnd; ++k) {
+                for (std::size_t k = s0; k < sEnd; ++k) {
                     w.shoulder[k] = LocalFit();
                     w.shoulder[k].value = p2Pos[k];
                     w.shoulder[k].valid = w.pass.ok[k];
                 }
             }
         }
-        for (std::size_t k = nS; k < sEnd; ++k) {
+        for (std::size_t k = s0; k < sEnd; ++k) {
             w.T_s0_w[k] = Eigen::Isometry3d::Identity();
             w.usable[k] = false;
             if (!w.pass.ok[k] || !w.shoulder[k].valid) continue;
@@ -1471,7 +1475,7 @@ std::vector<ReconstructedSample> OnlineReconstructor::updateIncremental() {
     const std::size_t nextEmit = firstAfter(inc.robotT, m_lastEmittedS);
     const std::size_t kEnd = firstAfter(inc.robotT, tEmitUntil);
     if (kEnd > nextEmit) {
-        inc.process(std::min(n, kEnd + 1), m_nominal, m_calibration, m_params.reconstruction);
+        inc.process(nextEmit, std::min(n, kEnd + 1), m_nominal, m_calibration, m_params.reconstruction);
         for (std::size_t k = nextEmit; k < kEnd; ++k) {
             ReconstructedSample s = emitSample(inc.w, k, m_nominal, m_params.reconstruction, *m_emitter);
             m_lastEmittedS = inc.robotT[k];

@@ -125,7 +125,9 @@ void expectSameOutput(const sim::SimulationOutput& sim, const Schedule& schedule
     }
     // At no latency the newest robot sample has no acc or MARG sample after it
     // yet: most samples are flagged (on both paths alike).
-    if (latencyS >= 0.1) EXPECT_GT(valid, a.samples.size() / 2) << what;
+    if (latencyS >= 0.1) {
+        EXPECT_GT(valid, a.samples.size() / 2) << what;
+    }
     EXPECT_LE(worstQ, kTolRad) << what;
     std::cout << "[incremental] " << what << ": " << a.samples.size() << " samples (" << valid
               << " valid), worst joint difference " << worstQ << " rad, worst position " << worstP << " m, "

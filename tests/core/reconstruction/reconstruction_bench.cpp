@@ -96,7 +96,8 @@ BENCHMARK(BM_FullStep);
 /// sensors, with their jitter) added to an OnlineReconstructor as it arrives,
 /// update() every range(0) ms of session time (15: the live feed's timer);
 /// range(1) = 1: the incremental path (the default), 0: the window path it
-/// replaced (Params::incremental = false). Reported per robot sample: the
+/// replaced (Params::incremental = false); range(2): the latency, ms (150:
+/// the default and the live feed's). Reported per robot sample: the
 /// whole cost of the live reconstruction (calibration, MARG filter, fits,
 /// both closed forms, the CLIK step) divided by the robot samples.
 void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
@@ -109,6 +110,7 @@ void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
     for (auto _ : state) {
         OnlineReconstructor::Params params;
         params.incremental = state.range(1) != 0;
+        params.latencyS = static_cast<double>(state.range(2)) * 1e-3;
         OnlineReconstructor online(s.meta, params);
         std::size_t ir = 0, ia = 0, im = 0;
         for (double t = every; t < tEnd + every; t += every) {
@@ -127,11 +129,12 @@ void BM_OnlineReconstructorPerRobotSample(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.robot.size()));
 }
 BENCHMARK(BM_OnlineReconstructorPerRobotSample)
-    ->ArgNames({"update_ms", "incremental"})
-    ->Args({15, 1})
-    ->Args({15, 0})
-    ->Args({5, 1})
-    ->Args({100, 1})
+    ->ArgNames({"update_ms", "incremental", "latency_ms"})
+    ->Args({15, 1, 150})
+    ->Args({15, 0, 150})
+    ->Args({5, 1, 150})
+    ->Args({100, 1, 150})
+    ->Args({15, 1, 600})
     ->Unit(benchmark::kMillisecond);
 
 /// The floor of the live path: the same session reconstructed offline in one
