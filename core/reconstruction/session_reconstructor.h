@@ -191,14 +191,18 @@ StreamedReconstruction reconstructStreamed(const SessionMeta& meta, const Sessio
 /// Samples are added per stream in increasing time as they arrive; update()
 /// returns the output samples that became available. The session must start
 /// with the dock and the reference pose of `meta`: calibration runs as soon as
-/// every stream has passed the end of the reference pose. Each update
-/// re-processes the last `windowS` of history with the offline algorithm
-/// (cheap: ~1 µs per sample and pass) and emits the robot samples older than
-/// the newest one by `latencyS`; the smoothing windows look ahead by up to
-/// about 0.5 s, so a latency of 0.6 s reproduces the offline result exactly,
-/// and a shorter one trades a little accuracy for responsiveness. The CLIK
-/// integrator's state carries over between updates. Never throws per sample:
-/// out-of-order samples are dropped and counted.
+/// every stream has passed the end of the reference pose. Each update emits
+/// the robot samples older than the newest one by `latencyS`, computed by the
+/// offline algorithm over the samples held at that moment; the smoothing
+/// windows look ahead by up to about 0.5 s, so a latency of 0.6 s reproduces
+/// the offline result exactly, and a shorter one trades a little accuracy for
+/// responsiveness. By default (Params::incremental) every stage's results are
+/// kept and only what later samples can still change is recomputed (≈ 22 µs
+/// per robot sample at 0.15 s latency and 15 ms updates, ≈ 3 µs at 0.6 s;
+/// docs/performance.md); the window path re-processes the last `windowS`
+/// instead (≈ 290 µs). The CLIK integrator's state carries over between
+/// updates. Never throws per sample: out-of-order samples are dropped and
+/// counted.
 class OnlineReconstructor {
 public:
     struct Params {
@@ -208,8 +212,8 @@ public:
         /// true (default): the incremental path (issue 9) — every stage's
         /// results are kept and only the provisional tail (what samples that
         /// have not arrived yet can still change: ≈ 0.4 s with the default
-        /// fits) is recomputed per update, so a robot sample costs a few of
-        /// its own closed forms instead of a window's. Its output equals the
+        /// fits) is recomputed per update, so a robot sample costs ≈ 20
+        /// closed forms at 15 ms updates instead of ≈ 330. Its output equals the
         /// window path's to rounding (tests/core/reconstruction/online_incremental_test.cpp).
         /// false: the window path — each update re-processes the last windowS
         /// of history with the offline algorithm; kept as the reference.

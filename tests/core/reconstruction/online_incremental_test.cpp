@@ -200,6 +200,8 @@ TEST(OnlineIncremental, solves_a_bounded_number_of_closed_forms_per_robot_sample
         if (t > s.meta.referencePose.tEndS + 5.0) heldLate = std::max(heldLate, online.heldSamples());
     }
     EXPECT_LT(heldLate, 3U * (100U + 15U + 256U + 60U)) << "after calibration: ≈ 1 s and a chunk per stream";
+    std::cout << "[incremental] " << perSample << " closed forms per robot sample, at most " << heldLate
+              << " samples held after calibration\n";
 }
 
 }  // namespace
