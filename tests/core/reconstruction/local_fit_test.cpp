@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
+#include <utility>
 #include <random>
 
 using namespace armrehab::core;
@@ -75,4 +77,42 @@ TEST(LocalQuadraticFit, attenuates_white_noise_on_the_second_derivative) {
     const double rms = std::sqrt(sum / (3.0 * static_cast<double>(fits.size())));
     // A raw second difference would give ~2.4 m/s² here.
     EXPECT_LT(rms, 0.05);
+}
+
+TEST(LocalQuadraticFit, a_range_of_samples_fits_bit_for_bit_as_the_whole_signal_does) {
+    // The incremental live path (issue 9) refits ranges: jittered samples, a
+    // long gap, a stretch of unusable samples; every range must give exactly
+    // the fits of one call over the whole signal, and leave the rest alone.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+    std::normal_distribution<double> noise(0.0, 1e-3);
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> x;
+    for (int k = 0; k < 400; ++k) {
+        const double tk = 0.01 * k + (k >= 200 ? 0.5 : 0.0) + jitter(rng);
+        t.push_back(tk);
+        x.emplace_back(std::sin(tk) + noise(rng), tk * tk + noise(rng), noise(rng));
+    }
+    std::unique_ptr<bool[]> usable(new bool[t.size()]);
+    for (std::size_t k = 0; k < t.size(); ++k) usable[k] = !(k >= 120 && k < 135);
+    const std::span<const bool> flags(usable.get(), t.size());
+    const auto whole = localQuadraticFit(t, x, 0.2, 0.1, flags);
+    for (const auto& [from, to] : std::vector<std::pair<std::size_t, std::size_t>>{
+             {0, 1}, {0, 400}, {17, 18}, {110, 150}, {190, 215}, {399, 400}, {300, 1000}}) {
+        std::vector<LocalFit> part(t.size());
+        part[0].value = Eigen::Vector3d(7, 7, 7);  // outside most ranges: must stay
+        localQuadraticFitRange(t, x, 0.2, 0.1, flags, from, to, part);
+        for (std::size_t k = from; k < std::min<std::size_t>(to, t.size()); ++k) {
+            ASSERT_EQ(part[k].valid, whole[k].valid) << k;
+            ASSERT_EQ(part[k].linear, whole[k].linear) << k;
+            ASSERT_EQ(part[k].value, whole[k].value) << k;
+            ASSERT_EQ(part[k].firstDerivative, whole[k].firstDerivative) << k;
+            ASSERT_EQ(part[k].secondDerivative, whole[k].secondDerivative) << k;
+            ASSERT_EQ(part[k].reachBeforeS, whole[k].reachBeforeS) << k;
+            ASSERT_EQ(part[k].reachAfterS, whole[k].reachAfterS) << k;
+        }
+        if (from > 0) {
+            EXPECT_EQ(part[0].value, Eigen::Vector3d(7, 7, 7)) << from;
+        }
+    }
 }

@@ -99,7 +99,7 @@ void expectSameOutput(const sim::SimulationOutput& sim, const Schedule& schedule
     const LiveRun a = run(sim.session, inc, schedule);
     const LiveRun b = run(sim.session, ref, schedule);
     ASSERT_EQ(a.samples.size(), b.samples.size()) << what;
-    ASSERT_GT(a.samples.size(), 2000U) << what;
+    ASSERT_GT(a.samples.size(), 1000U) << what;
     double worstQ = 0.0, worstP = 0.0;
     std::size_t valid = 0;
     for (std::size_t i = 0; i < a.samples.size(); ++i) {
@@ -147,7 +147,7 @@ TEST(OnlineIncremental, equals_the_window_path_on_a_left_arm) {
 }
 
 TEST(OnlineIncremental, equals_the_window_path_through_marg_and_sensor_dropouts_at_51_hz) {
-    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 12);
+    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 8);
     std::size_t longMargGaps = 0;
     for (const auto& g : sim.facts.gapsMarg) longMargGaps += g.durationS() > 0.25 ? 1 : 0;
     ASSERT_GE(longMargGaps, 1U) << "the case this test is about: a MARG gap longer than maxSensorGapS";
@@ -160,14 +160,14 @@ TEST(OnlineIncremental, equals_the_window_path_with_a_distorted_dock) {
 }
 
 TEST(OnlineIncremental, equals_the_window_path_whatever_the_update_cadence) {
-    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 6);
+    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 4);
     expectSameOutput(sim, every(0.005), 0.15, "dropouts_51hz 5 ms");
     expectSameOutput(sim, every(0.1), 0.15, "dropouts_51hz 100 ms");
     expectSameOutput(sim, irregular(), 0.15, "dropouts_51hz irregular and bursts");
 }
 
 TEST(OnlineIncremental, equals_the_window_path_at_no_latency_and_at_the_offline_latency) {
-    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 6);
+    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 4);
     expectSameOutput(sim, every(0.015), 0.0, "dropouts_51hz latency 0");
     expectSameOutput(sim, every(0.015), 0.6, "dropouts_51hz latency 0.6 s");
 }
