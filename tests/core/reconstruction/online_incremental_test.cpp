@@ -91,8 +91,9 @@ double angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return 
 
 /// Both paths on the same schedule; every emitted sample compared.
 void expectSameOutput(const sim::SimulationOutput& sim, const Schedule& schedule, double latencyS,
-                      const std::string& what) {
+                      const std::string& what, const ReconstructionParams& reconstruction = {}) {
     OnlineReconstructor::Params inc;
+    inc.reconstruction = reconstruction;
     inc.latencyS = latencyS;
     OnlineReconstructor::Params ref = inc;
     ref.incremental = false;
@@ -170,6 +171,19 @@ TEST(OnlineIncremental, equals_the_window_path_at_no_latency_and_at_the_offline_
     const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 4);
     expectSameOutput(sim, every(0.015), 0.0, "dropouts_51hz latency 0");
     expectSameOutput(sim, every(0.015), 0.6, "dropouts_51hz latency 0.6 s");
+}
+
+TEST(OnlineIncremental, equals_the_window_path_with_other_filters_and_without_smoothing) {
+    const sim::SimulationOutput sim = shortened("scenarios/dropouts_51hz.json", 3);
+    ReconstructionParams madgwick;
+    madgwick.filter = MargFilterKind::Madgwick;
+    madgwick.integrate = false;
+    expectSameOutput(sim, every(0.015), 0.15, "Madgwick, closed form only", madgwick);
+    ReconstructionParams raw;
+    raw.accSmoothingHalfWindowS = 0.0;
+    raw.shoulderSmoothingHalfWindowS = 0.0;
+    raw.settledStart = false;
+    expectSameOutput(sim, every(0.015), 0.15, "no smoothing, unsettled start", raw);
 }
 
 /// Work and memory by counts, not clocks: a robot sample costs its own two
