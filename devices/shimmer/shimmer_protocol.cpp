@@ -523,6 +523,12 @@ namespace {
 constexpr std::uint32_t kTsTolerance = 2;  // ticks of jitter accepted around a multiple of the divider
 constexpr std::uint64_t kMaxFastGap = 8;    // dividers; larger gaps need the look-ahead check
 constexpr std::size_t kCompactThreshold = 8192;
+
+/// A byte every device → host transmission can start with (§1.1, §3.4): a data
+/// packet, an ACK (with or without a reply), a NACK, an in-stream response.
+constexpr bool startsTransmission(std::uint8_t b) {
+    return b == op::kDataPacket || b == op::kAck || b == op::kNack || b == op::kInstream;
+}
 }  // namespace
 
 StreamDecoder::StreamDecoder() { m_buf.reserve(1024); }
@@ -554,6 +560,7 @@ bool StreamDecoder::crcOk(std::size_t start, std::size_t len) const {
 void StreamDecoder::skip() {
     ++m_pos;
     ++m_stats.skippedBytes;
+    m_skipping = true;
     if (m_locked) ++m_stats.resyncs;
     m_locked = false;
 }
@@ -641,20 +648,30 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
                     if (match) return Step::NeedMore;
                 }
             }
-            // Weak evidence: a reply or status push follows (they interleave with
-            // packets, §3.4); only trusted when the timestamp also fits the grid.
+            // Weak evidence: a reply, a NACK or a status push follows (they
+            // interleave with packets, §3.4); only trusted when the timestamp also
+            // fits the grid. A NACK (v1.x, §1.1) stands where the ACK of a refused
+            // command would and carries no payload, so the next transmission starts
+            // right after it. Issue 11: without it the first packet after START,
+            // followed by the NACK of a TOGGLE_LED sent meanwhile, was skipped byte by
+            // byte and an FF among its bytes taken for the ACK the driver waited for.
             bool weakEnd = false;
-            if (endKnown && (after == op::kAck || after == op::kInstream) && (!m_haveLastTicks || onGrid)) {
+            if (endKnown && (after == op::kAck || after == op::kNack || after == op::kInstream) &&
+                (!m_haveLastTicks || onGrid)) {
                 if (avail < len + 2) {
                     if (!atEnd) return Step::NeedMore;
                     weakEnd = true;
                 } else {
                     const std::uint8_t second = p[len + 1];
-                    weakEnd = after == op::kAck
-                                  ? (second == op::kDataPacket || second == op::kInstream ||
-                                     replyPayloadLength(second, {}) != std::optional<long>(-1))
-                                  : (second == op::kInstreamStatus || second == op::kInstreamBattery ||
-                                     second == op::kInstreamDir);
+                    if (after == op::kAck) {
+                        weakEnd = second == op::kDataPacket || second == op::kInstream ||
+                                  replyPayloadLength(second, {}) != std::optional<long>(-1);
+                    } else if (after == op::kNack) {
+                        weakEnd = startsTransmission(second);
+                    } else {
+                        weakEnd = second == op::kInstreamStatus || second == op::kInstreamBattery ||
+                                  second == op::kInstreamDir;
+                    }
                 }
             }
             // The timestamp continuing the last accepted packet within a few periods is
@@ -744,7 +761,21 @@ StreamDecoder::Step StreamDecoder::tryAck(std::vector<StreamEvent>& events, bool
         if (avail < 1 + static_cast<std::size_t>(m_crcBytes)) return atEnd ? Step::Skip : Step::NeedMore;
         if (crcOk(m_pos, 1)) return bareAck();
     } else {
-        if (m_ackHint == AckHint::BareAck) return bareAck();
+        if (m_ackHint == AckHint::BareAck) {
+            // Without CRC a bare ACK is one byte of evidence. Right after skipped
+            // bytes of a stream that may carry packets (a layout is known), an FF
+            // is as likely a byte of what is being skipped (a packet's value,
+            // noise) as an ACK, and taking it for one completes the wrong command
+            // (issue 11): there it must be followed by the start of a
+            // transmission. While streaming that byte comes within one sampling
+            // period; idle, no noise precedes an ACK (if some did, the command
+            // would time out: a refusal, never a false acknowledgement).
+            if (m_skipping && m_hasLayout) {
+                if (avail < 2) return atEnd ? Step::Skip : Step::NeedMore;
+                if (!startsTransmission(m_buf[m_pos + 1])) return Step::Skip;
+            }
+            return bareAck();
+        }
         if (avail < 2) {
             if (atEnd) return bareAck();
             return Step::NeedMore;
@@ -803,10 +834,15 @@ void StreamDecoder::observeResponse(const StreamEvent& ev) {
     }
 }
 
-StreamDecoder::Step StreamDecoder::tryNack(std::vector<StreamEvent>& events) {
+StreamDecoder::Step StreamDecoder::tryNack(std::vector<StreamEvent>& events, bool atEnd) {
     if (m_crcBytes > 0) {
         if (m_buf.size() - m_pos < 1 + static_cast<std::size_t>(m_crcBytes)) return Step::NeedMore;
         if (!crcOk(m_pos, 1)) return Step::Skip;
+    } else if (m_skipping && m_hasLayout) {
+        // As for a bare ACK (tryAck): an FE among skipped bytes would refuse the
+        // command in flight unless a transmission starts right after it.
+        if (m_buf.size() - m_pos < 2) return atEnd ? Step::Skip : Step::NeedMore;
+        if (!startsTransmission(m_buf[m_pos + 1])) return Step::Skip;
     }
     StreamEvent ev;
     ev.kind = StreamEvent::Kind::Nack;
@@ -846,7 +882,7 @@ void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
         switch (m_buf[m_pos]) {
         case op::kDataPacket: step = tryPacket(events, atEnd); break;
         case op::kAck: step = tryAck(events, atEnd); break;
-        case op::kNack: step = tryNack(events); break;
+        case op::kNack: step = tryNack(events, atEnd); break;
         case op::kInstream:
             step = tryInstream(m_pos, false, events);
             if (step == Step::NeedMore && atEnd) step = Step::Skip;
@@ -861,6 +897,7 @@ void StreamDecoder::parse(std::vector<StreamEvent>& events, bool atEnd) {
             }
             step = Step::Skip;
         }
+        if (step == Step::Consumed) m_skipping = false;
         if (step == Step::Skip) {
             // A candidate read at the shared byte that fails its checksum is the
             // expected case (the byte was the previous packet's last): not a

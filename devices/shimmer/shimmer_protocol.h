@@ -319,13 +319,17 @@ struct StreamStats {
 /// accepted when (a) CRC mode is on and the CRC matches, or (b) the decoder is in
 /// lock and the timestamp continues the last accepted one by 1..8 dividers, or
 /// (c) out of lock: the next packet starts right after it with a timestamp one
-/// divider on (or the next byte is an FF/8A reply). In (b) and (c) a continuation
-/// starting inside the candidate (a truncated packet) rejects it. Otherwise one
+/// divider on (or the next bytes are an FF/8A reply or a NACK, FE, followed by the
+/// start of a transmission). In (b) and (c) a continuation starting inside the
+/// candidate (a truncated packet) rejects it. Otherwise one
 /// byte is skipped and the search goes on. In lock no look-ahead is needed, so a
 /// packet is delivered as soon as its last byte arrives. With CRC, an accepted
 /// packet whose last byte is 0x00 leaves that byte as a candidate header too (a
 /// packet cut by exactly its last byte, 0x00, is completed by the next header:
-/// both are kept). Never throws; bounded memory.
+/// both are kept). Without CRC, an FF (with AckHint::BareAck) or an FE right after
+/// skipped bytes of a stream with a packet layout is an ACK or a NACK only when
+/// the next byte starts a transmission (00, FF, FE, 8A): a packet's FF read while
+/// resynchronising completed the wrong command (issue 11). Never throws; bounded memory.
 class StreamDecoder {
 public:
     /// What the decoder should assume follows an ACK (the driver knows; a capture
@@ -371,7 +375,7 @@ private:
     Step tryPacket(std::vector<StreamEvent>& events, bool atEnd);
     Step tryAck(std::vector<StreamEvent>& events, bool atEnd);
     Step tryInstream(std::size_t start, bool withAck, std::vector<StreamEvent>& events);
-    Step tryNack(std::vector<StreamEvent>& events);
+    Step tryNack(std::vector<StreamEvent>& events, bool atEnd);
     bool crcOk(std::size_t start, std::size_t len) const;
     void parse(std::vector<StreamEvent>& events, bool atEnd);
     void observeResponse(const StreamEvent& ev);
@@ -395,7 +399,7 @@ private:
     std::uint64_t m_lastTicks = 0;
     std::uint32_t m_lastRaw = 0;
     bool m_locked = false;
-    bool m_skipping = false;
+    bool m_skipping = false;      ///< the byte before m_pos was skipped (no lock on the stream)
     bool m_sharedHeader = false;  ///< m_pos is the last byte (0x00) of the packet just accepted
     StreamStats m_stats;
 };

@@ -11,6 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
 namespace armrehab::devices {
 namespace {
 
@@ -23,17 +27,80 @@ struct Unit {
     int toggledSignals = 0;
     std::vector<std::pair<bool, QString>> finished;
     std::size_t samples = 0;
+    QString capturePath;             ///< every byte of the link (the packet trace)
+    std::vector<std::uint64_t> ackReadAt;  ///< driver.bytesRead() when each toggle was acknowledged
 
     Unit(const QTemporaryDir& dir, const QString& name, shimmer::EmulatorParams params, ShimmerConfig config)
-        : emulator(params), pty(emulator, 20.0), driver(config) {
+        : emulator(params), pty(emulator, 20.0), driver(config), capturePath(dir.filePath(name + QStringLiteral(".cap"))) {
         pty.open(dir.filePath(name));
-        QObject::connect(&driver, &ShimmerDriver::ledToggled, [this](int, int) { ++toggledSignals; });
+        driver.startCapture(capturePath);
+        QObject::connect(&driver, &ShimmerDriver::ledToggled, [this](int, int) {
+            ++toggledSignals;
+            ackReadAt.push_back(driver.bytesRead());
+        });
         QObject::connect(&driver, &ShimmerDriver::ledBlinkFinished,
                          [this](bool ok, const QString& why) { finished.emplace_back(ok, why); });
         driver.setSampleSink([this](const ShimmerSample&) { ++samples; });
         driver.connectSerial(pty.devicePath());
     }
 };
+
+/// The packet trace of issue 11's flake (an acknowledged toggle the emulator
+/// never made): the device → host bytes around the read that completed each
+/// acknowledged toggle, in hex, with "|" between the driver's reads, the host's
+/// writes in brackets where they were written, and "<" before every byte where
+/// a packet the emulator generated starts (re-encoded from its history).
+std::string linkTrace(Unit& u) {
+    u.driver.stopCapture();
+    struct Byte {
+        std::uint8_t value;
+        bool chunkStart;
+        std::string hostBefore;
+    };
+    std::vector<Byte> in;
+    std::string pendingHost;
+    bool chunkStart = true;
+    for (const auto& rec : shimmer::readCaptureFile(u.capturePath.toStdString())) {
+        if (rec.direction == shimmer::CaptureRecord::Direction::HostToDevice) {
+            std::ostringstream h;
+            h << " [host";
+            for (auto b : rec.bytes) h << ' ' << std::hex << static_cast<int>(b);
+            h << ']';
+            pendingHost += h.str();
+            continue;
+        }
+        for (auto b : rec.bytes) {
+            in.push_back({b, chunkStart, pendingHost});
+            pendingHost.clear();
+            chunkStart = false;
+        }
+        chunkStart = true;
+    }
+    std::vector<bool> packetStart(in.size(), false);
+    const shimmer::PacketLayout layout = shimmer::makeLayout(u.emulator.inquiry(), 3, shimmer::MagLayout::Dlhc);
+    std::vector<std::uint8_t> raw(in.size());
+    std::transform(in.begin(), in.end(), raw.begin(), [](const Byte& b) { return b.value; });
+    for (const auto& g : u.emulator.history()) {
+        const auto packet = shimmer::encodePacket(layout, g.raw);
+        const auto at = std::search(raw.begin(), raw.end(), packet.begin(), packet.end());
+        if (at != raw.end()) packetStart[static_cast<std::size_t>(at - raw.begin())] = true;
+    }
+    std::ostringstream out;
+    out << "packet trace (" << in.size() << " bytes read, packets of " << layout.packetBytes << " bytes):\n";
+    for (std::uint64_t readAt : u.ackReadAt) {
+        const std::size_t end = std::min<std::size_t>(in.size(), readAt);
+        const std::size_t from = end > 160 ? end - 160 : 0;
+        out << "  toggle acknowledged by the read ending at byte " << readAt << ":";
+        for (std::size_t i = from; i < std::min(in.size(), end + 60); ++i) {
+            out << in[i].hostBefore;
+            if (in[i].chunkStart) out << " |";
+            if (i == end) out << " ^";
+            out << ' ' << (packetStart[i] ? "<" : "") << std::hex << static_cast<int>(in[i].value) << std::dec;
+        }
+        out << '\n';
+    }
+    return out.str();
+}
 
 ShimmerConfig idleConfig() {
     ShimmerConfig c;
@@ -108,7 +175,7 @@ TEST(ShimmerLed, RefusalWhileStreamingEndsTheBlinkNotTheLink) {
     EXPECT_FALSE(a.finished.front().first);
     EXPECT_TRUE(a.finished.front().second.contains(QStringLiteral("refused TOGGLE_LED (NACK)"))) << a.finished.front().second.toStdString();
     EXPECT_EQ(a.emulator.ledToggles(), 0);
-    EXPECT_EQ(a.driver.ledTogglesAcknowledged(), 0);
+    EXPECT_EQ(a.driver.ledTogglesAcknowledged(), 0) << linkTrace(a);
     EXPECT_EQ(a.driver.state(), ShimmerDriver::State::Streaming);  // the link survives
     const std::size_t before = a.samples;
     ASSERT_TRUE(test::waitFor([&] { return a.samples > before + 100; }, 10000));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 namespace armrehab::devices::shimmer {
@@ -356,6 +357,123 @@ TEST(ShimmerStream, InstreamStatusAndBattery) {
     EXPECT_EQ(ev[1].payload, (Bytes{0x24, 0x0B, 0x80}));
     EXPECT_EQ(ev[3].opcode, op::kInstreamStatus);
     EXPECT_EQ(d.stats().skippedBytes, 0u);
+}
+
+// ---- repro for #11: ShimmerLed.RefusalWhileStreamingEndsTheBlinkNotTheLink counted
+// an acknowledged toggle the emulator never made (≈ 5 % of runs under load). The
+// packet trace of the failing runs showed the driver's bytes (CRC off): the ACK of
+// START_STREAMING, then the first packet, then the NACK (0xFE) that refused the
+// TOGGLE_LED sent meanwhile. With no timestamp history yet, the first packet is
+// only accepted when what follows it is a boundary; 0xFE was not one, so the packet
+// was skipped byte by byte and the 0xFF of its timestamp (0xFFFB62) was taken as
+// the bare ACK the driver was waiting for.
+
+Bytes hexBytes(const char* text) {
+    Bytes out;
+    for (const char* p = text; *p != '\0';) {
+        char* end = nullptr;
+        const unsigned long v = std::strtoul(p, &end, 16);
+        if (end == p) break;
+        out.push_back(static_cast<std::uint8_t>(v));
+        p = end;
+    }
+    return out;
+}
+
+/// "Response Ack Packet Nack …": the events' kinds, readable in a failure message.
+std::string kindsOf(const std::vector<StreamEvent>& events) {
+    std::string out;
+    for (const auto& e : events) {
+        if (!out.empty()) out += ' ';
+        switch (e.kind) {
+        case StreamEvent::Kind::Ack: out += "Ack"; break;
+        case StreamEvent::Kind::Nack: out += "Nack"; break;
+        case StreamEvent::Kind::Response: out += "Response"; break;
+        case StreamEvent::Kind::Instream: out += "Instream"; break;
+        case StreamEvent::Kind::Packet: out += "Packet"; break;
+        }
+    }
+    return out;
+}
+
+struct TraceReplay {
+    std::vector<StreamEvent> events;
+    StreamStats stats;
+};
+
+/// The failing run's bytes as the driver fed them, read by read: the inquiry reply
+/// (a reply is expected), the START_STREAMING ACK, then — a bare ACK expected for
+/// TOGGLE_LED — the first packet, the NACK, two more packets; the reads after the
+/// ACK cut into `chunk`-byte pieces (0: as in the trace).
+TraceReplay replayRefusalTrace(std::size_t chunk) {
+    const Bytes inquiry = hexBytes("ff 2 40 1 50 9b 39 8 a 1 0 1 2 3 a b c 7 9 8");
+    const Bytes read1 = hexBytes("0 62 fb ff 7a 6 29 8 7 5 88 a f9 2e f9 1d f1 b3 ff af 1 b5 ff ec fe");
+    const Bytes read2 = hexBytes("0 a2 fc ff 78 6 29 8 8 5 88 a f9 2e f9 66 f1 dd ff ad 1 b5 ff e9 "
+                                 "0 e2 fd ff 76 6 29 8 9 5 88 a f9 2f f9 af f2 6 ff ab 1 b4 ff e6");
+    StreamDecoder d;
+    d.setGeneration(Generation::Gen1);
+    TraceReplay r;
+    d.setAckHint(StreamDecoder::AckHint::Reply);
+    d.setExpectedReply(op::kInquiryRsp);
+    d.feed(inquiry, r.events);
+    d.setAckHint(StreamDecoder::AckHint::BareAck);
+    d.setExpectedReply(0);
+    d.feed(Bytes{op::kAck}, r.events);  // START_STREAMING acknowledged
+    for (const Bytes* read : {&read1, &read2}) {
+        const std::size_t n = chunk == 0 ? read->size() : chunk;
+        for (std::size_t i = 0; i < read->size(); i += n) {
+            d.feed(std::span(*read).subspan(i, std::min(n, read->size() - i)), r.events);
+        }
+    }
+    r.stats = d.stats();
+    return r;
+}
+
+TEST(NackAfterPacket, TheFirstPacketFollowedByANackIsKeptAndNoneOfItsBytesIsAnAck) {
+    for (std::size_t chunk : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{25}}) {
+        const TraceReplay r = replayRefusalTrace(chunk);
+        std::vector<std::uint32_t> stamps;
+        for (const auto& e : r.events) {
+            if (e.kind == StreamEvent::Kind::Packet) stamps.push_back(e.sample.timestamp);
+        }
+        // The inquiry, START's ACK, then exactly what the unit sent: packet, NACK, packet, packet.
+        EXPECT_EQ(kindsOf(r.events), "Response Ack Packet Nack Packet Packet") << "chunk " << chunk;
+        // Timestamps as encoded (LE), one divider (320) apart: none lost, none invented.
+        EXPECT_EQ(stamps, (std::vector<std::uint32_t>{0xFFFB62, 0xFFFCA2, 0xFFFDE2})) << "chunk " << chunk;
+        EXPECT_EQ(r.stats.skippedBytes, 0u) << "chunk " << chunk;
+        EXPECT_EQ(r.stats.lostPackets, 0u) << "chunk " << chunk;
+    }
+}
+
+TEST(NackAfterPacket, AnAckOrNackByteInsideSkippedBytesIsNeitherButARealAckAfterThemIs) {
+    StreamFixture f;
+    Bytes stream;
+    auto packet = [&](int i) {
+        const auto p = f.packet(static_cast<std::uint32_t>(0x1000 + i * 640), i);
+        stream.insert(stream.end(), p.begin(), p.end());
+    };
+    packet(0);
+    packet(1);
+    // Noise on the link with an FF inside (a corrupt packet's bytes, say), then the
+    // NACK of a refused command: the FF is followed by no boundary (00, FF, FE, 8A).
+    for (std::uint8_t b : {0x12, 0xFF, 0x34, 0xFE}) stream.push_back(b);
+    packet(2);
+    // Noise with an FE inside (no NACK either), then a real ACK right before the
+    // next packet: it is an ACK.
+    for (std::uint8_t b : {0x56, 0xFE, 0x78, 0xFF}) stream.push_back(b);
+    packet(3);
+    packet(4);
+    for (std::size_t chunk : {std::size_t{1}, std::size_t{5}, stream.size()}) {
+        StreamDecoder dc;
+        dc.setLayout(f.layout, 640);
+        dc.setAckHint(StreamDecoder::AckHint::BareAck);
+        std::vector<StreamEvent> ev;
+        for (std::size_t i = 0; i < stream.size(); i += chunk) {
+            dc.feed(std::span(stream).subspan(i, std::min(chunk, stream.size() - i)), ev);
+        }
+        EXPECT_EQ(kindsOf(ev), "Packet Packet Nack Packet Ack Packet Packet") << "chunk " << chunk;
+        EXPECT_EQ(dc.stats().skippedBytes, 6u) << "chunk " << chunk;  // 12 FF 34, 56 FE 78
+    }
 }
 
 }  // namespace
