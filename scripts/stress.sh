@@ -57,7 +57,12 @@ for ((run = 1; run <= runs; ++run)); do
   set -e
   wall=$(( $(date +%s) - start ))
   line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -n 1 || true)
-  skips=$(grep -c -E "\*\*\*Skipped|Not Run" "$log" || true)
+  # Skipped tests (a missing dependency is never green); disabled ones
+  # (DISABLED_ figures printed by hand) are not skips.
+  skips=$(awk '/The following tests did not run:/ {list = 1; next}
+               list && /^[[:space:]]+[0-9]+ - .*\(Skipped\)[[:space:]]*$/ {n++; next}
+               list && !/^[[:space:]]+[0-9]+ - / {list = 0}
+               END {print n + 0}' "$log")
   failed=$(sed -n '/The following tests FAILED/,$p' "$log" | grep -E '^\s+[0-9]+ - ' | sed -E 's/^\s+[0-9]+ - //' | tr '\n' ';' || true)
   load=$(cut -d' ' -f1-3 /proc/loadavg)
   if [[ $rc -ne 0 || $skips -gt 0 ]]; then failedRuns=$((failedRuns + 1)); fi

@@ -6,6 +6,14 @@
 // (true time, from its packet history), not the test's wall clock; the 30 s
 // outage runs the emulator 5× faster with the driver's retry period scaled
 // by the same factor, so the same physics takes 6 s of wall time.
+//
+// What is asserted is the schedule, by counts: when the unit returns the
+// driver is still on the short fixed period (not the back-off), and the first
+// attempt after the return is the one that succeeds. The delay itself (one
+// period at most, plus the reopen's handshake: ≈ 0.1–0.3 s idle) is printed,
+// not bounded: on a starved machine the handshake's round trips stretch with
+// the load (and 5× with the fast emulator), which says nothing about the
+// product (issue 12: 0.80 s once with both cores saturated).
 #include "devices/shimmer/shimmer_driver.h"
 #include "devices/shimmer/shimmer_emulator_pty.h"
 #include "wait_for.h"
@@ -40,7 +48,13 @@ TEST_P(Reconnect, SamplesFlowAgainWithinHalfASecondOfTheUnitsReturn) {
     std::vector<ShimmerSample> samples;
     driver.setSampleSink([&](const ShimmerSample& s) { samples.push_back(s); });
     double backAtTrueS = -1;
-    QObject::connect(&pty, &shimmer::ShimmerEmulatorPty::reconnected, [&] { backAtTrueS = pty.trueTimeS(); });
+    std::vector<int> scheduledMs;  // the delay of every retry the driver scheduled
+    int scheduledAtReturn = -1;    // how many of them before the unit was back
+    QObject::connect(&driver, &ShimmerDriver::reconnectScheduled, [&](int, int ms) { scheduledMs.push_back(ms); });
+    QObject::connect(&pty, &shimmer::ShimmerEmulatorPty::reconnected, [&] {
+        backAtTrueS = pty.trueTimeS();
+        scheduledAtReturn = static_cast<int>(scheduledMs.size());
+    });
     driver.connectSerial(pty.devicePath());
     ASSERT_TRUE(test::waitFor([&] { return samples.size() > 200; }, 20000)) << driver.lastError().toStdString();
 
@@ -67,7 +81,14 @@ TEST_P(Reconnect, SamplesFlowAgainWithinHalfASecondOfTheUnitsReturn) {
     std::cout << "outage " << o.seconds << " s: samples again " << resumeDelayS * 1e3 << " ms after the unit returned, "
               << driver.stats().reconnectAttempts << " attempts\n";
     EXPECT_GE(resumeDelayS, 0.0);
-    EXPECT_LT(resumeDelayS, 0.5);
+    // Still on the short period when the unit came back (the 8 s back-off had
+    // samples resume seconds late), so the next attempt came within one period…
+    ASSERT_GT(scheduledAtReturn, 0);
+    EXPECT_EQ(scheduledMs[static_cast<std::size_t>(scheduledAtReturn) - 1], config.sessionRetryMs)
+        << "the retry pending at the unit's return was not on the fixed period";
+    // …and that attempt is the one that succeeded: no retry scheduled after the return.
+    EXPECT_EQ(scheduledMs.size(), static_cast<std::size_t>(scheduledAtReturn))
+        << "attempts failed after the unit was back";
     EXPECT_EQ(driver.stats().reconnects, 1u);
     // The samples missed are the outage and the resumption, counted as lost (the RTC kept running).
     EXPECT_GE(first->lostBefore, static_cast<std::uint64_t>(o.seconds * 102.4) - 2);
