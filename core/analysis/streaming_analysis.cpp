@@ -112,15 +112,33 @@ StreamingExerciseAnalyser::StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_
     }
 }
 
+StreamingExerciseAnalyser::StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_ref_r, const RouletteLayout& layout,
+                                                     std::span<const SessionEvent> events,
+                                                     const SegmentationParams& segmentation,
+                                                     const CompensationParams& compensation,
+                                                     const EventSegmentationParams& eventParams)
+    : StreamingExerciseAnalyser(p_s_ref_r, layout, segmentation, compensation) {
+    m_eventMovements = movementsFromEvents(events, eventParams, &m_eventDiagnostics);
+    if (layout.center_r) m_eventCenter = *layout.center_r;  // otherwise the median, at finish() (kept whole)
+}
+
 void StreamingExerciseAnalyser::add(const ArmTrackPoint& point) {
     if (m_finished) throw std::logic_error("StreamingExerciseAnalyser::add: expected before finish(), got after");
+    // analyseExercise's exercise part: from the first sample at or after the
+    // start on. The samples before it still count for the events' movements.
+    bool beforeStart = false;
     if (!m_started) {
-        // analyseExercise's exercise part: from the first sample at or after the start on.
-        if (m_layout.startS && point.tS < *m_layout.startS) return;
-        m_started = true;
+        if (m_layout.startS && point.tS < *m_layout.startS) {
+            beforeStart = true;
+            ++m_beforeStart;
+            if (m_eventMovements.empty()) return;
+        } else {
+            m_started = true;
+        }
     }
-    ++m_result.totalSamples;
+    if (!beforeStart) ++m_result.totalSamples;
     if (m_keepWhole) {
+        if (beforeStart) ++m_keptBeforeStart;
         m_handX.push_back(point.p_hand_r.x());
         m_handY.push_back(point.p_hand_r.y());
         if (m_spill) {
@@ -138,7 +156,21 @@ void StreamingExerciseAnalyser::add(const ArmTrackPoint& point) {
         noteRetained();
         return;
     }
-    addToPipeline(point);
+    feed(point, beforeStart);
+}
+
+void StreamingExerciseAnalyser::feed(const ArmTrackPoint& p, bool beforeStart) {
+    if (!beforeStart) {
+        addToPipeline(p);
+        return;
+    }
+    // Before the exercise: no ROM, no sums, only the events' spans and peaks
+    // (they come before every exercise sample, so the order is the track's).
+    Settled s;
+    s.tS = p.tS;
+    s.valid = p.valid;
+    s.hand_xy = p.p_hand_r.head<2>();
+    processEvents(s, false);
 }
 
 void StreamingExerciseAnalyser::addToPipeline(const ArmTrackPoint& p) {
@@ -205,6 +237,7 @@ void StreamingExerciseAnalyser::process(const Settled& s) {
         include(m_result.joints, s.robust);
         m_result.maxShoulderDisplacementM = std::max(m_result.maxShoulderDisplacementM, s.displacementM);
     }
+    processEvents(s, true);
     if (!m_segment) return;
     // segmentMovements' hysteresis; the candidate sums from the last sample
     // near the centre on (the start of a movement if the hand leaves next).
@@ -272,25 +305,81 @@ void StreamingExerciseAnalyser::applySample(MovementSums& m, const Settled& s, d
 
 void StreamingExerciseAnalyser::closeMovement(MovementSums& m) {
     if (!(m.movement.endS - m.movement.startS >= m_segmentation.minDurationS)) return;
+    emitMovement(m, m_result);
+}
+
+void StreamingExerciseAnalyser::emitMovement(MovementSums& m, ExerciseResult& into) const {
     if (m.newest) applySample(m, *m.newest, 0.0);  // a movement's last sample has no duration
     m.newest.reset();
     finalize(m.joints);
-    const std::size_t index = m_result.movements.size();
+    const std::size_t index = into.movements.size();
     const double total = m.total;
     if (total > 0.0) {
         if (m.anyAlert && m.aboveAlert / total > m_compensation.alertFraction) {
-            m_result.compensationEvents.push_back({index, m.alertStart, m.alertEnd, m.maxDisplacementM,
-                                                   m.aboveAlert / total, CompensationLevel::Alert});
+            into.compensationEvents.push_back({index, m.alertStart, m.alertEnd, m.maxDisplacementM,
+                                               m.aboveAlert / total, CompensationLevel::Alert});
         } else if (m.anyCaution && m.aboveCaution / total > m_compensation.cautionFraction) {
-            m_result.compensationEvents.push_back({index, m.cautionStart, m.cautionEnd, m.maxDisplacementM,
-                                                   m.aboveCaution / total, CompensationLevel::Caution});
+            into.compensationEvents.push_back({index, m.cautionStart, m.cautionEnd, m.maxDisplacementM,
+                                               m.aboveCaution / total, CompensationLevel::Caution});
         }
     }
     MovementResult mr;
     mr.movement = m.movement;
     mr.joints = m.joints;
     mr.maxShoulderDisplacementM = m.maxDisplacementM;
-    m_result.movements.push_back(mr);
+    into.movements.push_back(mr);
+}
+
+void StreamingExerciseAnalyser::processEvents(const Settled& s, bool exercise) {
+    if (m_eventMovements.empty()) return;
+    const std::size_t i = m_trackIndex++;
+    // segmentMovementsFromEvents: a movement holds the samples with
+    // target_shown <= t <= target_delivered (lower_bound / upper_bound).
+    while (!m_eventOpen.empty() && m_eventOpen.front().sums.movement.endS < s.tS) {
+        closeEventMovement(m_eventOpen.front());
+        m_eventOpen.erase(m_eventOpen.begin());
+    }
+    while (m_eventNext < m_eventMovements.size() && m_eventMovements[m_eventNext].shownS <= s.tS) {
+        const EventMovement& em = m_eventMovements[m_eventNext++];
+        if (em.deliveredS < s.tS) {  // no sample in its span
+            ++m_eventDiagnostics.tooFewSamples;
+            continue;
+        }
+        EventSums e;
+        e.sums.joints = emptyRanges();
+        e.sums.movement.startS = em.shownS;
+        e.sums.movement.endS = em.deliveredS;
+        e.sums.movement.firstIndex = i;
+        e.sums.movement.peakDistanceM = -1.0;
+        m_eventOpen.push_back(e);
+    }
+    const Eigen::Vector2d d = s.hand_xy - m_eventCenter;
+    const double dist = d.norm();
+    for (EventSums& e : m_eventOpen) {
+        ++e.samples;
+        e.sums.movement.lastIndex = i;
+        if (dist > e.sums.movement.peakDistanceM) {
+            e.sums.movement.peakDistanceM = dist;
+            e.sums.movement.peakS = s.tS;
+            e.sums.movement.directionRad = std::atan2(d.y(), d.x());
+        }
+        if (exercise) {
+            // analyseMovements: the part before layout.startS is left out.
+            if (!e.anyExercise) e.sums.movement.firstIndex = std::max(e.sums.movement.firstIndex, i);
+            e.anyExercise = true;
+            sumInto(e.sums, s);
+        }
+    }
+}
+
+void StreamingExerciseAnalyser::closeEventMovement(EventSums& e) {
+    if (e.samples < 2) {  // it cannot have a range (segmentMovementsFromEvents)
+        ++m_eventDiagnostics.tooFewSamples;
+        return;
+    }
+    ++m_eventUsable;
+    if (!e.anyExercise) return;  // wholly before the exercise (analyseMovements)
+    emitMovement(e.sums, m_eventResult);
 }
 
 void StreamingExerciseAnalyser::noteRetained() { m_maxRetained = std::max(m_maxRetained, retainedSamples()); }
@@ -300,15 +389,19 @@ ExerciseResult StreamingExerciseAnalyser::finish() {
     m_finished = true;
     if (m_keepWhole) {
         // segmentMovements' geometry without a layout: the median hand position
-        // and the 90th percentile of the distance from it, over the whole exercise.
+        // and the 90th percentile of the distance from it, over the whole
+        // exercise (m_handX's first m_keptBeforeStart values precede it: they
+        // are kept for the events' centre only, which is over the whole track).
         std::vector<ArmTrackPoint> kept;
         kept.swap(m_kept);
-        const std::size_t count = m_handX.size();
+        const auto from = static_cast<std::ptrdiff_t>(m_keptBeforeStart);
+        const std::size_t count = m_handX.size() - m_keptBeforeStart;
         if (count >= 3) {
             if (m_layout.center_r) {
                 m_center = *m_layout.center_r;
             } else {
-                m_center = {median(m_handX), median(m_handY)};
+                m_center = {median(std::vector<double>(m_handX.begin() + from, m_handX.end())),
+                            median(std::vector<double>(m_handY.begin() + from, m_handY.end()))};
             }
             double radius = 0.0;
             if (m_layout.radiusM) {
@@ -316,7 +409,8 @@ ExerciseResult StreamingExerciseAnalyser::finish() {
             } else {
                 std::vector<double> dist(count);
                 for (std::size_t i = 0; i < count; ++i) {
-                    dist[i] = (Eigen::Vector3d(m_handX[i], m_handY[i], 0.0).head<2>() - m_center).norm();
+                    const std::size_t k = i + m_keptBeforeStart;
+                    dist[i] = (Eigen::Vector3d(m_handX[k], m_handY[k], 0.0).head<2>() - m_center).norm();
                 }
                 radius = percentile(std::move(dist), 0.9);
             }
@@ -324,10 +418,17 @@ ExerciseResult StreamingExerciseAnalyser::finish() {
             m_leaveM = m_segmentation.leaveFraction * radius;
             m_backM = m_segmentation.returnFraction * radius;
         }
+        // segmentMovementsFromEvents' centre without a layout: the median hand
+        // position over the whole track it is given.
+        if (!m_eventMovements.empty() && !m_layout.center_r && !m_handX.empty()) {
+            m_eventCenter = {median(m_handX), median(m_handY)};
+        }
         m_handX = {};
         m_handY = {};
-        if (m_spill) forEachSpilled([&](const ArmTrackPoint& p) { addToPipeline(p); });
-        for (const ArmTrackPoint& p : kept) addToPipeline(p);
+        std::size_t k = 0;
+        const auto replay = [&](const ArmTrackPoint& p) { feed(p, k++ < m_keptBeforeStart); };
+        if (m_spill) forEachSpilled(replay);
+        for (const ArmTrackPoint& p : kept) replay(p);
         m_spill.reset();
     }
     // The last valid samples' window is shifted inwards (the last
@@ -338,6 +439,20 @@ ExerciseResult StreamingExerciseAnalyser::finish() {
         m_result.movements.clear();
         m_result.compensationEvents.clear();
     }
+    // The events' movements still open at the end of the track, and those
+    // whose span came after its last sample (none of its samples).
+    for (EventSums& e : m_eventOpen) closeEventMovement(e);
+    m_eventOpen.clear();
+    m_eventDiagnostics.tooFewSamples += m_eventMovements.size() - m_eventNext;
+    m_eventNext = m_eventMovements.size();
+    // analyseExerciseWithEvents: the events' movements when one of them has
+    // samples enough, the hand path's otherwise.
+    m_byEvents = m_eventUsable > 0;
+    if (m_byEvents) {
+        m_result.movements = std::move(m_eventResult.movements);
+        m_result.compensationEvents = std::move(m_eventResult.compensationEvents);
+    }
+    m_eventResult = ExerciseResult();
     finalize(m_result.joints);
     ExerciseResult out = std::move(m_result);
     m_result = ExerciseResult();

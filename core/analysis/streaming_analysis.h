@@ -18,9 +18,24 @@
 // removed when the analyser goes), and analyses them at finish(); if no
 // temporary file can be made, the samples are kept in memory instead.
 //
+// With the exercise's events (events.csv, event_segmentation.h) the analyser
+// is analyseExerciseWithEvents one sample at a time, to the bit: the events
+// are small and known up front, so their movements (movementsFromEvents) are
+// computed at construction and each sample is summed into the one or two
+// movements whose [target_shown, target_delivered] holds it as it settles.
+// The path-based segmentation runs alongside (a few numbers of state), for
+// the case where no event movement holds two samples and
+// analyseExerciseWithEvents falls back to it. The samples before
+// layout.startS count there (the events' movements index the whole track,
+// their peak is over their whole span), so in that mode they are passed
+// through too, and without a centre in the layout their hand position joins
+// the median (kept whole as above).
+//
 // Units: seconds, radians, metres.
 
+#include "core/analysis/event_segmentation.h"
 #include "core/analysis/movement_analysis.h"
+#include "core/session/session_events.h"
 
 #include <Eigen/Core>
 
@@ -30,6 +45,7 @@
 #include <memory>
 #include <deque>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace armrehab::core {
@@ -39,6 +55,16 @@ public:
     /// `p_s_ref_r`: the shoulder's reference position (calibration), robot frame, m.
     StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_ref_r, const RouletteLayout& layout,
                               const SegmentationParams& segmentation = {}, const CompensationParams& compensation = {});
+
+    /// The same with the session's events: equal to analyseExerciseWithEvents
+    /// (track, p_s_ref_r, layout, events, segmentation, compensation,
+    /// eventParams). `events` in time order (as readSessionEvents gives
+    /// them); only their movements are kept. No events (or none that form a
+    /// movement) is the constructor above.
+    StreamingExerciseAnalyser(const Eigen::Vector3d& p_s_ref_r, const RouletteLayout& layout,
+                              std::span<const SessionEvent> events, const SegmentationParams& segmentation = {},
+                              const CompensationParams& compensation = {},
+                              const EventSegmentationParams& eventParams = {});
 
     /// The next sample of the track (time order, as the reconstruction gives
     /// them; samples before layout.startS are skipped as analyseExercise does).
@@ -59,6 +85,16 @@ public:
     /// whole until finish(), in the temporary file (spilledSamples()) or in memory.
     bool keepsWholeTrack() const { return m_keepWhole; }
     std::size_t spilledSamples() const { return m_spilled; }
+
+    /// After finish(): true when the result's movements are the events'
+    /// (at least one event movement held two samples), false when they were
+    /// found from the hand's path (no events, or none usable).
+    bool segmentedByEvents() const { return m_byEvents; }
+    /// The event movements (movementsFromEvents) the analyser was given.
+    std::size_t eventMovements() const { return m_eventMovements.size(); }
+    /// After finish(): what the event segmentation could not use, as
+    /// segmentMovementsFromEvents counts it.
+    const EventSegmentationDiagnostics& eventDiagnostics() const { return m_eventDiagnostics; }
 
 private:
     /// A sample of the exercise with what the per-movement sums need.
@@ -83,7 +119,19 @@ private:
         std::optional<Settled> newest;
     };
 
+    /// One event movement being summed: its span's samples (all of them,
+    /// for the count and the peak; the exercise's ones into the sums).
+    struct EventSums {
+        MovementSums sums;
+        std::size_t samples = 0;
+        bool anyExercise = false;
+    };
+
+    void feed(const ArmTrackPoint& point, bool beforeStart);
     void addToPipeline(const ArmTrackPoint& point);
+    void processEvents(const Settled& s, bool exercise);
+    void closeEventMovement(EventSums& m);
+    void emitMovement(MovementSums& m, ExerciseResult& into) const;
     void settleValid(std::size_t count);
     void release();
     void process(const Settled& s);
@@ -111,6 +159,19 @@ private:
     std::unique_ptr<std::FILE, FileCloser> m_spill;
     std::size_t m_spilled = 0;
     std::vector<ArmTrackPoint> m_kept;
+
+    // Event segmentation (empty without events).
+    std::vector<EventMovement> m_eventMovements;
+    EventSegmentationDiagnostics m_eventDiagnostics;
+    std::size_t m_eventNext = 0;          ///< the next event movement not opened yet
+    std::vector<EventSums> m_eventOpen;   ///< those whose span holds the latest sample
+    std::size_t m_eventUsable = 0;        ///< event movements with >= 2 samples
+    std::size_t m_trackIndex = 0;         ///< index in the whole track of the next sample processed
+    std::size_t m_beforeStart = 0;        ///< samples before layout.startS (the whole track's first ones)
+    std::size_t m_keptBeforeStart = 0;    ///< of which kept whole (m_handX's first ones), events only
+    Eigen::Vector2d m_eventCenter = Eigen::Vector2d::Zero();
+    ExerciseResult m_eventResult;         ///< movements and compensation events only
+    bool m_byEvents = false;
 
     // Segmentation geometry (set at construction, or at finish() when kept whole).
     bool m_segment = false;  ///< a usable radius (> 1 mm)

@@ -247,3 +247,187 @@ TEST(StreamingAnalysis, refuses_samples_after_finish) {
     EXPECT_THROW(a.add(ArmTrackPoint{}), std::logic_error);
     EXPECT_THROW(a.finish(), std::logic_error);
 }
+
+// --- with the exercise's events (events.csv): analyseExerciseWithEvents ------
+
+namespace {
+
+SessionEvent ev(double t, SessionEventKind k, int target, int trial = 1) { return {t, k, target, trial}; }
+
+/// Events of the simulated movements (their truth times), with what a real
+/// events.csv holds besides: movements the events leave out, a pause inside
+/// one, an abort in the middle of one and a new trial, a delivery of another
+/// target, a kind for none, movements that share a boundary sample, one
+/// before and one after the track.
+std::vector<SessionEvent> eventsOfTheSession(std::span<const ArmTrackPoint> t) {
+    using K = SessionEventKind;
+    const auto& mv = patient().movements;
+    std::vector<SessionEvent> e;
+    e.push_back(ev(t.front().tS - 2.0, K::TargetShown, 0));  // before the track: no sample
+    e.push_back(ev(t.front().tS - 1.0, K::TargetDelivered, 0));
+    e.push_back(ev(mv.front().tStartS - 0.25, K::TrialStart, -1));  // the first movement starts before the track
+    for (std::size_t m = 0; m < mv.size(); ++m) {
+        const auto& x = mv[m];
+        if (m == 2) continue;  // the events mark 7 of the 8
+        int trial = m >= 5 ? 2 : 1;
+        if (m == 5) e.push_back(ev(x.tStartS - 0.3, K::TrialStart, -1, 2));
+        e.push_back(ev(x.tStartS - 0.2, K::TargetShown, x.target, trial));
+        if (m == 1) {  // paused on the way out
+            e.push_back(ev(x.tStartS + 0.3, K::TrialPause, -1, trial));
+            e.push_back(ev(x.tStartS + 0.6, K::TrialResume, -1, trial));
+        }
+        e.push_back(ev(x.tAtTargetS, K::TargetReached, x.target, trial));
+        if (m == 4) {  // aborted at the target: this movement is lost, not the earlier ones
+            e.push_back(ev(x.tAtTargetS + 0.1, K::TrialAbort, -1, trial));
+            continue;
+        }
+        e.push_back(ev(x.tLeaveTargetS, K::TargetPicked, x.target, trial));
+        if (m == 3) e.push_back(ev(x.tAtCenterS - 0.05, K::TargetDelivered, x.target + 1, trial));  // not its target
+        if (m == 6) {
+            // Delivered exactly at a sample's time, and the next one shown at
+            // the same time: that sample belongs to both.
+            const auto it = std::lower_bound(t.begin(), t.end(), x.tAtCenterS,
+                                             [](const ArmTrackPoint& p, double s) { return p.tS < s; });
+            const double at = it == t.end() ? x.tAtCenterS : it->tS;
+            e.push_back(ev(at, K::TargetDelivered, -1, trial));
+            continue;
+        }
+        e.push_back(ev(x.tAtCenterS + 0.1, K::TargetDelivered, x.target, trial));
+    }
+    // The last movement shown at the previous one's delivery (m == 7 follows 6).
+    for (std::size_t i = 0; i + 1 < e.size(); ++i) {
+        if (e[i].kind == K::TargetDelivered && e[i].target == -1 && e[i + 1].kind == K::TargetShown) {
+            e[i + 1].tS = e[i].tS;
+        }
+    }
+    std::stable_sort(e.begin(), e.end(), [](const SessionEvent& a, const SessionEvent& b) { return a.tS < b.tS; });
+    e.push_back(ev(t.back().tS + 1.0, K::TargetShown, 3, 2));  // after the track: no sample
+    e.push_back(ev(t.back().tS + 2.0, K::TargetDelivered, 3, 2));
+    return e;
+}
+
+struct StreamedWithEvents {
+    ExerciseResult result;
+    bool byEvents = false;
+    EventSegmentationDiagnostics diagnostics;
+    std::size_t maxRetained = 0;
+};
+
+StreamedWithEvents streamedWithEvents(std::span<const ArmTrackPoint> t, const Eigen::Vector3d& ref,
+                                      const RouletteLayout& layout, std::span<const SessionEvent> events,
+                                      const CompensationParams& comp = {}, const EventSegmentationParams& ep = {}) {
+    StreamingExerciseAnalyser a(ref, layout, events, {}, comp, ep);
+    for (const ArmTrackPoint& p : t) a.add(p);
+    StreamedWithEvents out;
+    out.result = a.finish();
+    out.byEvents = a.segmentedByEvents();
+    out.diagnostics = a.eventDiagnostics();
+    out.maxRetained = a.maxRetainedSamples();
+    return out;
+}
+
+void expectSameWithEvents(std::span<const ArmTrackPoint> t, const Eigen::Vector3d& ref, const RouletteLayout& layout,
+                          std::span<const SessionEvent> events, const std::string& what,
+                          const CompensationParams& comp = {}, const EventSegmentationParams& ep = {}) {
+    EventSegmentationDiagnostics d;
+    const ExerciseResult batch = analyseExerciseWithEvents(t, ref, layout, events, {}, comp, ep, &d);
+    const StreamedWithEvents s = streamedWithEvents(t, ref, layout, events, comp, ep);
+    expectSame(s.result, batch, what);
+    EXPECT_EQ(s.byEvents, !segmentMovementsFromEvents(t, events, layout, ep).empty()) << what;
+    EXPECT_EQ(s.diagnostics.abandoned, d.abandoned) << what;
+    EXPECT_EQ(s.diagnostics.unmatchedDeliveries, d.unmatchedDeliveries) << what;
+    EXPECT_EQ(s.diagnostics.tooFewSamples, d.tooFewSamples) << what;
+    EXPECT_EQ(s.diagnostics.pausedDropped, d.pausedDropped) << what;
+}
+
+}  // namespace
+
+TEST(StreamingAnalysisEvents, the_events_make_other_movements_than_the_path) {
+    // Otherwise equality with events would prove nothing the path tests do not.
+    const RouletteLayout layout = rouletteLayout(patient().session.meta);
+    const auto events = eventsOfTheSession(track());
+    const ExerciseResult byEvents = analyseExerciseWithEvents(track(), reference(), layout, events);
+    const ExerciseResult byPath = analyseExercise(track(), reference(), layout);
+    ASSERT_EQ(byPath.movements.size(), 8U);
+    // 7 marked, one aborted: 6, their spans the events'.
+    ASSERT_EQ(byEvents.movements.size(), 6U);
+    EXPECT_NE(byEvents.movements[0].movement.startS, byPath.movements[0].movement.startS);
+    EXPECT_GE(byEvents.compensationEvents.size(), 1U);
+    const StreamedWithEvents s = streamedWithEvents(track(), reference(), layout, events);
+    EXPECT_TRUE(s.byEvents);
+    EXPECT_EQ(s.diagnostics.abandoned, 1U);            // the aborted one
+    EXPECT_EQ(s.diagnostics.unmatchedDeliveries, 1U);  // the other target's delivery
+    EXPECT_EQ(s.diagnostics.tooFewSamples, 2U);        // before and after the track
+    // The shared boundary sample: last of one movement, first of the next.
+    EXPECT_EQ(s.result.movements[4].movement.lastIndex, s.result.movements[5].movement.firstIndex);
+}
+
+TEST(StreamingAnalysisEvents, equals_the_whole_track_analysis_with_events_for_every_layout) {
+    const RouletteLayout layout = rouletteLayout(patient().session.meta);
+    const Eigen::Vector3d ref = reference();
+    const auto events = eventsOfTheSession(track());
+    expectSameWithEvents(track(), ref, layout, events, "layout");
+    // An exercise start inside the second marked movement: the first is left
+    // out, the second keeps its part after the start, indices of the whole track.
+    RouletteLayout later = layout;
+    later.startS = patient().movements[1].tStartS + 0.4;
+    expectSameWithEvents(track(), ref, later, events, "later start");
+    RouletteLayout noCentre = layout, noRadius = layout;
+    noCentre.center_r.reset();
+    noRadius.radiusM.reset();
+    expectSameWithEvents(track(), ref, noCentre, events, "no centre");
+    expectSameWithEvents(track(), ref, noRadius, events, "no radius");
+    expectSameWithEvents(track(), ref, RouletteLayout{}, events, "none");
+    RouletteLayout noneLater;
+    noneLater.startS = later.startS;
+    expectSameWithEvents(track(), ref, noneLater, events, "none, later start");
+    // Lower thresholds (caution and alert events); paused movements dropped.
+    for (const double alert : {0.02, 0.04}) {
+        CompensationParams comp;
+        comp.alertDisplacementM = alert;
+        comp.cautionDisplacementM = alert / 2.0;
+        expectSameWithEvents(track(), ref, layout, events, "alert " + std::to_string(alert), comp);
+    }
+    expectSameWithEvents(track(), ref, layout, events, "paused dropped", {}, {.keepPausedMovements = false});
+}
+
+TEST(StreamingAnalysisEvents, falls_back_to_the_path_as_the_whole_track_analysis_does) {
+    // Events that form no movement with two samples: the hand path's movements.
+    const RouletteLayout layout = rouletteLayout(patient().session.meta);
+    const Eigen::Vector3d ref = reference();
+    const double t0 = track()[100].tS;
+    const std::vector<SessionEvent> none = {ev(t0 + 1e-4, SessionEventKind::TargetShown, 1),
+                                            ev(t0 + 2e-4, SessionEventKind::TargetDelivered, 1),
+                                            ev(t0 + 3e-4, SessionEventKind::TargetShown, 2)};
+    expectSameWithEvents(track(), ref, layout, none, "no usable movement");
+    const StreamedWithEvents s = streamedWithEvents(track(), ref, layout, none);
+    EXPECT_FALSE(s.byEvents);
+    EXPECT_EQ(s.result.movements.size(), 8U);
+    expectSameWithEvents(track(), ref, RouletteLayout{}, none, "no usable movement, no layout");
+}
+
+TEST(StreamingAnalysisEvents, equals_the_whole_track_analysis_on_prefixes_and_suffixes) {
+    // The end of the track inside a movement, before any, on its shared sample.
+    const RouletteLayout layout = rouletteLayout(patient().session.meta);
+    const Eigen::Vector3d ref = reference();
+    const auto& t = track();
+    const auto events = eventsOfTheSession(t);
+    for (std::size_t n : {0UL, 1UL, 2UL, 3UL, 7UL}) {
+        expectSameWithEvents(std::span<const ArmTrackPoint>(t.data(), n), ref, layout, events, "first " + std::to_string(n));
+    }
+    for (std::size_t n = 150; n < t.size(); n += 433) {
+        expectSameWithEvents(std::span<const ArmTrackPoint>(t.data(), n), ref, layout, events, "first " + std::to_string(n));
+        expectSameWithEvents(std::span<const ArmTrackPoint>(t).subspan(n), ref, layout, events, "from " + std::to_string(n));
+        if (HasFailure()) return;
+    }
+}
+
+TEST(StreamingAnalysisEvents, the_events_add_no_held_samples) {
+    // The events are known up front; the samples still stream.
+    const RouletteLayout layout = rouletteLayout(patient().session.meta);
+    const Eigen::Vector3d ref = reference();
+    std::size_t without = 0;
+    streamed(track(), ref, layout, {}, &without);
+    const auto events = eventsOfTheSession(track());
+    EXPECT_EQ(streamedWithEvents(track(), ref, layout, events).maxRetained, without);
+}
