@@ -184,6 +184,7 @@ EventsReadResult parseEventsCsv(std::string_view text, const std::string& fileNa
         haveT = true;
         lastT = ev.tS;
         result.events.push_back(ev);
+        result.lines.push_back(lineNo);
     }
     return result;
 }

@@ -64,6 +64,7 @@ std::optional<SessionEventKind> parseEventKind(std::string_view name) noexcept;
 /// What the reader saw besides the events.
 struct EventsReadResult {
     std::vector<SessionEvent> events;
+    std::vector<std::size_t> lines;  ///< 1-based line of each event in the file (for later checks' messages)
     std::size_t ignoredRows = 0;  ///< rows with an unknown kind (skipped, not checked further)
 };
 

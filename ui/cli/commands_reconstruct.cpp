@@ -8,6 +8,7 @@
 #include "core/io/csv_writer.h"
 #include "core/io/json.h"
 #include "core/reconstruction/session_reconstructor.h"
+#include "core/session/session_events.h"
 #include "core/session/session_io.h"
 #include "ui/cli/command.h"
 
@@ -18,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <optional>
+#include <span>
 #include <sstream>
 
 #if defined(__GLIBC__) && defined(__linux__)
@@ -293,12 +295,50 @@ core::io::JsonValue rangesJson(const std::array<core::JointRange, core::kArmDof>
     return joints;
 }
 
+/// events.csv's target indices against meta.json's roulette: a target the
+/// exercise does not have is a malformed file (the events would attribute
+/// movements to a target that was never shown). Without an exercise in
+/// meta.json (or its target count) only the reader's check (≥ -1) applies.
+/// @throws core::io::FileFormatError naming `file` and the event's line.
+void checkEventTargets(const core::EventsReadResult& events, const core::SessionMeta& meta, const std::string& file) {
+    if (!meta.exercise || meta.exercise->targets <= 0) return;
+    const int targets = meta.exercise->targets;
+    for (std::size_t i = 0; i < events.events.size(); ++i) {
+        const int target = events.events[i].target;
+        if (target >= targets) {
+            throw core::io::FileFormatError(file, i < events.lines.size() ? events.lines[i] : 0,
+                                            "expected a target index from -1 to " + std::to_string(targets - 1) +
+                                                " (meta.json's exercise has " + std::to_string(targets) +
+                                                " targets), got " + std::to_string(target));
+        }
+    }
+}
+
 int runRom(const QStringList& args, CliIo& io) {
     QCommandLineParser parser;
     const CommonOptions common;
     common.addTo(parser);
     parseOrThrow(parser, QStringLiteral("rom"), args, 1, 1);
     prepareHeapForWindows();
+    // The exercise's events (events.csv, optional): read and checked whole
+    // before the reconstruction (they are small; a malformed file stops here,
+    // naming the file and the line), their movements then replace the hand
+    // path's as in the application (core/analysis/event_segmentation.h).
+    const std::filesystem::path folder(parser.positionalArguments().first().toStdString());
+    std::optional<core::EventsReadResult> sessionEvents;
+    {
+        std::error_code ec;
+        if (std::filesystem::is_directory(folder, ec)) sessionEvents = core::readSessionEvents(folder);
+    }
+    const auto makeAnalyser = [&](std::optional<core::StreamingExerciseAnalyser>& a, const core::SessionMeta& m,
+                                  const Eigen::Vector3d& p_s_ref_r) {
+        if (!sessionEvents) {
+            a.emplace(p_s_ref_r, core::rouletteLayout(m));
+            return;
+        }
+        checkEventTargets(*sessionEvents, m, (folder / "events.csv").string());
+        a.emplace(p_s_ref_r, core::rouletteLayout(m), std::span<const core::SessionEvent>(sessionEvents->events));
+    };
     core::SessionMeta meta;
     // The analysis streams (core/analysis/streaming_analysis.h): each sample
     // is analysed as the reconstruction produces it, once the calibration
@@ -310,10 +350,10 @@ int runRom(const QStringList& args, CliIo& io) {
         parser.isSet(common.force), io, &meta,
         [&](const core::ReconstructedSample& s) { analyser->add(core::toTrackPoint(s)); },
         [&](const core::SessionMeta& m, const core::Calibration& c) {
-            analyser.emplace(c.p_s_ref_r, core::rouletteLayout(m));
+            makeAnalyser(analyser, m, c.p_s_ref_r);
         });
     const core::StreamedReconstruction& result = dr.result;
-    if (!analyser) analyser.emplace(result.calibration.p_s_ref_r, core::rouletteLayout(meta));
+    if (!analyser) makeAnalyser(analyser, meta, result.calibration.p_s_ref_r);
     const core::ExerciseResult ex = analyser->finish();
 
     core::io::JsonValue doc = core::io::JsonValue::object();
@@ -357,6 +397,21 @@ int runRom(const QStringList& args, CliIo& io) {
     quality.set("valid_samples", static_cast<double>(ex.validSamples));
     quality.set("acc_mounting_correction", result.calibration.accMountingCorrectionRad);
     quality.set("marg_calibration", sensorJson(result.calibration.sensor));
+    // Which segmentation gave the movements (the contract lets readers ignore
+    // extra keys): "events" (events.csv's target_shown → target_delivered) or
+    // "path" (the hand's distance from the centre: no events.csv, or none of
+    // its movements held two samples).
+    core::io::JsonValue seg = core::io::JsonValue::object();
+    seg.set("method", analyser->segmentedByEvents() ? "events" : "path");
+    if (sessionEvents) {
+        const core::EventSegmentationDiagnostics& d = analyser->eventDiagnostics();
+        seg.set("event_movements", static_cast<double>(analyser->eventMovements()));
+        seg.set("abandoned", static_cast<double>(d.abandoned));
+        seg.set("unmatched_deliveries", static_cast<double>(d.unmatchedDeliveries));
+        seg.set("without_samples", static_cast<double>(d.tooFewSamples));
+        seg.set("ignored_rows", static_cast<double>(sessionEvents->ignoredRows));
+    }
+    quality.set("segmentation", seg);
     quality.set("rom_definition",
                 "max - min over the exercise's valid samples of each joint after a centred running median of " +
                     std::to_string(core::kRomMedianSamples) +
