@@ -27,7 +27,7 @@ void DeviceSessionPlayer::start() {
     devices::LiveSession* session = m_live->session();
     // Every connection is queued (the session lives in the device thread), the
     // view's feed before the first sample can exist.
-    m_feed = new LiveFeed(*session, this);
+    m_feed = new LiveFeed(*session, [session] { return session->sessionTimeS(); }, this);
     connect(m_feed, &LiveFeed::frameReady, this, &DeviceSessionPlayer::frameReady);
     m_feed->begin(m_setup.meta);
     connect(session, &devices::LiveSession::linkSnapshot, this, &DeviceSessionPlayer::onSnapshot);

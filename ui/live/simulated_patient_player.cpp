@@ -24,7 +24,8 @@ core::sim::Scenario demoScenario() {
 
 SimulatedPatientPlayer::SimulatedPatientPlayer(QObject* parent) : QObject(parent) {
     m_source = new devices::VirtualPatientSource(demoScenario(), this);
-    m_feed = new LiveFeed(*m_source, this);
+    // The replay's position is the session clock of its samples (it restarts at each loop).
+    m_feed = new LiveFeed(*m_source, [this] { return m_source->replay().positionS(); }, this);
     connect(m_feed, &LiveFeed::frameReady, this, &SimulatedPatientPlayer::frameReady);
     connect(m_source, &devices::SampleSource::started, this, &SimulatedPatientPlayer::onStarted);
     // Loop: the replay always starts again from the first sample.

@@ -80,6 +80,15 @@ void ScriptedSessionSource::continueInto(double loopStartS, double loopEndS) {
     m_loopEndS = std::isfinite(loopEndS) ? loopEndS : loopStartS;
 }
 
+double ScriptedSessionSource::clockS() const {
+    double aheadS = 0.0;
+    if (m_running && !m_paused && m_wall.isValid()) {
+        // As onTick() will advance: at most 50 ms of wall time × speed (≥ 0.5 s).
+        aheadS = std::min(static_cast<double>(m_wall.nsecsElapsed()) * 1e-9 * m_speed, std::max(0.5, 0.05 * m_speed));
+    }
+    return m_posS + m_offsetS + aheadS;
+}
+
 void ScriptedSessionSource::onTick() {
     if (!m_running || m_paused) {
         m_wall.restart();

@@ -63,6 +63,11 @@ public:
     [[nodiscard]] double offsetS() const { return m_offsetS; }
     /// Simulated position, s.
     [[nodiscard]] double positionS() const { return m_posS; }
+    /// The output clock now, s: the position on the output clock plus the wall
+    /// time × speed since the last tick (what the next tick will emit up to),
+    /// so it runs continuously between the 10 ms ticks (the live view's
+    /// display time follows it, #10). Stops while paused or stopped.
+    [[nodiscard]] double clockS() const;
     /// Newest output time emitted (−inf before the first sample).
     [[nodiscard]] double lastOutS() const { return m_lastOutS; }
     [[nodiscard]] const core::SessionData& session() const { return m_session; }

@@ -600,7 +600,8 @@ void SessionRunner::autoCalibrationTick() {
 }
 
 void SessionRunner::startLiveFeed() {
-    m_feed = new LiveFeed(*m_source, this);
+    // The display follows the source's own clock, read continuously (#10).
+    m_feed = new LiveFeed(*m_source, [this] { return sessionClockS(); }, this);
     connect(m_feed, &LiveFeed::frameReady, this, [this](const ArmFrame& frame) {
         m_lastFrame = frame;
         emit frameReady(frame);
@@ -633,6 +634,13 @@ void SessionRunner::beginPlayback() {
 }
 
 double SessionRunner::sourceTimeS() const { return m_lastSampleS; }
+
+double SessionRunner::sessionClockS() const {
+    if (m_scripted != nullptr && m_source == m_scripted) return m_scripted->clockS();
+    if (m_replay != nullptr && m_source == m_replay) return m_replay->positionS();
+    if (m_live) return m_live->sessionTimeS();
+    return m_lastSampleS;  // (no source: the feed is not running)
+}
 
 QStringList SessionRunner::describeInputFlags(quint32 flags) {
     QStringList out;

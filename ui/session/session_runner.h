@@ -290,6 +290,9 @@ private:
     void startDevices();
     void connectSource(devices::SampleSource* source);
     void startLiveFeed();
+    /// The session clock of whichever source plays, read continuously (the
+    /// live view's display time follows it), s.
+    [[nodiscard]] double sessionClockS() const;
     void pauseSource();
     void resumeSource();
     void stopSource();
