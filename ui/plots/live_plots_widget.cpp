@@ -41,7 +41,16 @@ QChart* makeChart() {
     // shows its own legend below instead, a label that wraps between entries.
     chart->legend()->hide();
     chart->setMargins(QMargins(4, 4, 4, 4));
+    // Numbers in the user's locale (the ROM bars' "87,3°" in Spanish), #10.
+    chart->setLocalizeNumbers(true);
+    chart->setLocale(QLocale());
     return chart;
+}
+
+/// The chart's numbers follow the language chosen since (QLocale's default),
+/// whenever the chart is refreshed.
+void followLocale(QChart* chart) {
+    if (chart->locale() != QLocale()) chart->setLocale(QLocale());
 }
 
 QChartView* makeView(QChart* chart, QWidget* parent) {
@@ -166,6 +175,7 @@ void JointAnglesChart::changeEvent(QEvent* event) {
 }
 
 void JointAnglesChart::refresh() {
+    followLocale(m_chart);
     for (std::size_t j = 0; j < m_series.size(); ++j) {
         m_model.jointPointsDeg(static_cast<int>(j), m_points);
         m_series[j]->replace(m_points);
@@ -321,6 +331,7 @@ void RomChart::updateJointCategories() {
 }
 
 void RomChart::refresh() {
+    followLocale(m_chart);
     const auto& previous = m_model.previousSession();
     const bool showPrevious = previous.has_value();
     if (showPrevious != m_previousShown || (showPrevious && previous->startedAt != m_previousStart)) {
@@ -421,6 +432,7 @@ void DisplacementChart::changeEvent(QEvent* event) {
 }
 
 void DisplacementChart::refresh() {
+    followLocale(m_chart);
     m_model.displacementPointsCm(m_points);
     m_series->replace(m_points);
     const double x0 = -m_model.params().windowS;

@@ -18,6 +18,7 @@
 #include <QBarSet>
 #include <QChart>
 #include <QGraphicsScene>
+#include <QChartView>
 #include <QGraphicsTextItem>
 #include <QHorizontalBarSeries>
 #include <QLabel>
@@ -266,6 +267,44 @@ private slots:
         {
             test::ScopedLanguage es("es");
             test::saveScreenshot(&panel, "plots-live-es");
+        }
+    }
+
+    // #10: the ROM bars' numbers in the user's language, a decimal comma in
+    // Spanish (Qt Charts writes a point unless told the locale).
+    void romBarLabelsUseTheLanguagesDecimalSeparator_data() {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QChar>("separator");
+        QTest::newRow("en") << QStringLiteral("en") << QChar(u'.');
+        QTest::newRow("es") << QStringLiteral("es") << QChar(u',');
+    }
+    void romBarLabelsUseTheLanguagesDecimalSeparator() {
+        QFETCH(QString, language);
+        QFETCH(QChar, separator);
+        const test::ScopedLanguage scoped(language);
+        ui::LivePlotsPanel panel;
+        panel.resize(900, 1000);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const Trajectory traj;
+        for (int k = 0; k <= 12 * 50; ++k) panel.addFrame(traj.frame(frameTime(k)));
+        panel.refreshNow();
+        auto* view = panel.romChart()->findChild<QChartView*>();
+        QVERIFY(view != nullptr);
+        (void)view->grab();  // lays the bar labels out
+        QStringList labels;
+        for (QGraphicsItem* item : view->scene()->items()) {
+            if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text && text->isVisible()) {
+                const QString t = text->toPlainText();
+                if (t.endsWith(QChar(u'°')) && t.size() > 1 && t[0].isDigit()) labels << t;
+            }
+        }
+        // One label per joint: 2·amplitude in degrees, none of them whole.
+        QCOMPARE(labels.size(), 5);
+        const QChar other = separator == QChar(u',') ? QChar(u'.') : QChar(u',');
+        for (const QString& t : labels) {
+            QVERIFY2(t.contains(separator) && !t.contains(other),
+                     qPrintable(QStringLiteral("ROM label \"%1\" in %2").arg(t, language)));
         }
     }
 
