@@ -131,6 +131,32 @@ private slots:
         g_language = QStringLiteral("en");
     }
 
+    void dbg_min_height() {
+        QTemporaryDir dir;
+        db::Database database =
+            db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
+        ui::MainWindow window(database);
+        window.resize(1366, 700);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        db::Actor actor;
+        actor.name = QStringLiteral("ana");
+        window.logInAs(actor, QStringLiteral("Ana García"));
+        window.workspace()->setCurrentWidget(window.sessionPage());
+        QCoreApplication::processEvents();
+        qInfo("window min hint %d x %d, min %d x %d, size %d x %d", window.minimumSizeHint().width(), window.minimumSizeHint().height(),
+              window.minimumWidth(), window.minimumHeight(), window.width(), window.height());
+        window.resize(1366, 1044);
+        shoot(&window, QStringLiteral("dbg-session-idle"));
+        const auto all = window.findChildren<QWidget*>();
+        for (QWidget* w : all) {
+            const int h = std::max(w->minimumSizeHint().height(), w->minimumHeight());
+            if (h >= 30 && w->isVisibleTo(&window)) qInfo("%s %s min %d hint %d h %d parent %s %s", w->metaObject()->className(), qPrintable(w->objectName()), h,
+                                w->sizeHint().height(), w->height(), w->parentWidget() ? w->parentWidget()->metaObject()->className() : "-",
+                                w->parentWidget() ? qPrintable(w->parentWidget()->objectName()) : "");
+        }
+    }
+
     void a_therapists_day_from_first_run_to_stored_results_data() {
         QTest::addColumn<QString>("language");
         QTest::newRow("en") << QStringLiteral("en");

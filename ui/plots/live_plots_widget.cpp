@@ -157,6 +157,7 @@ JointAnglesChart::JointAnglesChart(const LivePlotModel& model, QWidget* parent) 
 }
 
 void JointAnglesChart::retranslate() {
+    followLocale(m_chart);
     m_title->setText(tr("Joint angles, last %1 s").arg(m_model.params().windowS, 0, 'f', 0));
     m_xAxis->setTitleText(tr("Time (s)"));
     m_yAxis->setTitleText(tr("Angle (°)"));
@@ -251,6 +252,7 @@ RomChart::RomChart(const LivePlotModel& model, QWidget* parent) : QWidget(parent
 QBarSet* RomChart::previousSet() const { return m_previousShown ? m_previous : nullptr; }
 
 void RomChart::retranslate() {
+    followLocale(m_chart);
     m_title->setText(tr("Range of motion so far (°)"));
     m_current->setLabel(tr("This trial"));
     const auto& previous = m_model.previousSession();
@@ -414,6 +416,7 @@ DisplacementChart::DisplacementChart(const LivePlotModel& model, QWidget* parent
 }
 
 void DisplacementChart::retranslate() {
+    followLocale(m_chart);
     m_title->setText(tr("Shoulder displacement from the reference position (cm)"));
     m_xAxis->setTitleText(tr("Time (s)"));
     m_yAxis->setTitleText(tr("cm"));

@@ -266,6 +266,8 @@ private slots:
         test::saveScreenshot(&panel, "plots-live-en");
         {
             test::ScopedLanguage es("es");
+            QCoreApplication::processEvents();  // the language change reaches every chart
+            panel.refreshNow();
             test::saveScreenshot(&panel, "plots-live-es");
         }
     }
