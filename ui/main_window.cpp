@@ -147,14 +147,6 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     m_statusDatabase = new QLabel(this);
     m_statusDatabase->setObjectName(QStringLiteral("statusDatabase"));
     statusBar()->addPermanentWidget(m_statusDatabase);
-    // The 3D view's state in a tooltip: a temporary status message would hide
-    // the live readout.
-    m_statusDatabase->setToolTip(m_view3d->hasLiveView()
-                                     ? tr("3D view: OpenGL %1.%2 (%3)")
-                                           .arg(openGlSupport().majorVersion)
-                                           .arg(openGlSupport().minorVersion)
-                                           .arg(openGlSupport().renderer)
-                                     : tr("3D view unavailable: %1").arg(openGlSupport().reason));
     m_statusLive = new QLabel(this);
     m_statusLive->setObjectName(QStringLiteral("statusLive"));
     statusBar()->addWidget(m_statusLive, 1);
@@ -706,6 +698,14 @@ void MainWindow::retranslate() {
     m_tabs->setTabText(m_tabs->indexOf(m_patientsTab), tr("&Patients"));
     m_tabs->setTabText(m_tabs->indexOf(m_sessionPage), tr("&Session"));
     m_statusDatabase->setText(tr("Database: %1").arg(m_database.location()));
+    // The 3D view's state in a tooltip (a temporary status message would hide
+    // the live readout), in the language of now (#10).
+    m_statusDatabase->setToolTip(m_view3d->hasLiveView()
+                                     ? tr("3D view: OpenGL %1.%2 (%3)")
+                                           .arg(openGlSupport().majorVersion)
+                                           .arg(openGlSupport().minorVersion)
+                                           .arg(openGlSupport().renderer)
+                                     : tr("3D view unavailable: %1").arg(openGlSupport().reason()));
 }
 
 void MainWindow::showAbout() {

@@ -155,7 +155,7 @@ private slots:
     void platform_is_offscreen_and_gl_is_reported_unavailable() {
         QCOMPARE(QGuiApplication::platformName(), QStringLiteral("offscreen"));
         QVERIFY(!ui::openGlSupport().available);
-        QVERIFY(ui::openGlSupport().reason.contains(QStringLiteral("offscreen")));
+        QVERIFY(ui::openGlSupport().reason().contains(QStringLiteral("offscreen")));
     }
 
     void window_shows_the_3d_fallback_and_closes_cleanly() {
@@ -189,6 +189,37 @@ private slots:
         QVERIFY(window->close());
         QVERIFY(QSettings().contains(QStringLiteral("mainWindow/geometry")));
         delete window;
+    }
+
+    // #10: the probe is cached at start-up (in English here), its words are
+    // not: the notice and the tooltip speak the language chosen later.
+    void the_3d_notice_follows_the_language_chosen_after_the_probe() {
+        const QString english = QStringLiteral("The display platform \"offscreen\" has no OpenGL.");
+        QCOMPARE(ui::openGlSupport().reason(), english);
+        QTemporaryDir dir;
+        db::Database database = db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("t.sqlite"))));
+        ui::MainWindow window(database);
+        logIn(window);
+        window.workspace()->setCurrentWidget(window.sessionPage());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* fallback = window.findChild<QLabel*>(QStringLiteral("view3dFallback"));
+        auto* status = window.findChild<QLabel*>(QStringLiteral("statusDatabase"));
+        QVERIFY(fallback != nullptr && status != nullptr);
+        QVERIFY(fallback->text().contains(english.toHtmlEscaped()));
+        QVERIFY(status->toolTip().contains(english));
+        SettingsValues values = window.settings()->values();
+        values.language = QStringLiteral("es");
+        QVERIFY(window.settings()->apply(values).empty());
+        const QString spanish = QStringLiteral("La plataforma de visualización «offscreen» no tiene OpenGL.");
+        QTRY_COMPARE(ui::openGlSupport().reason(), spanish);
+        QTRY_VERIFY2(fallback->text().contains(spanish), qPrintable(fallback->text()));
+        QVERIFY(fallback->text().contains(QStringLiteral("Vista 3D no disponible")));
+        QVERIFY2(status->toolTip().contains(spanish), qPrintable(status->toolTip()));
+        values.language = QStringLiteral("en");
+        QVERIFY(window.settings()->apply(values).empty());
+        QTRY_VERIFY(fallback->text().contains(english.toHtmlEscaped()));
+        QCOMPARE(ui::openGlSupport().reason(), english);
     }
 
     void the_virtual_patient_moves_while_no_sensor_is_paired() {

@@ -75,7 +75,7 @@ class VtkRenderTest : public QObject {
 
 private slots:
     void opengl_is_available_under_xvfb() {
-        QVERIFY2(ui::openGlSupport().available, qPrintable(ui::openGlSupport().reason));
+        QVERIFY2(ui::openGlSupport().available, qPrintable(ui::openGlSupport().reason()));
         QVERIFY(ui::openGlSupport().majorVersion * 10 + ui::openGlSupport().minorVersion >= 32);
     }
 

@@ -55,22 +55,21 @@ OpenGlSupport probe() {
     const QString platform = QGuiApplication::platformName();
     if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal") ||
         platform == QLatin1String("vnc") || platform == QLatin1String("linuxfb")) {
-        result.reason = QCoreApplication::translate(
-                            "armrehab::ui", "The display platform \"%1\" has no OpenGL.")
-                            .arg(platform);
+        result.problem = OpenGlSupport::Problem::PlatformWithoutOpenGl;
+        result.platform = platform;
         return result;
     }
     QOpenGLContext context;
     context.setFormat(QSurfaceFormat::defaultFormat());
     if (!context.create()) {
-        result.reason = QCoreApplication::translate("armrehab::ui", "No OpenGL context could be created.");
+        result.problem = OpenGlSupport::Problem::NoContext;
         return result;
     }
     QOffscreenSurface surface;
     surface.setFormat(context.format());
     surface.create();
     if (!context.makeCurrent(&surface)) {
-        result.reason = QCoreApplication::translate("armrehab::ui", "The OpenGL context could not be made current.");
+        result.problem = OpenGlSupport::Problem::NotCurrent;
         return result;
     }
     const auto version = context.format().version();
@@ -81,10 +80,7 @@ OpenGlSupport probe() {
     context.doneCurrent();
     result.software = isSoftwareRenderer(result.renderer);
     if (version < qMakePair(3, 2)) {
-        result.reason = QCoreApplication::translate("armrehab::ui",
-                                                    "OpenGL %1.%2 found; the 3D view needs 3.2 or later.")
-                            .arg(version.first)
-                            .arg(version.second);
+        result.problem = OpenGlSupport::Problem::OldVersion;
         return result;
     }
     result.available = true;
@@ -92,6 +88,22 @@ OpenGlSupport probe() {
 }
 
 }  // namespace
+
+QString OpenGlSupport::reason() const {
+    switch (problem) {
+    case Problem::None: return {};
+    case Problem::PlatformWithoutOpenGl:
+        return QCoreApplication::translate("armrehab::ui", "The display platform \"%1\" has no OpenGL.").arg(platform);
+    case Problem::NoContext: return QCoreApplication::translate("armrehab::ui", "No OpenGL context could be created.");
+    case Problem::NotCurrent:
+        return QCoreApplication::translate("armrehab::ui", "The OpenGL context could not be made current.");
+    case Problem::OldVersion:
+        return QCoreApplication::translate("armrehab::ui", "OpenGL %1.%2 found; the 3D view needs 3.2 or later.")
+            .arg(majorVersion)
+            .arg(minorVersion);
+    }
+    return {};
+}
 
 bool isSoftwareRenderer(const QString& glRenderer) {
     // Mesa's CPU rasterisers (llvmpipe, softpipe, the classic swrast, the

@@ -18,8 +18,15 @@ void preInitializeGraphics();
 
 /// Result of probing whether the 3D view can run on this display.
 struct OpenGlSupport {
+    /// Why the view cannot run (the probe's finding, in no language).
+    enum class Problem { None, PlatformWithoutOpenGl, NoContext, NotCurrent, OldVersion };
+
     bool available = false;  ///< a context of at least OpenGL 3.2 could be created
-    QString reason;          ///< why not, in words for the user (empty when available)
+    Problem problem = Problem::None;
+    QString platform;        ///< the Qt platform probed (named by PlatformWithoutOpenGl)
+    /// Why not, in words for the user in the language installed when called
+    /// (the probe is cached, its words are not: #10), empty when available.
+    [[nodiscard]] QString reason() const;
     QString renderer;        ///< GL_RENDERER (e.g. "llvmpipe ...") when known
     int majorVersion = 0;
     int minorVersion = 0;

@@ -127,7 +127,7 @@ void View3DPanel::retranslate() {
                                "Joint angles, alerts and recording keep working; "
                                "the 3D arm is shown when the application runs on a display with "
                                "OpenGL 3.2 or later.")
-                                .arg(openGlSupport().reason.toHtmlEscaped()));
+                                .arg(openGlSupport().reason().toHtmlEscaped()));
     }
 }
 

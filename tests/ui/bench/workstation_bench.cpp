@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     const Options options = parse(QCoreApplication::arguments());
     if (!ui::openGlSupport().available) {
         std::fprintf(stderr, "workstation_bench: no OpenGL view on this display: %s\n",
-                     qPrintable(ui::openGlSupport().reason));
+                     qPrintable(ui::openGlSupport().reason()));
         return 1;
     }
     QTemporaryDir dir;

@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
     const Options options = parse(QCoreApplication::arguments());
     if (!ui::openGlSupport().available) {
         std::fprintf(stderr, "view3d_bench: no OpenGL view on this display: %s\n",
-                     qPrintable(ui::openGlSupport().reason));
+                     qPrintable(ui::openGlSupport().reason()));
         return 1;
     }
     ui::View3DPanel panel;

@@ -203,7 +203,7 @@ class View3DSceneTest : public QObject {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { QVERIFY2(ui::openGlSupport().available, qPrintable(ui::openGlSupport().reason)); }
+    void initTestCase() { QVERIFY2(ui::openGlSupport().available, qPrintable(ui::openGlSupport().reason())); }
 
     void segments_go_exactly_from_joint_to_joint() {
         ArmScene scene;
