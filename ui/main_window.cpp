@@ -87,35 +87,43 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     m_pages->addWidget(m_tabs);
     setCentralWidget(m_pages);
 
-    // The session tab: setup/phase bar above, the live area (3D arm, game,
-    // plots) below.
+    // The session tab: the setup form or the phase bar in a side panel, the
+    // live area (banner, 3D arm, game) beside it, the plots under both.
     m_sessionPage = new SessionPage(*m_runner, m_tabs);
     m_sessionPage->setSessionsDirectory(sessionsDirectory());
-    // Live area: the compensation banner over the 3D arm and the game, the
-    // plots below.
+    // Live area: the compensation banner over the 3D arm and the game.
     auto* liveArea = new QWidget;
     auto* liveLayout = new QVBoxLayout(liveArea);
     liveLayout->setContentsMargins(0, 0, 0, 0);
     m_monitor = new CompensationMonitor(this);
     m_banner = new CompensationBanner(liveArea);
     m_banner->setMonitor(m_monitor);
+    // Its full height where there is room, its minimum (five lines) on a
+    // 768 px screen (#10).
+    m_banner->setSizePolicy(m_banner->sizePolicy().horizontalPolicy(), QSizePolicy::Maximum);
     liveLayout->addWidget(m_banner);
     m_sound = new AlertSound(this);
     m_sound->setMonitor(m_monitor);
-    auto* live = new QSplitter(Qt::Vertical, liveArea);
-    live->setObjectName(QStringLiteral("liveSplitter"));
-    auto* top = new QSplitter(Qt::Horizontal, live);
+    auto* top = new QSplitter(Qt::Horizontal, liveArea);
     m_view3d = new View3DPanel(top);
     top->addWidget(m_view3d);
     m_game = new RouletteWidget(top);
     m_game->setObjectName(QStringLiteral("gameView"));
+    // Here the game is the therapist's preview (the patient plays it full
+    // screen on a second monitor, or in a tab): it may be as low as the 3D
+    // view, so that the session page fits a 1366 × 768 screen (#10).
+    m_game->setMinimumHeight(240);
     top->addWidget(m_game);
-    live->addWidget(top);
-    // The three charts side by side under the 3D view and the game (the panel
-    // keeps refreshing them wherever they are).
-    m_plots = new LivePlotsPanel(live);
+    // The 3D view and the game side by side in halves.
+    top->setChildrenCollapsible(false);
+    top->setSizes({1000, 1000});
+    liveLayout->addWidget(top, 1);
+    // The three charts side by side under the side panel, the 3D view and
+    // the game, across the page (the panel keeps refreshing them wherever
+    // they are).
+    m_plots = new LivePlotsPanel(this);
     m_plots->hide();
-    auto* charts = new QSplitter(Qt::Horizontal, live);
+    auto* charts = new QSplitter(Qt::Horizontal);
     charts->setObjectName(QStringLiteral("liveCharts"));
     charts->addWidget(m_plots->anglesChart());
     charts->addWidget(m_plots->romChart());
@@ -124,11 +132,8 @@ MainWindow::MainWindow(db::Database& database, QWidget* parent)
     charts->setStretchFactor(0, 3);
     charts->setStretchFactor(1, 2);
     charts->setStretchFactor(2, 2);
-    live->addWidget(charts);
-    live->setStretchFactor(0, 3);
-    live->setStretchFactor(1, 2);
-    liveLayout->addWidget(live, 1);
     m_sessionPage->setLiveArea(liveArea);
+    m_sessionPage->setLiveCharts(charts);
     m_map = new CompensationMapWidget;
     m_sessionPage->summary()->setCompensationMap(m_map);
     // The patients tab is built for each logged-in user (it holds the user's

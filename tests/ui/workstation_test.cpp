@@ -35,6 +35,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QLocale>
+#include <QMainWindow>
 #include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
@@ -60,9 +61,22 @@ constexpr double kDeg = M_PI / 180.0;
 /// application does at start-up), for the screenshots' names.
 QString g_language = QStringLiteral("en");
 
-/// The screen as it is now: `<name>-<language>.png`.
+/// The client height of a maximised window on a 1366 × 768 screen: 768 px
+/// less a 40 px taskbar and a 28 px title bar.
+constexpr int kSmallScreenClientHeight = 700;
+
+/// The screen as it is now: `<name>-<language>.png`. The main window must
+/// fit a 1366 × 768 screen whatever it shows (#10: it needed 1044 px).
 void shoot(QWidget* widget, const QString& name) {
     QCoreApplication::processEvents();
+    if (qobject_cast<QMainWindow*>(widget) != nullptr) {
+        QVERIFY2(widget->minimumSizeHint().height() <= kSmallScreenClientHeight &&
+                     widget->minimumSizeHint().width() <= 1366,
+                 qPrintable(QStringLiteral("%1: the window needs %2 x %3 px")
+                                .arg(name)
+                                .arg(widget->minimumSizeHint().width())
+                                .arg(widget->minimumSizeHint().height())));
+    }
     QVERIFY(!test::saveScreenshot(widget, name + QLatin1Char('-') + g_language).isEmpty());
 }
 
@@ -131,32 +145,6 @@ private slots:
         g_language = QStringLiteral("en");
     }
 
-    void dbg_min_height() {
-        QTemporaryDir dir;
-        db::Database database =
-            db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
-        ui::MainWindow window(database);
-        window.resize(1366, 700);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        db::Actor actor;
-        actor.name = QStringLiteral("ana");
-        window.logInAs(actor, QStringLiteral("Ana García"));
-        window.workspace()->setCurrentWidget(window.sessionPage());
-        QCoreApplication::processEvents();
-        qInfo("window min hint %d x %d, min %d x %d, size %d x %d", window.minimumSizeHint().width(), window.minimumSizeHint().height(),
-              window.minimumWidth(), window.minimumHeight(), window.width(), window.height());
-        window.resize(1366, 1044);
-        shoot(&window, QStringLiteral("dbg-session-idle"));
-        const auto all = window.findChildren<QWidget*>();
-        for (QWidget* w : all) {
-            const int h = std::max(w->minimumSizeHint().height(), w->minimumHeight());
-            if (h >= 30 && w->isVisibleTo(&window)) qInfo("%s %s min %d hint %d h %d parent %s %s", w->metaObject()->className(), qPrintable(w->objectName()), h,
-                                w->sizeHint().height(), w->height(), w->parentWidget() ? w->parentWidget()->metaObject()->className() : "-",
-                                w->parentWidget() ? qPrintable(w->parentWidget()->objectName()) : "");
-        }
-    }
-
     void a_therapists_day_from_first_run_to_stored_results_data() {
         QTest::addColumn<QString>("language");
         QTest::newRow("en") << QStringLiteral("en");
@@ -173,7 +161,8 @@ private slots:
         db::Database database =
             db::openClinicDatabase(db::ConnectionSpec::sqlite(dir.filePath(QStringLiteral("clinic.sqlite"))));
         ui::MainWindow window(database);
-        window.resize(1366, 900);
+        // A maximised window on a 1366 × 768 screen (the smallest the clinic uses).
+        window.resize(1366, kSmallScreenClientHeight);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         shoot(&window, QStringLiteral("workstation-locked"));

@@ -9,6 +9,7 @@
 #include <QChartView>
 #include <QEvent>
 #include <QFont>
+#include <QFontMetrics>
 #include <QFontMetricsF>
 #include <QHorizontalBarSeries>
 #include <QLabel>
@@ -281,6 +282,11 @@ void RomChart::changeEvent(QEvent* event) {
 void RomChart::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     updateJointCategories();
+    // 0–180° every 30° where there is room, every 60° in a narrow chart (a
+    // 1366 px window with the session's side panel): "120" and "150" were
+    // elided to "1…" between their neighbours.
+    const int labelWidth = QFontMetrics(m_degAxis->labelsFont()).horizontalAdvance(QStringLiteral("180")) * 2;
+    m_degAxis->setTickCount(m_view->width() >= 7 * labelWidth + 80 ? 7 : 4);
 }
 
 QStringList RomChart::jointCategories() const { return m_jointAxis->categories(); }

@@ -22,11 +22,16 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QResizeEvent>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QSizePolicy>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace armrehab::ui {
@@ -44,14 +49,31 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
     setObjectName(QStringLiteral("sessionPage"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    // Above: the setup form or the phase bar; below, always: the live area
-    // (the virtual patient's demo while idle) or the trial summary.
-    m_stack = new QStackedWidget(this);
+    // On the left, a side panel: the setup form or the phase bar; on the
+    // right, always: the live area (the virtual patient's demo while idle) or
+    // the trial summary. Side by side, not one above the other, so that the
+    // window fits a 1366 × 768 screen (#10: stacked, it needed 1044 px of
+    // height); the panel scrolls when it is taller than the page, and the
+    // therapist can drag it narrower or closed (the session's actions are
+    // also in the Session menu, with shortcuts).
+    m_split = new QSplitter(Qt::Horizontal, this);
+    m_split->setObjectName(QStringLiteral("sessionSplit"));
+    m_panel = new QScrollArea(m_split);
+    m_panel->setObjectName(QStringLiteral("sessionPanel"));
+    m_panel->setWidgetResizable(true);
+    m_panel->setFrameShape(QFrame::NoFrame);
+    m_panel->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    auto* panelContent = new QWidget;
+    auto* panelLayout = new QVBoxLayout(panelContent);
+    panelLayout->setContentsMargins(0, 0, 0, 0);
+    m_stack = new QStackedWidget(panelContent);
     m_stack->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
-    layout->addWidget(m_stack);
+    panelLayout->addWidget(m_stack);
+    panelLayout->addStretch(1);
     buildSetup();
     buildPhaseBar();
-    m_body = new QStackedWidget(this);
+    m_panel->setWidget(panelContent);
+    m_body = new QStackedWidget(m_split);
     m_liveArea = new QWidget(m_body);
     m_liveArea->setObjectName(QStringLiteral("liveArea"));
     auto* liveLayout = new QVBoxLayout(m_liveArea);
@@ -59,7 +81,26 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
     m_summary = new TrialSummaryWidget(m_body);
     m_body->addWidget(m_liveArea);
     m_body->addWidget(m_summary);
-    layout->addWidget(m_body, 1);
+    m_split->addWidget(m_panel);
+    m_split->addWidget(m_body);
+    m_split->setStretchFactor(0, 0);
+    m_split->setStretchFactor(1, 1);
+    m_split->setCollapsible(1, false);
+    // Under both, across the whole width, the live charts (setLiveCharts): in
+    // a third of the window they keep their joint names whole.
+    m_rows = new QSplitter(Qt::Vertical, this);
+    m_rows->setObjectName(QStringLiteral("liveSplitter"));
+    m_rows->setChildrenCollapsible(false);
+    m_rows->addWidget(m_split);
+    m_chartsArea = new QWidget(m_rows);
+    m_chartsArea->setObjectName(QStringLiteral("liveChartsArea"));
+    auto* chartsLayout = new QVBoxLayout(m_chartsArea);
+    chartsLayout->setContentsMargins(0, 0, 0, 0);
+    m_rows->addWidget(m_chartsArea);
+    m_rows->setStretchFactor(0, 3);
+    m_rows->setStretchFactor(1, 2);
+    connect(m_rows, &QSplitter::splitterMoved, this, [this] { m_rowsMoved = true; });
+    layout->addWidget(m_rows, 1);
 
     // Actions with shortcuts; the window also puts them in its Session menu.
     m_startTrial = new QAction(this);
@@ -121,6 +162,10 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
     });
     retranslate();
     onPhase(m_runner.phase());
+    // The side panel as wide as its fields want; the live area takes the rest.
+    m_split->setSizes({std::max(m_panel->minimumWidth(), m_panel->widget()->sizeHint().width() +
+                                                             m_panel->verticalScrollBar()->sizeHint().width()),
+                       100000});
 }
 
 void SessionPage::buildSetup() {
@@ -132,6 +177,9 @@ void SessionPage::buildSetup() {
     outer->addWidget(m_setupTitle);
     auto* form = new QFormLayout;
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // In the narrow side panel a long label ("Velocidad de reproducción") goes
+    // above its field rather than widening the panel.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     m_patientLabel = new QLabel(m_setup);
     m_patientLabel->setObjectName(QStringLiteral("setupPatient"));
     m_patientLabel->setFont(scaled(m_patientLabel->font(), 1.2, true));
@@ -139,6 +187,7 @@ void SessionPage::buildSetup() {
     m_sideLabel = new QLabel(m_setup);
     m_side = new QComboBox(m_setup);
     m_side->setObjectName(QStringLiteral("setupSide"));
+    m_side->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // the panel is as wide as its longest choice
     m_side->addItem(QString(), QStringLiteral("right"));
     m_side->addItem(QString(), QStringLiteral("left"));
     m_sideLabel->setBuddy(m_side);
@@ -146,6 +195,7 @@ void SessionPage::buildSetup() {
     m_sourceLabel = new QLabel(m_setup);
     m_source = new QComboBox(m_setup);
     m_source->setObjectName(QStringLiteral("setupSource"));
+    m_source->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     m_source->addItem(QString(), static_cast<int>(SessionSourceKind::VirtualPatient));
     m_source->addItem(QString(), static_cast<int>(SessionSourceKind::Replay));
     m_source->addItem(QString(), static_cast<int>(SessionSourceKind::Devices));
@@ -250,7 +300,8 @@ void SessionPage::buildPhaseBar() {
     m_session = new QWidget(m_stack);
     m_session->setObjectName(QStringLiteral("sessionRunning"));
     auto* layout = new QVBoxLayout(m_session);
-    auto* bar = new QHBoxLayout;
+    // In the side panel: the phase and its instruction, the meters, the buttons, one under the other.
+    auto* bar = new QVBoxLayout;
     auto* text = new QVBoxLayout;
     m_phaseTitle = new QLabel(m_session);
     m_phaseTitle->setObjectName(QStringLiteral("phaseTitle"));
@@ -261,7 +312,7 @@ void SessionPage::buildPhaseBar() {
     m_instruction->setWordWrap(true);
     m_instruction->setFont(scaled(m_instruction->font(), 1.2, false));
     text->addWidget(m_instruction);
-    bar->addLayout(text, 3);
+    bar->addLayout(text);
     auto* meters = new QFormLayout;
     m_timeBar = new QProgressBar(m_session);
     m_timeBar->setObjectName(QStringLiteral("phaseTime"));
@@ -278,7 +329,7 @@ void SessionPage::buildPhaseBar() {
     m_movements->setObjectName(QStringLiteral("phaseMovements"));
     m_movements->setFont(scaled(m_movements->font(), 1.4, true));
     meters->addRow(m_movements);
-    bar->addLayout(meters, 2);
+    bar->addLayout(meters);
     auto* buttons = new QVBoxLayout;
     m_startTrialButton = new QPushButton(m_session);
     m_startTrialButton->setObjectName(QStringLiteral("buttonStartTrial"));
@@ -295,14 +346,20 @@ void SessionPage::buildPhaseBar() {
         b->setFocusPolicy(Qt::NoFocus);  // Space belongs to pause/resume, not to a focused button
         buttons->addWidget(b);
     }
-    bar->addLayout(buttons, 1);
+    bar->addLayout(buttons);
     layout->addLayout(bar);
+    layout->addStretch(1);
     m_stack->addWidget(m_session);
 }
 
 void SessionPage::setLiveArea(QWidget* widget) {
     widget->setParent(m_liveArea);
     m_liveArea->layout()->addWidget(widget);
+}
+
+void SessionPage::setLiveCharts(QWidget* widget) {
+    widget->setParent(m_chartsArea);
+    m_chartsArea->layout()->addWidget(widget);
 }
 
 void SessionPage::setPatient(qint64 patientId, const QString& displayName, double upperArmLengthM,
@@ -405,6 +462,12 @@ void SessionPage::onPhase(SessionPhase phase) {
     const bool summary = phase == SessionPhase::TrialSummary || phase == SessionPhase::Finished ||
                          phase == SessionPhase::Aborted || phase == SessionPhase::Analysing;
     m_body->setCurrentWidget(summary ? static_cast<QWidget*>(m_summary) : m_liveArea);
+    // The summary takes the charts' place too; the body is as tall as the page shown.
+    m_chartsArea->setVisible(!summary);
+    fitRows();
+    m_summary->setSizePolicy(QSizePolicy::Preferred, summary ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+    m_liveArea->setSizePolicy(QSizePolicy::Preferred, summary ? QSizePolicy::Ignored : QSizePolicy::Preferred);
+    m_body->updateGeometry();
     if (phase == SessionPhase::Calibrating) {
         // The wizard shows its own meters and countdowns.
         m_timeBar->setVisible(false);
@@ -455,6 +518,21 @@ void SessionPage::updateActions() {
     m_nextButton->setVisible(m_next->isEnabled());
     m_endButton->setVisible(m_endSession->isEnabled());
     m_abortButton->setVisible(m_abort->isEnabled());
+}
+
+void SessionPage::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    fitRows();
+}
+
+void SessionPage::fitRows() {
+    // The charts get 40 % of the height, and never less than their wrapped
+    // titles and legends need (the rest to the 3D view and the game), until
+    // the therapist drags the splitter.
+    if (m_rowsMoved || m_chartsArea->isHidden()) return;
+    const int h = height();
+    const int charts = std::max(m_chartsArea->sizeHint().height(), static_cast<int>(0.4 * h));
+    m_rows->setSizes({std::max(0, h - charts - m_rows->handleWidth()), charts});
 }
 
 void SessionPage::changeEvent(QEvent* event) {
@@ -577,6 +655,12 @@ void SessionPage::retranslate() {
     m_next->setText(tr("&Next Trial"));
     m_abort->setText(tr("&Abort Session"));
     m_endSession->setText(tr("&End Session"));
+    // The side panel is as wide as its widest field or button in this
+    // language (it scrolls vertically, never sideways).
+    if (m_panel != nullptr && m_panel->widget() != nullptr) {
+        m_panel->setMinimumWidth(m_panel->widget()->minimumSizeHint().width() +
+                                 m_panel->verticalScrollBar()->sizeHint().width());
+    }
 }
 
 }  // namespace armrehab::ui

@@ -26,7 +26,9 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
+class QScrollArea;
 class QSpinBox;
+class QSplitter;
 class QStackedWidget;
 class QVBoxLayout;
 
@@ -53,6 +55,9 @@ public:
     void setCompensationLevels(double cautionM, double alertM, double fraction = 0.20);
     /// Puts `widget` (3D view, game, plots) in the live area; the page owns it.
     void setLiveArea(QWidget* widget);
+    /// The live charts, under the side panel and the live area across the
+    /// page's width; hidden while the trial summary shows.
+    void setLiveCharts(QWidget* widget);
 
     /// The plan the setup form describes now.
     [[nodiscard]] SessionPlan planFromForm() const;
@@ -73,6 +78,8 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void fitRows();
 
 private:
     void buildSetup();
@@ -95,7 +102,12 @@ private:
     double m_alertM = 0.10;
     double m_fraction = 0.20;
 
-    QStackedWidget* m_stack = nullptr;  // setup | session
+    QSplitter* m_rows = nullptr;        // (side panel | body) over the charts
+    QWidget* m_chartsArea = nullptr;    // the live charts (setLiveCharts)
+    bool m_rowsMoved = false;           // the therapist dragged the charts' splitter
+    QSplitter* m_split = nullptr;       // side panel | body
+    QScrollArea* m_panel = nullptr;     // the side panel (scrolls when taller than the page)
+    QStackedWidget* m_stack = nullptr;  // setup | session, in the side panel
     // setup
     QWidget* m_setup = nullptr;
     QLabel* m_setupTitle = nullptr;
