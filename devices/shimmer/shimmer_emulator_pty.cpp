@@ -23,6 +23,11 @@ ShimmerEmulatorPty::ShimmerEmulatorPty(ShimmerEmulator& emulator, double speed, 
 }
 
 ShimmerEmulatorPty::~ShimmerEmulatorPty() {
+    // The host's read counter is not asked on the way out: the host (a driver
+    // declared after the emulator, or a device manager) may be gone already
+    // (UBSan: a member call on a destroyed ShimmerDriver), and nothing is
+    // counted once the link is torn down for good.
+    m_readCounter = nullptr;
     closePty();
     if (!m_linkPath.isEmpty()) QFile::remove(m_linkPath);
 }
