@@ -474,6 +474,9 @@ void SessionPage::onPhase(SessionPhase phase) {
         m_stillness->setVisible(false);
         m_stillLabel->setVisible(false);
     }
+    // The movement counter belongs to a running trial: the summary has the
+    // trial's own count (the game's last progress tick can lag its last delivery).
+    if (phase != SessionPhase::TrialRunning && phase != SessionPhase::TrialPaused) m_movements->setVisible(false);
     if (phase != SessionPhase::Calibrating && m_wizard) {
         m_wizard->hide();
         m_wizard->deleteLater();
@@ -503,7 +506,10 @@ void SessionPage::onProgress(const PhaseProgress& p) {
                                            : QStringLiteral("QProgressBar::chunk { background: #d4a017; }"));
     const bool trial = phase == SessionPhase::TrialRunning || phase == SessionPhase::TrialPaused;
     m_movements->setVisible(trial);
-    m_movements->setText(tr("Movement %1 of %2").arg(p.movementsDone).arg(p.movementsPlanned));
+    // The movement under way (the first while none is done), not the count done.
+    m_movements->setText(tr("Movement %1 of %2")
+                             .arg(std::clamp(p.movementsDone + 1, 1, std::max(1, p.movementsPlanned)))
+                             .arg(p.movementsPlanned));
 }
 
 void SessionPage::updateActions() {

@@ -79,10 +79,13 @@ TrialSummaryWidget::TrialSummaryWidget(QWidget* parent) : QWidget(parent) {
     m_movements->setObjectName(QStringLiteral("summaryMovements"));
     m_movements->verticalHeader()->setVisible(false);
     m_movements->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    // The first columns as wide as their contents, the five joints share the rest.
+    // Every column as wide as its contents (headers on two lines, so that nine
+    // columns fit beside the side panel in Spanish too), the five joints share
+    // what is left.
     m_movements->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     for (int c = 4; c < m_movements->columnCount(); ++c)
         m_movements->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Stretch);
+    m_movements->horizontalHeader()->setMinimumSectionSize(40);
     layout->addWidget(m_movements, 3);
     retranslate();
 }
