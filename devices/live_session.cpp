@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace armrehab::devices {
 namespace {
@@ -18,6 +19,29 @@ DeviceLinkSnapshot::Device deviceOf(ShimmerRole role) {
 
 std::int64_t steadyNowNs() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// The system clock (ns since 1970) and the steady clock (ns) at one instant:
+/// the system clock read between two steady reads less than 20 µs apart (a
+/// thread preempted between the reads tries again), the steady time their midpoint.
+std::pair<std::int64_t, std::int64_t> systemAndSteadyNowNs() {
+    std::pair<std::int64_t, std::int64_t> best{0, 0};
+    std::int64_t bestWidth = -1;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+        const std::int64_t a = steadyNowNs();
+        const std::int64_t sys =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+        const std::int64_t b = steadyNowNs();
+        if (bestWidth < 0 || b - a < bestWidth) bestWidth = b - a, best = {sys, a + (b - a) / 2};
+        if (bestWidth < 20000) break;
+    }
+    return best;
+}
+
+/// Session time at steady instant `steadyNs` when session time 0 is `epochMs` on the system clock.
+double sessionTimeAt(std::int64_t epochMs, std::int64_t steadyNs) {
+    const auto [sysNs, nowNs] = systemAndSteadyNowNs();
+    return static_cast<double>(sysNs - epochMs * 1000000 - (nowNs - steadyNs)) * 1e-9;
 }
 
 }  // namespace
@@ -65,7 +89,7 @@ double LiveSession::sessionTimeS() const {
         return src ? src->sessionTimeS() : m_setup.startTimeS;
     }
     const std::int64_t origin = m_originNs.load();
-    return m_setup.startTimeS + (origin != 0 ? static_cast<double>(steadyNowNs() - origin) * 1e-9 : 0.0);
+    return m_startTimeS.load() + (origin != 0 ? static_cast<double>(steadyNowNs() - origin) * 1e-9 : 0.0);
 }
 
 void LiveSession::fail(const QString& message) {
@@ -109,7 +133,11 @@ bool LiveSession::startSession() {
     }
     m_source = std::make_unique<LiveDeviceSource>(*m_manager);
     m_source->setMeta(m_setup.meta);
-    m_source->setStartTimeS(m_setup.startTimeS);
+    // With a shared epoch the start time is read now (close to the clock's
+    // origin, taken in src->start()), then refined to that origin below.
+    const bool onEpoch = m_setup.epochMs.has_value() && !m_setup.clock;
+    m_startTimeS.store(onEpoch ? sessionTimeAt(*m_setup.epochMs, steadyNowNs()) : m_setup.startTimeS);
+    m_source->setStartTimeS(m_startTimeS.load());
     if (m_setup.clock) m_source->setClock(m_setup.clock);
     m_clockSource.store(m_source.get());
     std::fill(std::begin(m_lastSampleS), std::end(m_lastSampleS), -1.0);
@@ -129,6 +157,13 @@ bool LiveSession::startSession() {
     });
     connect(src, &SampleSource::error, this, &LiveSession::problem);
     src->start();  // the links open from the event loop: no sample before the recording exists
+    if (onEpoch) {
+        // Exact: the session time at the origin the source took. Only the few
+        // microseconds between the estimate above and the origin change, so a
+        // link that stamped something in start() is not moved noticeably.
+        m_startTimeS.store(sessionTimeAt(*m_setup.epochMs, src->clockOriginNs()));
+        src->setStartTimeS(m_startTimeS.load());
+    }
     m_originNs.store(src->clockOriginNs());
     if (!m_setup.recordingDir.empty()) {
         try {

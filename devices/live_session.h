@@ -36,6 +36,7 @@
 #include <QTimer>
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <filesystem>
 #include <memory>
@@ -56,7 +57,15 @@ struct LiveSessionSetup {
     }();  ///< rate, ranges, CRC, reconnection of both units (the role is set per unit)
     core::SessionMeta meta;             ///< subject, mounting, calibration timeline
     std::filesystem::path recordingDir; ///< session folder to create; empty: not recorded
-    double startTimeS = 0.0;            ///< session time at start() (shared epoch with other tools), s
+    double startTimeS = 0.0;            ///< session time at start(), s (ignored when epochMs is set)
+    /// Session time 0 as an instant on the system clock, ms since 1970 (UTC),
+    /// shared with other tools (armrehab-cli record --epoch-ms, the emulators):
+    /// the session clock then starts at "system time − epoch" read, to the
+    /// microsecond, at the instant the clock starts — not at a start time
+    /// computed earlier, which a start-up held up by a busy machine (≈ 10 ms
+    /// seen, issue 11) would put late on every stream. Steady clock only
+    /// (ignored with `clock`).
+    std::optional<std::int64_t> epochMs;
     int snapshotPeriodMs = 500;         ///< period of linkSnapshot()
     int batteryPollMs = 60000;          ///< battery poll period of the sensors (protocol notes: 60 s)
     /// The clock the session clock counts (seconds, monotonic, thread-safe: it is
@@ -175,6 +184,7 @@ private:
     double m_lastSampleS[3] = {-1.0, -1.0, -1.0};  // session time of each device's last sample
     double m_lastEventS = -1e300;
     std::atomic<std::int64_t> m_originNs{0};
+    std::atomic<double> m_startTimeS{0.0};  // session time at m_originNs (setup.startTimeS, or from setup.epochMs)
     std::atomic<const LiveDeviceSource*> m_clockSource{nullptr};  // setup.clock: the source counts it  // the source's clock origin, for sessionTimeS() from any thread
 };
 

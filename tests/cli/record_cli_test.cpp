@@ -110,6 +110,49 @@ struct DeviceTools {
     }
 };
 
+/// Original's value of a stream at time `t`, linear between its samples.
+template <class Sample, class Get>
+Eigen::Vector3d interpolated(const std::vector<Sample>& orig, double t, Get get) {
+    auto it = std::lower_bound(orig.begin(), orig.end(), t, [](const Sample& o, double x) { return o.t < x; });
+    if (it == orig.begin()) ++it;
+    if (it == orig.end()) --it;
+    const double w = (t - (it - 1)->t) / (it->t - (it - 1)->t);
+    return (1 - w) * get(*(it - 1)) + w * get(*it);
+}
+
+/// RMS of recorded − original at the recorded time + `offsetS` (rig time →
+/// original time by `toOriginal`), over the recorded samples inside the original.
+template <class Sample, class Get, class ToOriginal>
+double streamRms(const std::vector<Sample>& rec, const std::vector<Sample>& orig, Get get, ToOriginal toOriginal, double offsetS) {
+    double sq = 0;
+    std::size_t n = 0;
+    for (const Sample& s : rec) {
+        const double t = toOriginal(s.t) + offsetS;
+        if (t < orig.front().t || t > orig.back().t) continue;
+        sq += (get(s) - interpolated(orig, t, get)).squaredNorm();
+        ++n;
+    }
+    return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 1e9;
+}
+
+/// The shift of the original's time axis that fits a recorded stream best
+/// (least RMS over −40…40 ms, to 0.1 ms): how late (> 0) the recording's clock
+/// put that stream, s.
+template <class Sample, class Get, class ToOriginal>
+double bestShiftS(const std::vector<Sample>& rec, const std::vector<Sample>& orig, Get get, ToOriginal toOriginal) {
+    double best = 0, bestRms = 1e300;
+    for (int i = -400; i <= 400; i += 5) {
+        const double r = streamRms(rec, orig, get, toOriginal, i * 1e-4);
+        if (r < bestRms) bestRms = r, best = i * 1e-4;
+    }
+    const double centre = best;
+    for (int i = -5; i <= 5; ++i) {
+        const double r = streamRms(rec, orig, get, toOriginal, centre + i * 1e-4);
+        if (r < bestRms) bestRms = r, best = centre + i * 1e-4;
+    }
+    return -best;
+}
+
 core::io::JsonValue romOf(const QString& session) {
     const CliResult r = runCli({QStringLiteral("rom"), session});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
@@ -166,8 +209,18 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
         return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 1e9;
     };
     const double aligned = robotRmsM(0.0);
+    auto toOriginal = [&](double t) { return rig.originalTimeS(t); };
+    const double robotLateS = bestShiftS(rec.robot, orig.robot, [](const core::RobotSample& x) { return x.p_r_ee; }, toOriginal);
+    const double armLateS = bestShiftS(rec.armAcc, orig.armAcc, [](const core::AccSample& x) { return x.accMPerS2; }, toOriginal);
+    const double shoulderLateS =
+        bestShiftS(rec.shoulderMarg, orig.shoulderMarg, [](const core::MargSample& x) { return x.gyrRadPerS; }, toOriginal);
     std::cout << "record: robot position RMS vs the original at the same time " << aligned * 1e3 << " mm ("
-              << robotRmsM(0.05) * 1e3 << " mm with the clock 50 ms off)\n";
+              << robotRmsM(0.05) * 1e3 << " mm with the clock 50 ms off); streams late by: robot " << robotLateS * 1e3
+              << " ms, upper arm " << armLateS * 1e3 << " ms, shoulder " << shoulderLateS * 1e3 << " ms\n";
+    {
+        const qsizetype at = r.err.indexOf(QStringLiteral("robot clock:"));
+        if (at >= 0) std::cout << r.err.mid(at, r.err.indexOf(QLatin1Char('\n'), at) - at).toStdString() << '\n';
+    }
     EXPECT_LT(aligned, 0.002) << "the recording's clock is not the devices' epoch";
     EXPECT_GT(robotRmsM(0.05), 5 * aligned) << "control: a clock 50 ms off must show";
     // Nothing lost on a clean link: every stream holds rate × span + 1 samples (counts).

@@ -75,12 +75,17 @@ public:
           m_armMotion(devices::shimmer::sessionMotion(session, devices::shimmer::MotionRole::UpperArm, m_params.loop)),
           m_shoulderMotion(devices::shimmer::sessionMotion(session, devices::shimmer::MotionRole::Shoulder, m_params.loop)),
           m_robotPath(devices::replayRobotSamples(session.robot, m_params.loop)) {
-        const qint64 nowMs = QDateTime::currentMSecsSinceEpoch();
+        // The epoch on both clocks: to the microsecond, not to the system
+        // clock's truncated millisecond (up to 1 ms off, ≈ 0.2 mm RMS at the handle).
+        const auto sysNow = std::chrono::system_clock::now().time_since_epoch();
         const Steady::time_point now = Steady::now();
-        m_epochMs = m_params.epochMs.value_or(nowMs);
-        m_epoch = now + std::chrono::milliseconds(m_epochMs - nowMs);
+        m_epochMs = m_params.epochMs.value_or(std::chrono::duration_cast<std::chrono::milliseconds>(sysNow).count());
+        m_epoch = now + std::chrono::duration_cast<Steady::duration>(std::chrono::milliseconds(m_epochMs) - sysNow);
         // A device's own time d (since its open/listen, or the emulated clock's)
-        // is rig time d + its offset: fixed at the instant it starts.
+        // is rig time d + its offset, read off the device's clock once it runs
+        // (issue 11: the robot's clock starts after its UDP bind, which a busy
+        // machine held up 5–15 ms: an offset taken before it put the robot's
+        // motion that much late against the other streams).
         m_arm = std::make_unique<devices::shimmer::ShimmerEmulator>(
             m_params.arm, [this](double d) { return m_armMotion(d + m_armOffset); });
         m_shoulder = std::make_unique<devices::shimmer::ShimmerEmulator>(
@@ -97,12 +102,12 @@ public:
             m_robot->setClock(m_params.clock);
         }
         const QDir d(dir);
-        m_armOffset = startOffsetS();
         m_armPty->open(d.filePath(QStringLiteral("arm")));
-        m_shoulderOffset = startOffsetS();
+        m_armOffset = deviceOffsetS([this] { return m_armPty->trueTimeS(); });
         m_shoulderPty->open(d.filePath(QStringLiteral("shoulder")));
-        m_robotOffset = startOffsetS();
+        m_shoulderOffset = deviceOffsetS([this] { return m_shoulderPty->trueTimeS(); });
         m_robot->listen();
+        m_robotOffset = deviceOffsetS([this] { return m_robot->trueTimeS(); });
     }
 
     /// Rig time now, s (see above).
@@ -128,9 +133,15 @@ public:
     devices::RobotSimulator& robot() { return *m_robot; }
 
 private:
-    /// Rig time at which a device starting now reads its own time 0 (with an
-    /// emulated clock every device reads that clock: no offset).
-    [[nodiscard]] double startOffsetS() const { return m_params.clock != nullptr ? 0.0 : nowS(); }
+    /// Rig time at which a running device read its own time 0: rig time minus
+    /// its time, read back to back (with an emulated clock every device reads
+    /// that clock: no offset). The devices run at speed 1 on the steady clock.
+    template <class DeviceTime>
+    [[nodiscard]] double deviceOffsetS(DeviceTime deviceTimeS) const {
+        if (m_params.clock != nullptr) return 0.0;
+        const double rig = nowS();
+        return rig - deviceTimeS();
+    }
 
     EmulatedDevicesParams m_params;
     double m_t0 = 0.0;

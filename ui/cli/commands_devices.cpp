@@ -234,7 +234,9 @@ int runRecord(const QStringList& args, CliIo& io) {
         const qint64 waitMs = epochMs - QDateTime::currentMSecsSinceEpoch();
         if (waitMs > 600000) throw UsageError("record: --epoch-ms: expected an instant at most 10 minutes ahead");
         if (waitMs > 0) QThread::msleep(static_cast<unsigned long>(waitMs));
-        setup.startTimeS = static_cast<double>(QDateTime::currentMSecsSinceEpoch() - epochMs) * 1e-3;
+        // The session reads the elapsed time when its clock starts (issue 11:
+        // computed here, the set-up of the links in between put every stream late).
+        setup.epochMs = epochMs;
     }
     const std::filesystem::path dir = setup.recordingDir;
     devices::LiveSession session(setup);
@@ -295,6 +297,13 @@ int runRecord(const QStringList& args, CliIo& io) {
     if (manager.robotLink()) {
         const auto q = manager.robotQuality();
         io.err << QStringLiteral("robot: %1 samples, %2 % lost, %3 link losses\n").arg(st.robot).arg(q.packetLossPercent, 0, 'f', 2).arg(q.linkLosses);
+        // How the robot's clock was put on the session's: what a misaligned stream is diagnosed with.
+        const devices::ClockAligner& a = manager.robotLink()->clockAligner();
+        io.err << QStringLiteral("robot clock: one-way latency %1 ms removed (least round trip %2 ms of %3), drift %4 ppm\n")
+                      .arg(a.oneWayLatencyS() * 1e3, 0, 'f', 2)
+                      .arg(a.leastRoundTripS() * 1e3, 0, 'f', 2)
+                      .arg(a.roundTrips())
+                      .arg(a.driftPpm(), 0, 'f', 0);
     }
     if (st.nonIncreasing + st.wrongSensors > 0) {
         io.err << "record: dropped " << st.nonIncreasing << " out-of-order and " << st.wrongSensors << " wrong-sensor samples\n";
