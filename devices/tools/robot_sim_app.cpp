@@ -60,11 +60,12 @@ int runRobotSimApp(int argc, char** argv) {
         QTextStream(stderr) << "armrehab-robot-sim: " << e.what() << '\n';
         return 1;
     }
-    // True time starts at listen(); with --epoch-ms the session began earlier.
+    // True time starts in listen() (after the bind); with --epoch-ms the session
+    // began earlier, by what the epoch and the running clock say.
     RobotSimulator sim(params, [path, offsetS](double tS) { return path(tS + *offsetS); });
     try {
-        *offsetS = tools::epochOffsetS(parser, sessionOptions, QDateTime::currentMSecsSinceEpoch(), 1.0);
         sim.listen();
+        *offsetS = tools::epochOffsetS(parser, sessionOptions, [&sim] { return sim.trueTimeS(); }, 1.0);
     } catch (const std::exception& e) {
         QTextStream(stderr) << "armrehab-robot-sim: " << e.what() << '\n';
         return 1;

@@ -102,8 +102,8 @@ int runShimmerEmuApp(int argc, char** argv) {
     pty.setLatency(LinkLatency::symmetric(number(parser, latency, 0, 10000) * 1e-3, number(parser, jitter, 0, 10000) * 1e-3,
                                           static_cast<std::uint64_t>(number(parser, seed, 0, 1e15)) + 1));
     try {
-        *offsetS = tools::epochOffsetS(parser, sessionOptions, QDateTime::currentMSecsSinceEpoch(), clockSpeed);
         pty.open(parser.value(link));
+        *offsetS = tools::epochOffsetS(parser, sessionOptions, [&pty] { return pty.trueTimeS(); }, clockSpeed);
     } catch (const std::exception& e) {
         QTextStream(stderr) << "armrehab-shimmer-emu: " << e.what() << '\n';
         return 1;

@@ -6,6 +6,7 @@
 #include "core/simulation/virtual_patient.h"
 
 #include <filesystem>
+#include <chrono>
 #include <stdexcept>
 
 namespace armrehab::devices::tools {
@@ -28,7 +29,8 @@ std::optional<core::SessionData> loadSession(const QCommandLineParser& parser, c
     return std::nullopt;
 }
 
-double epochOffsetS(const QCommandLineParser& parser, const SessionOptions& options, qint64 nowMs, double speed) {
+double epochOffsetS(const QCommandLineParser& parser, const SessionOptions& options, const std::function<double()>& deviceTimeS,
+                    double speed) {
     if (!parser.isSet(options.epochMs)) return 0.0;
     bool ok = false;
     const qint64 epoch = parser.value(options.epochMs).toLongLong(&ok);
@@ -36,7 +38,10 @@ double epochOffsetS(const QCommandLineParser& parser, const SessionOptions& opti
         throw std::runtime_error("--epoch-ms: expected an integer (ms since 1970), got '" +
                                  parser.value(options.epochMs).toStdString() + "'");
     }
-    return static_cast<double>(nowMs - epoch) * 1e-3 * speed;
+    const auto nowNs =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double deviceS = deviceTimeS();
+    return static_cast<double>(nowNs - epoch * 1000000) * 1e-9 * speed - deviceS;
 }
 
 }  // namespace armrehab::devices::tools

@@ -10,6 +10,7 @@
 #include <QCommandLineParser>
 #include <QString>
 
+#include <functional>
 #include <optional>
 
 namespace armrehab::devices::tools {
@@ -33,9 +34,13 @@ struct SessionOptions {
 ///         (file, line and problem), or when both options are given.
 std::optional<core::SessionData> loadSession(const QCommandLineParser& parser, const SessionOptions& options);
 
-/// Session seconds already elapsed at `nowMs` (both ms since 1970) for --epoch-ms,
-/// scaled by the tool's clock speed; 0 when the option is not set.
-/// @throws std::runtime_error when the value is not an integer.
-double epochOffsetS(const QCommandLineParser& parser, const SessionOptions& options, qint64 nowMs, double speed);
+/// For --epoch-ms: the session seconds (scaled by the tool's clock speed) that
+/// had elapsed when the device's clock read 0, i.e. (system time − epoch) ×
+/// speed − `deviceTimeS()`, both read now, to the microsecond. Called once the
+/// device runs, so that a clock started late (a UDP bind held up on a busy
+/// machine, issue 11) is still on the epoch's time axis; 0 when the option is
+/// not set. @throws std::runtime_error when the value is not an integer.
+double epochOffsetS(const QCommandLineParser& parser, const SessionOptions& options, const std::function<double()>& deviceTimeS,
+                    double speed);
 
 }  // namespace armrehab::devices::tools

@@ -135,22 +135,31 @@ double streamRms(const std::vector<Sample>& rec, const std::vector<Sample>& orig
     return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 1e9;
 }
 
-/// The shift of the original's time axis that fits a recorded stream best
-/// (least RMS over −40…40 ms, to 0.1 ms): how late (> 0) the recording's clock
-/// put that stream, s.
+/// The shift of the original's time axis that fits a recorded stream best:
+/// how late (> 0) the recording's clock put that stream, s. The least RMS over
+/// −40…40 ms (1 ms steps), then the vertex of a parabola fitted to the mean
+/// square over ±6 ms around it: the recorded values' quantization makes the
+/// bottom flat over a millisecond, the sides are what resolve it (to ≈ 0.1 ms).
 template <class Sample, class Get, class ToOriginal>
 double bestShiftS(const std::vector<Sample>& rec, const std::vector<Sample>& orig, Get get, ToOriginal toOriginal) {
-    double best = 0, bestRms = 1e300;
-    for (int i = -400; i <= 400; i += 5) {
-        const double r = streamRms(rec, orig, get, toOriginal, i * 1e-4);
-        if (r < bestRms) bestRms = r, best = i * 1e-4;
+    double coarse = 0, bestRms = 1e300;
+    for (int i = -40; i <= 40; ++i) {
+        const double r = streamRms(rec, orig, get, toOriginal, i * 1e-3);
+        if (r < bestRms) bestRms = r, coarse = i * 1e-3;
     }
-    const double centre = best;
-    for (int i = -5; i <= 5; ++i) {
-        const double r = streamRms(rec, orig, get, toOriginal, centre + i * 1e-4);
-        if (r < bestRms) bestRms = r, best = centre + i * 1e-4;
+    // Least squares of ms(x) = a x² + b x + c, x in ms around `coarse`.
+    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+    for (int i = -12; i <= 12; ++i) {
+        const double x = 0.5 * i;
+        const double rms = streamRms(rec, orig, get, toOriginal, coarse + x * 1e-3);
+        const Eigen::Vector3d row(x * x, x, 1.0);
+        ata += row * row.transpose();
+        atb += row * rms * rms;
     }
-    return -best;
+    const Eigen::Vector3d abc = ata.ldlt().solve(atb);
+    const double vertexMs = abc[0] > 0 ? std::clamp(-abc[1] / (2 * abc[0]), -6.0, 6.0) : 0.0;
+    return -(coarse + vertexMs * 1e-3);
 }
 
 core::io::JsonValue romOf(const QString& session) {
@@ -186,43 +195,44 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
     const core::SessionData rec = core::readSession(live.toStdString());
     EXPECT_TRUE(readAll(live + QStringLiteral("/meta.json")).contains(QStringLiteral("\"state\": \"complete\"")));
     // The session clock is the rig's epoch: where the robot handle is at each
-    // recorded instant is where the original had it at that instant (physics,
-    // not the wall clock: when the command got going on a busy machine does not
-    // matter). The handle moves at up to 0.35 m/s, so a clock off by 10 ms shows
-    // as ≈ 3.5 mm; measured 0.56 mm RMS (the CLI's alignment residual and the
-    // epoch's millisecond on the system clock).
+    // recorded instant is where the original had it at that instant, and so for
+    // the sensors' signals (physics, not the wall clock: when the command got
+    // going on a busy machine does not matter). Each stream's lag is the shift
+    // of the original's time axis that fits it best; issue 11 asks for every
+    // stream within 1 ms. Measured (load 12-14 on 2 cores): 0.0-0.1 ms and
+    // 0.003-0.009 mm RMS; before the fixes the robot was 5-15 ms late (0.5-1.4
+    // mm RMS idle-ish, 3.3 mm seen at load 11), the sensors up to 1 ms.
     ASSERT_GT(rec.robot.size(), 300u);
-    const double t0 = orig.robot.front().t;
-    auto robotRmsM = [&](double offsetS) {
-        double sq = 0;
-        std::size_t n = 0;
-        for (const core::RobotSample& s : rec.robot) {
-            const double t = rig.originalTimeS(s.t) + offsetS;
-            if (t < t0 || t > orig.robot.back().t) continue;
-            auto it = std::lower_bound(orig.robot.begin(), orig.robot.end(), t,
-                                       [](const core::RobotSample& o, double x) { return o.t < x; });
-            if (it == orig.robot.begin()) ++it;
-            const double w = (t - (it - 1)->t) / (it->t - (it - 1)->t);
-            sq += (s.p_r_ee - ((1 - w) * (it - 1)->p_r_ee + w * it->p_r_ee)).squaredNorm();
-            ++n;
-        }
-        return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 1e9;
-    };
-    const double aligned = robotRmsM(0.0);
     auto toOriginal = [&](double t) { return rig.originalTimeS(t); };
-    const double robotLateS = bestShiftS(rec.robot, orig.robot, [](const core::RobotSample& x) { return x.p_r_ee; }, toOriginal);
-    const double armLateS = bestShiftS(rec.armAcc, orig.armAcc, [](const core::AccSample& x) { return x.accMPerS2; }, toOriginal);
-    const double shoulderLateS =
-        bestShiftS(rec.shoulderMarg, orig.shoulderMarg, [](const core::MargSample& x) { return x.gyrRadPerS; }, toOriginal);
+    auto position = [](const core::RobotSample& x) { return x.p_r_ee; };
+    auto armAcc = [](const core::AccSample& x) { return x.accMPerS2; };
+    auto shoulderGyr = [](const core::MargSample& x) { return x.gyrRadPerS; };
+    auto robotRmsM = [&](double offsetS) { return streamRms(rec.robot, orig.robot, position, toOriginal, offsetS); };
+    const double aligned = robotRmsM(0.0);
+    const double robotLateS = bestShiftS(rec.robot, orig.robot, position, toOriginal);
+    const double armLateS = bestShiftS(rec.armAcc, orig.armAcc, armAcc, toOriginal);
+    const double shoulderLateS = bestShiftS(rec.shoulderMarg, orig.shoulderMarg, shoulderGyr, toOriginal);
     std::cout << "record: robot position RMS vs the original at the same time " << aligned * 1e3 << " mm ("
-              << robotRmsM(0.05) * 1e3 << " mm with the clock 50 ms off); streams late by: robot " << robotLateS * 1e3
+              << robotRmsM(0.01) * 1e3 << " mm with the clock 10 ms off); streams late by: robot " << robotLateS * 1e3
               << " ms, upper arm " << armLateS * 1e3 << " ms, shoulder " << shoulderLateS * 1e3 << " ms\n";
     {
         const qsizetype at = r.err.indexOf(QStringLiteral("robot clock:"));
         if (at >= 0) std::cout << r.err.mid(at, r.err.indexOf(QLatin1Char('\n'), at) - at).toStdString() << '\n';
     }
-    EXPECT_LT(aligned, 0.002) << "the recording's clock is not the devices' epoch";
-    EXPECT_GT(robotRmsM(0.05), 5 * aligned) << "control: a clock 50 ms off must show";
+    EXPECT_TRUE(r.err.contains(QStringLiteral("robot clock: one-way latency"))) << r.err.toStdString();
+    EXPECT_LT(std::abs(robotLateS), 1e-3) << "robot: the recording's clock is not the devices' epoch";
+    EXPECT_LT(std::abs(armLateS), 1e-3) << "upper arm: the recording's clock is not the devices' epoch";
+    EXPECT_LT(std::abs(shoulderLateS), 1e-3) << "shoulder: the recording's clock is not the devices' epoch";
+    // 1 ms at the handle's peak speed of 0.35 m/s is 0.35 mm: the bound on the
+    // positions themselves (interpolation adds micrometres).
+    EXPECT_LT(aligned, 0.35e-3) << "the recorded positions are not where the handle was";
+    // Controls: the bound sees a clock 10 ms off, and the lag estimate resolves
+    // a 3 ms shift of any stream's time axis.
+    EXPECT_GT(robotRmsM(0.01), 0.35e-3) << "control: a clock 10 ms off must show";
+    auto shifted = [&](double t) { return rig.originalTimeS(t + 0.003); };
+    EXPECT_NEAR(bestShiftS(rec.robot, orig.robot, position, shifted), 0.003, 3e-4) << "control: robot";
+    EXPECT_NEAR(bestShiftS(rec.armAcc, orig.armAcc, armAcc, shifted), 0.003, 3e-4) << "control: upper arm";
+    EXPECT_NEAR(bestShiftS(rec.shoulderMarg, orig.shoulderMarg, shoulderGyr, shifted), 0.003, 3e-4) << "control: shoulder";
     // Nothing lost on a clean link: every stream holds rate × span + 1 samples (counts).
     auto expectAllSamples = [](const char* name, double first, double last, std::size_t n, double rateHz) {
         EXPECT_NEAR(static_cast<double>(n), rateHz * (last - first) + 1, 2.0) << name;
