@@ -215,9 +215,8 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
     std::cout << "record: robot position RMS vs the original at the same time " << aligned * 1e3 << " mm ("
               << robotRmsM(0.01) * 1e3 << " mm with the clock 10 ms off); streams late by: robot " << robotLateS * 1e3
               << " ms, upper arm " << armLateS * 1e3 << " ms, shoulder " << shoulderLateS * 1e3 << " ms\n";
-    {
-        const qsizetype at = r.err.indexOf(QStringLiteral("robot clock:"));
-        if (at >= 0) std::cout << r.err.mid(at, r.err.indexOf(QLatin1Char('\n'), at) - at).toStdString() << '\n';
+    for (const QString& line : r.err.split(QLatin1Char('\n'))) {
+        if (line.contains(QStringLiteral(" clock: "))) std::cout << line.toStdString() << '\n';
     }
     EXPECT_TRUE(r.err.contains(QStringLiteral("robot clock: one-way latency"))) << r.err.toStdString();
     EXPECT_LT(std::abs(robotLateS), 1e-3) << "robot: the recording's clock is not the devices' epoch";
@@ -230,9 +229,10 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
     // a 3 ms shift of any stream's time axis.
     EXPECT_GT(robotRmsM(0.01), 0.35e-3) << "control: a clock 10 ms off must show";
     auto shifted = [&](double t) { return rig.originalTimeS(t + 0.003); };
-    EXPECT_NEAR(bestShiftS(rec.robot, orig.robot, position, shifted), 0.003, 3e-4) << "control: robot";
-    EXPECT_NEAR(bestShiftS(rec.armAcc, orig.armAcc, armAcc, shifted), 0.003, 3e-4) << "control: upper arm";
-    EXPECT_NEAR(bestShiftS(rec.shoulderMarg, orig.shoulderMarg, shoulderGyr, shifted), 0.003, 3e-4) << "control: shoulder";
+    EXPECT_NEAR(bestShiftS(rec.robot, orig.robot, position, shifted) - robotLateS, 0.003, 3e-4) << "control: robot";
+    EXPECT_NEAR(bestShiftS(rec.armAcc, orig.armAcc, armAcc, shifted) - armLateS, 0.003, 3e-4) << "control: upper arm";
+    EXPECT_NEAR(bestShiftS(rec.shoulderMarg, orig.shoulderMarg, shoulderGyr, shifted) - shoulderLateS, 0.003, 3e-4)
+        << "control: shoulder";
     // Nothing lost on a clean link: every stream holds rate × span + 1 samples (counts).
     auto expectAllSamples = [](const char* name, double first, double last, std::size_t n, double rateHz) {
         EXPECT_NEAR(static_cast<double>(n), rateHz * (last - first) + 1, 2.0) << name;

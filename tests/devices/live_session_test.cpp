@@ -93,7 +93,19 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
     // become known during the session (here: the simulation's, on this clock).
     const std::filesystem::path out = dir.filePath(QStringLiteral("session")).toStdString();
     source.start();
-    const double shift = rig.originalTimeS(rig.nowS()) - source.sessionTimeS();  // original time = recorded time + shift
+    // original time = recorded time + shift: the session clock read between two
+    // readings of the rig's less than 50 µs apart (a thread preempted between
+    // them, as on a busy machine, reads again), so the shift is not scheduling.
+    const double shift = [&] {
+        double best = 0, width = 1e300;
+        for (int i = 0; i < 100 && width > 50e-6; ++i) {
+            const double a = rig.nowS();
+            const double session = source.sessionTimeS();
+            const double b = rig.nowS();
+            if (b - a < width) width = b - a, best = rig.originalTimeS(0.5 * (a + b)) - session;
+        }
+        return best;
+    }();
     SessionRecording recording(source, out, original.meta);
     recording.updateMeta(shifted(original.meta, shift));
     const double endOriginalS = original.robot.back().t;
@@ -170,19 +182,18 @@ TEST(LiveSession, EmulatedDevicesRecordTheVirtualPatientThatThenReconstructs) {
         return sum;
     };
     double robotLagS = 0, bestSum = robotRms(0);
-    for (double lag = -0.05; lag <= 0.05; lag += 0.0005) {
+    for (double lag = -0.05; lag <= 0.05; lag += 0.0001) {
         const double sum = robotRms(lag);
         if (sum < bestSum) bestSum = sum, robotLagS = lag;
     }
     std::cout << "robot link lag " << robotLagS * 1e3 << " ms\n";
-    // Left: half the asymmetry of the least delays of the loopback link and of the
-    // simulator's 2 ms tick (it sends a pose at the first tick after its instant).
-    // Measured 1 ms at load 20 (7.5 ms before round trips), 5 ms once under
-    // ctest -j2: the test's own `shift` is one reading of two clocks taken while
-    // the devices start, so its error is scheduling, not the link. The bound is
-    // what a local link can never need; the alignment itself is asserted to
-    // 1 ms on the emulated clock (ClockAlignment.*).
-    EXPECT_LT(std::abs(robotLagS), 0.02);
+    // Left: half the asymmetry of the least delays of the loopback link (the
+    // simulator's 2 ms tick is not in it: a pose carries its sampling instant).
+    // Before, 5-7.5 ms under load came from the rig: the robot's clock starts after
+    // its UDP bind, which a busy machine holds up, and the rig took its offset
+    // before (issue 11; it now reads it off the running clock). Measured 0.0-0.1
+    // ms at load 12-14; issue 11's bound: 1 ms.
+    EXPECT_LT(std::abs(robotLagS), 0.001);
     const double robotErrM = worst(
         [&](const core::RobotSample& s) {
             const auto p = interpolate(original.robot, s.t + shift - robotLagS,

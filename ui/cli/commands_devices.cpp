@@ -167,6 +167,18 @@ QString linkLine(const char* name, const devices::LinkQuality& q, std::uint64_t 
         .arg(q.batteryMilliVolt > 0 ? QStringLiteral(", battery %1 mV").arg(q.batteryMilliVolt, 0, 'f', 0) : QString());
 }
 
+/// How a sensor's clock was put on the session's (what a misaligned stream is diagnosed with).
+QString sensorClockLine(const char* name, const devices::ShimmerDriver& d) {
+    const devices::ClockAligner& a = d.clockAligner();
+    return QStringLiteral("%1 clock: one-way latency %2 ms removed (least round trip %3 ms of %4%5), drift %6 ppm")
+        .arg(QLatin1String(name))
+        .arg(a.oneWayLatencyS() * 1e3, 0, 'f', 2)
+        .arg(a.leastRoundTripS() * 1e3, 0, 'f', 2)
+        .arg(a.roundTrips())
+        .arg(d.stats().rwcClock ? QStringLiteral(", RWC") : QString())
+        .arg(a.driftPpm(), 0, 'f', 0);
+}
+
 int runRecord(const QStringList& args, CliIo& io) {
     QCommandLineParser parser;
     const QCommandLineOption upperArm(QStringLiteral("upper-arm"),
@@ -290,9 +302,11 @@ int runRecord(const QStringList& args, CliIo& io) {
     io.err << "record: " << QString::fromStdString(dir.string()) << ": " << QString::number(session.sessionTimeS(), 'f', 1) << " s\n";
     if (manager.driver(devices::ShimmerRole::UpperArm)) {
         io.err << linkLine("upper arm", manager.quality(devices::ShimmerRole::UpperArm), st.armAcc) << '\n';
+        io.err << sensorClockLine("upper arm", *manager.driver(devices::ShimmerRole::UpperArm)) << '\n';
     }
     if (manager.driver(devices::ShimmerRole::Shoulder)) {
         io.err << linkLine("shoulder", manager.quality(devices::ShimmerRole::Shoulder), st.shoulderMarg) << '\n';
+        io.err << sensorClockLine("shoulder", *manager.driver(devices::ShimmerRole::Shoulder)) << '\n';
     }
     if (manager.robotLink()) {
         const auto q = manager.robotQuality();
