@@ -48,7 +48,7 @@ void ClockAligner::observeRoundTrip(double hostSendS, double deviceReceiveAtMost
     ++m_roundTripCount;
     if (!m_haveAny) return;  // H unknown yet: counted at the next refloor
     const double g = envelope(deviceReceiveAtMostS) - hostSendS;
-    if (!m_haveFloor || g < m_floorS) m_floorS = g, m_haveFloor = true;
+    if (g >= 0 && (!m_haveFloor || g < m_floorS)) m_floorS = g, m_haveFloor = true;
 }
 
 void ClockAligner::observeRoundTripTime(double roundTripS) {
@@ -71,6 +71,10 @@ void ClockAligner::refloor() {
     double floor = 0.0;
     for (const Trip& t : m_trips) {
         const double g = std::isnan(t.deviceS) ? t.sendS : envelope(t.deviceS) - t.sendS;
+        // A bound below zero is no round trip: the request was stamped after it
+        // left, or the device time is not an upper bound. The minimum would take
+        // it (and add latency instead of removing it); it is ignored.
+        if (g < 0) continue;
         if (!have || g < floor) floor = g, have = true;
     }
     m_haveFloor = have;

@@ -25,7 +25,10 @@
 // and the mapping is t_session = H(d) − min g / 2. A bare round-trip time
 // (request → reply on the host, no device time) is such a bound too. Minima
 // are robust to load: a busy host or device only lengthens delays, and the
-// filter keeps the trips that were not held up. Without any round trip the
+// filter keeps the trips that were not held up. It is not robust to the
+// opposite error — a request stamped after it left, which shortens the trip —
+// so a bound below zero, which only such an error gives, is ignored, and the
+// links stamp a request before writing it (issue 11). Without any round trip the
 // mapping stays H(d) (the latency absorbed, as before).
 //
 // Sensors and the robot each get one aligner against the same session clock,

@@ -60,7 +60,10 @@ void RobotSimulator::listen() {
                                  m_socket.errorString().toStdString());
     }
     m_clock.start();
-    if (!m_emulatedClock) m_tick.start(2);
+    // 1 ms: a pose leaves at the first tick after its instant, a constant phase
+    // of up to one tick that only the down link has (half of it would show as
+    // mapping error, issue 11).
+    if (!m_emulatedClock) m_tick.start(1);
 }
 
 void RobotSimulator::close() {

@@ -242,8 +242,12 @@ void ShimmerDriver::sendNext() {
     if (!c.bytes.empty() && c.bytes[0] == op::kSetCrc) m_decoder.setCrcBytes(c.bytes[1]);  // its own ACK carries the CRC
     m_inFlight = true;
     ++c.attempts;
-    writeBytes(c.bytes);
+    // Stamped before the bytes leave: a round trip timed from after the write
+    // (the flush, the capture file, a preemption by the woken reader on a busy
+    // machine) came out short, even negative, and the least round trip took it
+    // (the upper arm 3.6 ms late with both cores busy, issue 11).
     c.sentAtS = nowS();
+    writeBytes(c.bytes);
     m_commandTimer.start(m_config.commandTimeoutMs);
 }
 

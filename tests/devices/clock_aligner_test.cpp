@@ -134,6 +134,37 @@ TEST(ClockAligner, RoundTripsRemoveTheLeastLatencyOfTheLink) {
     EXPECT_EQ(without.oneWayLatencyS(), 0.0);
 }
 
+// A host preempted between writing a request and stamping it (the woken reader
+// takes the core: the usual case on a busy machine) stamps it late; on a
+// loopback link of 0.1 ms each way a stamp 5 ms late makes a "round trip" of
+// −4.8 ms, which the least-round-trip filter would take and add instead of
+// remove (issue 11: the upper arm 3.6 ms late). Such impossible trips are ignored.
+TEST(ClockAligner, ARequestStampedAfterItLeftDoesNotMoveTheMapping) {
+    std::mt19937_64 rng(11);
+    std::exponential_distribution<double> jitter(1.0 / 0.002);
+    std::uniform_real_distribution<double> late(0.001, 0.010);
+    const double d0 = 40.0, upMin = 0.0001, downMin = 0.0001;
+    ClockAligner a;
+    double worst = 0;
+    int stampedLate = 0;
+    for (int k = 0; k < 30 * 100; ++k) {
+        const double t = k / 100.0;
+        a.observe(t + d0, t + downMin + jitter(rng));
+        if (k % 2 == 1) {  // a ping every 20 ms, 1 in 25 stamped after a preemption
+            const double s = t + 0.001;
+            const double r = s + upMin + jitter(rng);
+            const bool wrong = k % 50 == 1;
+            stampedLate += wrong ? 1 : 0;
+            a.observeRoundTrip(wrong ? s + late(rng) : s, r + d0);
+        }
+        if (t > 5.0) worst = std::max(worst, std::abs(a.toSession(t + d0) - t));
+    }
+    EXPECT_EQ(stampedLate, 60);
+    EXPECT_LT(worst, 0.2e-3);
+    EXPECT_GE(a.leastRoundTripS(), 0.0);
+    EXPECT_NEAR(a.oneWayLatencyS(), downMin, 0.1e-3);
+}
+
 TEST(ClockAligner, AnAsymmetryOfTheLeastLatenciesMovesTheMappingByHalfOfIt) {
     // Up 10 ms, down 30 ms, no jitter: round trips see 40 ms and assume 20 each way,
     // so the mapping is 10 ms late (half of 30 − 10), the documented limit.
