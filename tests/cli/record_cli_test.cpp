@@ -235,12 +235,22 @@ TEST(RecordCli, records_emulated_devices_and_the_recording_analyses_like_the_ori
     EXPECT_NEAR(bestShiftS(rec.armAcc, orig.armAcc, armAcc, shifted) - armLateS, 0.003, 3e-4) << "control: upper arm";
     EXPECT_NEAR(bestShiftS(rec.shoulderMarg, orig.shoulderMarg, shoulderGyr, shifted) - shoulderLateS, 0.003, 3e-4)
         << "control: shoulder";
-    // Nothing lost on a clean link: every stream holds rate × span + 1 samples (counts).
-    auto expectAllSamples = [](const char* name, double first, double last, std::size_t n, double rateHz) {
-        EXPECT_NEAR(static_cast<double>(n), rateHz * (last - first) + 1, 2.0) << name;
+    // Nothing lost on a clean link: the links' own sequence counts say so, and
+    // from 2 s on every stream holds rate × span + 1 samples. Not from the first
+    // sample: until a link's aligner has its round trips the first samples of a
+    // busy start are stamped up to that start's delay late (the robot's span came
+    // out 27-40 ms short in 3 of 20 runs with both cores saturated).
+    EXPECT_TRUE(r.err.contains(QStringLiteral(" 0.00 % lost, 0 link losses"))) << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains(QStringLiteral("record: dropped"))) << r.err.toStdString();
+    auto expectAllSamples = [](const char* name, const auto& samples, double rateHz) {
+        const double from = samples.front().t + 2.0;
+        const auto first = std::find_if(samples.begin(), samples.end(), [&](const auto& x) { return x.t >= from; });
+        ASSERT_NE(first, samples.end()) << name;
+        const auto n = static_cast<double>(std::distance(first, samples.end()));
+        EXPECT_NEAR(n, rateHz * (samples.back().t - first->t) + 1, 2.0) << name;
     };
-    expectAllSamples("robot", rec.robot.front().t, rec.robot.back().t, rec.robot.size(), 100.0);
-    expectAllSamples("shoulder", rec.shoulderMarg.front().t, rec.shoulderMarg.back().t, rec.shoulderMarg.size(), 102.4);
+    expectAllSamples("robot", rec.robot, 100.0);
+    expectAllSamples("shoulder", rec.shoulderMarg, 102.4);
     EXPECT_GT(rec.robot.back().t, durationS - 0.5);
 
     // The recording's analysis agrees with the original's (measured: ≤ 0.006 rad per joint).
