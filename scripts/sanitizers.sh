@@ -21,6 +21,19 @@ jobs=${JOBS:-2}
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 
+# The services the tests need, as scripts/test.sh starts them (a throw-away
+# PostgreSQL server: the database code runs instrumented on both engines).
+cleanups=()
+armrehab_on_exit() { cleanups+=("$1"); }
+run_cleanups() { for c in "${cleanups[@]}"; do eval "$c" || true; done; }
+trap run_cleanups EXIT
+shopt -s nullglob
+for hook in scripts/test.d/pre-*.sh; do
+  echo "sanitizers.sh: $hook"
+  # shellcheck source=/dev/null
+  source "$hook"
+done
+
 # The same settings as the asan test preset (CMakePresets.json), but ctest is
 # run on the folder so that LEAKS=1 can change them.
 export LIBGL_ALWAYS_SOFTWARE=1

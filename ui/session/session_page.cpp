@@ -162,7 +162,15 @@ SessionPage::SessionPage(SessionRunner& runner, QWidget* parent) : QWidget(paren
     });
     retranslate();
     onPhase(m_runner.phase());
-    // The side panel as wide as its fields want; the live area takes the rest.
+    connect(m_split, &QSplitter::splitterMoved, this, [this] { m_panelMoved = true; });
+    fitPanel();
+}
+
+void SessionPage::fitPanel() {
+    // The side panel as wide as its fields want (again after a change of
+    // language: "Paciente virtual (simulación)" is longer than its English),
+    // the live area takes the rest; never against the therapist's own drag.
+    if (m_panelMoved) return;
     m_split->setSizes({std::max(m_panel->minimumWidth(), m_panel->widget()->sizeHint().width() +
                                                              m_panel->verticalScrollBar()->sizeHint().width()),
                        100000});
@@ -666,6 +674,7 @@ void SessionPage::retranslate() {
     if (m_panel != nullptr && m_panel->widget() != nullptr) {
         m_panel->setMinimumWidth(m_panel->widget()->minimumSizeHint().width() +
                                  m_panel->verticalScrollBar()->sizeHint().width());
+        fitPanel();
     }
 }
 

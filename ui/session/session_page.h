@@ -80,6 +80,7 @@ protected:
     void changeEvent(QEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void fitRows();
+    void fitPanel();
 
 private:
     void buildSetup();
@@ -105,6 +106,7 @@ private:
     QSplitter* m_rows = nullptr;        // (side panel | body) over the charts
     QWidget* m_chartsArea = nullptr;    // the live charts (setLiveCharts)
     bool m_rowsMoved = false;           // the therapist dragged the charts' splitter
+    bool m_panelMoved = false;          // the therapist dragged the side panel's splitter
     QSplitter* m_split = nullptr;       // side panel | body
     QScrollArea* m_panel = nullptr;     // the side panel (scrolls when taller than the page)
     QStackedWidget* m_stack = nullptr;  // setup | session, in the side panel

@@ -127,9 +127,16 @@ void TrialSummaryWidget::retranslate() {
     m_rom->setHorizontalHeaderLabels({tr("Joint"), tr("Range of motion (°)"), tr("Min … max (°)")});
     // The range of each joint per movement, all five: a therapist compares
     // movements towards different targets joint by joint.
-    m_movements->setHorizontalHeaderLabels({tr("Movement"), tr("Target"), tr("Duration (s)"),
-                                            tr("Shoulder moved (cm)"), tr("Abduction ROM (°)"), tr("Flexion ROM (°)"),
-                                            tr("Rotation ROM (°)"), tr("Elbow ROM (°)"), tr("Pronation ROM (°)")});
+    // Nine columns beside the side panel: each header on two lines, the words
+    // over their unit (the Spanish ones are a third longer than the English).
+    QStringList heads{tr("Movement"),          tr("Target"),          tr("Duration (s)"),
+                      tr("Shoulder moved (cm)"), tr("Abduction ROM (°)"), tr("Flexion ROM (°)"),
+                      tr("Rotation ROM (°)"),  tr("Elbow ROM (°)"),     tr("Pronation ROM (°)")};
+    for (QString& h : heads) {
+        const qsizetype unit = h.lastIndexOf(QStringLiteral(" ("));
+        if (unit > 0) h[unit] = QLatin1Char('\n');
+    }
+    m_movements->setHorizontalHeaderLabels(heads);
     if (!m_problem.isEmpty()) {
         m_headline->setText(tr("No results for this trial: %1").arg(m_problem));
         m_rom->clearContents();
