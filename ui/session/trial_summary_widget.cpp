@@ -127,14 +127,27 @@ void TrialSummaryWidget::retranslate() {
     m_rom->setHorizontalHeaderLabels({tr("Joint"), tr("Range of motion (°)"), tr("Min … max (°)")});
     // The range of each joint per movement, all five: a therapist compares
     // movements towards different targets joint by joint.
-    // Nine columns beside the side panel: each header on two lines, the words
-    // over their unit (the Spanish ones are a third longer than the English).
+    // Nine columns beside the side panel: each header wrapped at word breaks
+    // into lines of at most 14 characters (the Spanish ones are a third longer
+    // than the English: "Desplazamiento / del hombro / (cm)").
     QStringList heads{tr("Movement"),          tr("Target"),          tr("Duration (s)"),
                       tr("Shoulder moved (cm)"), tr("Abduction ROM (°)"), tr("Flexion ROM (°)"),
                       tr("Rotation ROM (°)"),  tr("Elbow ROM (°)"),     tr("Pronation ROM (°)")};
     for (QString& h : heads) {
-        const qsizetype unit = h.lastIndexOf(QStringLiteral(" ("));
-        if (unit > 0) h[unit] = QLatin1Char('\n');
+        QString wrapped;
+        qsizetype line = 0;
+        for (const QString& word : h.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+            if (line > 0 && line + 1 + word.size() > 14) {
+                wrapped += QLatin1Char('\n');
+                line = 0;
+            } else if (line > 0) {
+                wrapped += QLatin1Char(' ');
+                ++line;
+            }
+            wrapped += word;
+            line += word.size();
+        }
+        h = wrapped;
     }
     m_movements->setHorizontalHeaderLabels(heads);
     if (!m_problem.isEmpty()) {
