@@ -8,8 +8,8 @@
 // by the same factor, so the same physics takes 6 s of wall time.
 //
 // What is asserted is the schedule, by counts: when the unit returns the
-// driver is still on the short fixed period (not the back-off), and the first
-// attempt after the return is the one that succeeds. The delay itself (one
+// driver is still on the short fixed period (not the back-off), and stays on
+// it until the unit streams again. The delay itself (one
 // period at most, plus the reopen's handshake: ≈ 0.1–0.3 s idle) is printed,
 // not bounded: on a starved machine the handshake's round trips stretch with
 // the load (and 5× with the fast emulator), which says nothing about the
@@ -86,9 +86,15 @@ TEST_P(Reconnect, SamplesFlowAgainWithinHalfASecondOfTheUnitsReturn) {
     ASSERT_GT(scheduledAtReturn, 0);
     EXPECT_EQ(scheduledMs[static_cast<std::size_t>(scheduledAtReturn) - 1], config.sessionRetryMs)
         << "the retry pending at the unit's return was not on the fixed period";
-    // …and that attempt is the one that succeeded: no retry scheduled after the return.
-    EXPECT_EQ(scheduledMs.size(), static_cast<std::size_t>(scheduledAtReturn))
-        << "attempts failed after the unit was back";
+    // …and so was every retry until the unit streamed again. The first attempt
+    // after the return usually succeeds; on a starved machine its handshake can
+    // time out (seen once in ten loaded runs: one retry more, samples 0.26 s
+    // after the return), which the short period absorbs.
+    for (std::size_t i = static_cast<std::size_t>(scheduledAtReturn); i < scheduledMs.size(); ++i)
+        EXPECT_EQ(scheduledMs[i], config.sessionRetryMs) << "retry " << i << " after the unit was back";
+    if (scheduledMs.size() > static_cast<std::size_t>(scheduledAtReturn))
+        std::cout << "retries after the unit was back: " << scheduledMs.size() - static_cast<std::size_t>(scheduledAtReturn)
+                  << " (last error: " << driver.lastError().toStdString() << ")\n";
     EXPECT_EQ(driver.stats().reconnects, 1u);
     // The samples missed are the outage and the resumption, counted as lost (the RTC kept running).
     EXPECT_GE(first->lostBefore, static_cast<std::uint64_t>(o.seconds * 102.4) - 2);
