@@ -37,10 +37,13 @@ done
 # The same settings as the asan test preset (CMakePresets.json), but ctest is
 # run on the folder so that LEAKS=1 can change them.
 export LIBGL_ALWAYS_SOFTWARE=1
-export ASAN_OPTIONS="detect_leaks=${LEAKS:-0}:detect_odr_violation=0:strict_string_checks=1:check_initialization_order=1"
+export ASAN_OPTIONS="detect_leaks=${LEAKS:-0}:detect_odr_violation=0:strict_string_checks=1:check_initialization_order=1:suppressions=$PWD/scripts/asan.supp"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Instrumented code runs 10-50x slower: the tests' hang detectors (tests/common/wait_for.h) wait longer.
 export ARMREHAB_TEST_TIMEOUT_SCALE=${ARMREHAB_TEST_TIMEOUT_SCALE:-10}
+# QtTest's own per-function watchdog (300 s by default): the virtual patient's
+# simulation alone took 444 s in ui.main_window_offscreen under ASan.
+export QTEST_FUNCTION_TIMEOUT=${QTEST_FUNCTION_TIMEOUT:-3600000}
 log=build/asan/sanitizers-last.log
 status=0
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build/asan --output-on-failure --no-tests=error --timeout 1800 -j"$jobs" "$@" 2>&1 | tee "$log" || status=$?
