@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/analysis/movement_analysis.h"
 
+#include "core/analysis/range_arithmetic.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,36 +10,11 @@
 namespace armrehab::core {
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0.0;
-    const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-    return v[k];
-}
-
-std::array<JointRange, kArmDof> emptyRanges() {
-    std::array<JointRange, kArmDof> r{};
-    for (auto& j : r) {
-        j.minRad = std::numeric_limits<double>::infinity();
-        j.maxRad = -std::numeric_limits<double>::infinity();
-    }
-    return r;
-}
-
-void include(std::array<JointRange, kArmDof>& ranges, const JointVector& q) {
-    for (int i = 0; i < kArmDof; ++i) {
-        auto& r = ranges[static_cast<std::size_t>(i)];
-        r.minRad = std::min(r.minRad, q[i]);
-        r.maxRad = std::max(r.maxRad, q[i]);
-    }
-}
+using analysis_detail::emptyRanges;
+using analysis_detail::finalize;
+using analysis_detail::include;
+using analysis_detail::median;
+using analysis_detail::percentile;
 
 /// Joint angles after a centred running median over kRomMedianSamples valid
 /// samples (fewer at the ends, never fewer than what is there): the values
@@ -63,12 +40,6 @@ std::vector<JointVector> robustJoints(std::span<const ArmTrackPoint> track) {
         }
     }
     return out;
-}
-
-void finalize(std::array<JointRange, kArmDof>& ranges) {
-    for (auto& r : ranges) {
-        if (!std::isfinite(r.minRad)) r.minRad = r.maxRad = std::numeric_limits<double>::quiet_NaN();
-    }
 }
 
 }  // namespace

@@ -40,24 +40,30 @@ struct Bracket {
     bool valid = false;
 };
 
+/// The bracket of t (inside [times.front(), times.back()]) whose lower end is
+/// `lo` (the last index with times[lo] ≤ t): valid when its span is ≤ maxGapS.
+Bracket bracketFrom(std::span<const double> times, std::size_t lo, double t, double maxGapS) {
+    Bracket b;
+    b.lo = lo;
+    b.hi = std::min(lo + 1, times.size() - 1);
+    const double span = times[b.hi] - times[b.lo];
+    if (b.hi == b.lo || span <= 0.0) {
+        b.valid = true;
+        return b;
+    }
+    b.alpha = (t - times[b.lo]) / span;
+    b.valid = span <= maxGapS;
+    return b;
+}
+
 /// Monotone cursor over a sorted time vector (queries in increasing t).
 class Cursor {
 public:
     explicit Cursor(std::span<const double> times) : m_t(times) {}
     Bracket at(double t, double maxGapS) {
-        Bracket b;
-        if (m_t.empty() || t < m_t.front() || t > m_t.back()) return b;
+        if (m_t.empty() || t < m_t.front() || t > m_t.back()) return {};
         while (m_i + 1 < m_t.size() && m_t[m_i + 1] <= t) ++m_i;
-        b.lo = m_i;
-        b.hi = std::min(m_i + 1, m_t.size() - 1);
-        const double span = m_t[b.hi] - m_t[b.lo];
-        if (b.hi == b.lo || span <= 0.0) {
-            b.valid = true;
-            return b;
-        }
-        b.alpha = (t - m_t[b.lo]) / span;
-        b.valid = span <= maxGapS;
-        return b;
+        return bracketFrom(m_t, m_i, t, maxGapS);
     }
 
 private:
@@ -978,18 +984,9 @@ namespace {
 
 /// Where t falls in `times` (sorted), as Cursor::at gives it, by bisection.
 Bracket bracketAt(std::span<const double> times, double t, double maxGapS) {
-    Bracket b;
-    if (times.empty() || t < times.front() || t > times.back()) return b;
-    b.lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
-    b.hi = std::min(b.lo + 1, times.size() - 1);
-    const double span = times[b.hi] - times[b.lo];
-    if (b.hi == b.lo || span <= 0.0) {
-        b.valid = true;
-        return b;
-    }
-    b.alpha = (t - times[b.lo]) / span;
-    b.valid = span <= maxGapS;
-    return b;
+    if (times.empty() || t < times.front() || t > times.back()) return {};
+    const auto lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    return bracketFrom(times, lo, t, maxGapS);
 }
 
 /// First index of `times` (sorted) whose time is greater than t.
