@@ -247,7 +247,14 @@ void expectSound(const Figures& f) {
     EXPECT_GE(f.robotLost + 2, f.robotDropped);
     // Memory flat after warm-up: what grows is bounded buffers only (aligner windows,
     // the emulators' capped histories, the robot simulator's last 200k sequence times).
+    // Not under AddressSanitizer: its quarantine holds every freed block until
+    // 256 MB are held (RSS rose 82 MB in 16 s, then stayed flat), which says
+    // nothing about the program's own memory; the sanitizer checks the accesses.
+#if defined(__SANITIZE_ADDRESS__)
+    std::cout << "  (RSS bound not checked under AddressSanitizer)\n";
+#else
     EXPECT_LT(f.rssMaxKiB - f.rssWarmKiB, 16 * 1024) << "resident memory grew after warm-up";
+#endif
     EXPECT_GT(f.reconstructed, 1000u);
     EXPECT_GT(f.firstLoopRmseRad, 0.0);
     EXPECT_LT(f.firstLoopRmseRad, 0.01);  // the live session test's bound (measured 0.002)
