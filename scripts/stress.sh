@@ -57,16 +57,14 @@ for ((run = 1; run <= runs; ++run)); do
   set -e
   wall=$(( $(date +%s) - start ))
   line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -n 1 || true)
-  # Skipped tests (a missing dependency is never green); disabled ones
-  # (DISABLED_ figures printed by hand) are not skips.
-  skips=$(awk '/The following tests did not run:/ {list = 1; next}
-               list && /^[[:space:]]+[0-9]+ - .*\(Skipped\)[[:space:]]*$/ {n++; next}
-               list && !/^[[:space:]]+[0-9]+ - / {list = 0}
-               END {print n + 0}' "$log")
+  # Skipped tests (a missing dependency is never green), by test.sh's own
+  # check; disabled ones (DISABLED_ figures printed by hand) are not skips.
+  skips=0
+  if ! ARMREHAB_CTEST_LOG=$log bash scripts/test.d/post-skips.sh >/dev/null 2>&1; then skips=1; fi
   failed=$(sed -n '/The following tests FAILED/,$p' "$log" | grep -E '^\s+[0-9]+ - ' | sed -E 's/^\s+[0-9]+ - //' | tr '\n' ';' || true)
   load=$(cut -d' ' -f1-3 /proc/loadavg)
   if [[ $rc -ne 0 || $skips -gt 0 ]]; then failedRuns=$((failedRuns + 1)); fi
-  echo "run $run: rc=$rc, ${line:-no ctest summary}, skipped $skips, ${wall} s, load $load${failed:+, failed: $failed}" | tee -a "$summary"
+  echo "run $run: rc=$rc, ${line:-no ctest summary}, skipped: $( ((skips)) && echo yes || echo none), ${wall} s, load $load${failed:+, failed: $failed}" | tee -a "$summary"
 done
 echo "stress.sh: $((runs - failedRuns)) of $runs runs passed with $hogs busy loops" | tee -a "$summary"
 [[ $failedRuns -eq 0 ]]
