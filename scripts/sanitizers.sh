@@ -23,16 +23,8 @@ cmake --build --preset asan -j"$jobs"
 
 # The services the tests need, as scripts/test.sh starts them (a throw-away
 # PostgreSQL server: the database code runs instrumented on both engines).
-cleanups=()
-armrehab_on_exit() { cleanups+=("$1"); }
-run_cleanups() { for c in "${cleanups[@]}"; do eval "$c" || true; done; }
-trap run_cleanups EXIT
-shopt -s nullglob
-for hook in scripts/test.d/pre-*.sh; do
-  echo "sanitizers.sh: $hook"
-  # shellcheck source=/dev/null
-  source "$hook"
-done
+source scripts/lib/test_services.sh
+armrehab_start_services sanitizers.sh
 
 # The same settings as the asan test preset (CMakePresets.json), but ctest is
 # run on the folder so that LEAKS=1 can change them.

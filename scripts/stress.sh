@@ -23,19 +23,14 @@ if [[ ! -f build/dev/CMakeCache.txt ]]; then
 fi
 cmake --build --preset dev
 
-cleanups=()
-armrehab_on_exit() { cleanups+=("$1"); }
+source scripts/lib/test_services.sh
+armrehab_start_services stress.sh
+
+# The busy loops stop first on exit (registered after the services, but the
+# services' clean-up does not need the cores).
 hog_pids=()
 stop_hogs() { for p in "${hog_pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
-run_cleanups() { stop_hogs; for c in "${cleanups[@]}"; do eval "$c" || true; done; }
-trap run_cleanups EXIT
-shopt -s nullglob
-for hook in scripts/test.d/pre-*.sh; do
-  echo "stress.sh: $hook"
-  # shellcheck source=/dev/null
-  source "$hook"
-done
-
+armrehab_cleanups=("stop_hogs" "${armrehab_cleanups[@]}")
 for ((i = 0; i < hogs; ++i)); do
   ( while :; do :; done ) &
   hog_pids+=("$!")

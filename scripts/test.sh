@@ -17,18 +17,10 @@ echo "test.sh: build took $(( $(date +%s) - start )) s"
 
 # Services and extra builds the tests need (scripts/test.d/pre-*.sh: e.g. a
 # local PostgreSQL server), and checks that run after ctest (post-*.sh: e.g.
-# bounded fuzzing). Each hook is sourced, so it can export variables and
-# register clean-up with `armrehab_on_exit`.
-cleanups=()
-armrehab_on_exit() { cleanups+=("$1"); }
-run_cleanups() { for c in "${cleanups[@]}"; do eval "$c" || true; done; }
-trap run_cleanups EXIT
-shopt -s nullglob
-for hook in scripts/test.d/pre-*.sh; do
-  echo "test.sh: $hook"
-  # shellcheck source=/dev/null
-  source "$hook"
-done
+# bounded fuzzing). Each pre- hook is sourced, so it can export variables and
+# register clean-up with `armrehab_on_exit` (scripts/lib/test_services.sh).
+source scripts/lib/test_services.sh
+armrehab_start_services test.sh
 
 export LIBGL_ALWAYS_SOFTWARE=1
 start=$(date +%s)
@@ -39,17 +31,7 @@ set -e
 echo "test.sh: tests took $(( $(date +%s) - start )) s"
 
 if [[ $rc -eq 0 && $# -eq 0 ]]; then
-  for hook in scripts/test.d/post-*.sh; do
-    echo "test.sh: $hook"
-    set +e
-    ( source "$hook" )
-    hook_rc=$?
-    set -e
-    if [[ $hook_rc -ne 0 ]]; then
-      echo "test.sh: $hook failed (exit $hook_rc)"
-      rc=$hook_rc
-    fi
-  done
+  armrehab_run_post_hooks test.sh || rc=$?
 fi
 # One closing line for whoever reads the log: ctest's own summary scrolls away
 # under the hooks' output.

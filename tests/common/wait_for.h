@@ -27,8 +27,14 @@ inline double timeoutScale() {
     return f >= 1.0 ? f : 1.0;
 }
 
+/// `timeoutMs` stretched by timeoutScale(): for waits that go through Qt's own
+/// helpers (QTRY_VERIFY_WITH_TIMEOUT, QTest::qWaitFor) instead of waitFor().
+inline int scaledTimeoutMs(int timeoutMs) {
+    return static_cast<int>(std::min(2.0e9, timeoutMs * timeoutScale()));
+}
+
 inline bool waitFor(const std::function<bool()>& done, int timeoutMs, int pollMs = 0) {
-    timeoutMs = static_cast<int>(std::min(2.0e9, timeoutMs * timeoutScale()));
+    timeoutMs = scaledTimeoutMs(timeoutMs);
     QElapsedTimer t;
     t.start();
     while (!done()) {

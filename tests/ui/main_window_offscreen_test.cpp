@@ -2,6 +2,7 @@
 // The main window under QT_QPA_PLATFORM=offscreen: no OpenGL, so the 3D view
 // must be replaced by its fallback, and everything must open and close cleanly.
 #include "qtest_main.h"
+#include "../common/wait_for.h"
 
 #include "core/session/session_io.h"
 #include "core/simulation/virtual_patient.h"
@@ -37,6 +38,8 @@
 
 using namespace armrehab;
 using armrehab::ui::SettingsValues;
+// Every wait below stretches under the sanitizers (ARMREHAB_TEST_TIMEOUT_SCALE).
+using armrehab::test::scaledTimeoutMs;
 
 namespace {
 
@@ -232,9 +235,9 @@ private slots:
         QVERIFY(player->isPlaying());
         player->setSpeed(4.0);
         // Simulating the session takes a few seconds in a Debug build.
-        QTRY_VERIFY_WITH_TIMEOUT(player->framesEmitted() > 20, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(player->framesEmitted() > 20, scaledTimeoutMs(60000));
         const ui::ArmFrame first = player->lastFrame();
-        QTRY_VERIFY_WITH_TIMEOUT(player->lastFrame().tS > first.tS + 1.0, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(player->lastFrame().tS > first.tS + 1.0, scaledTimeoutMs(20000));
         // What the window shows from now on, frame by frame, against the virtual
         // patient's truth at each frame's time (the demo replays its session's
         // own times; simulating its scenario again gives the same truth).
@@ -244,7 +247,7 @@ private slots:
         });
         const core::sim::SimulationOutput sim = core::sim::simulate(player->scenario());
         // (Counts of frames: the calibration phases replay at 100×, the exercise at 4×.)
-        QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 80, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 80, scaledTimeoutMs(60000));
         const ArmErrors e = armErrors(shown, sim, 0.0);
         qInfo("demo: %zu frames, shown arm vs truth RMS: shoulder %.1f mm, elbow %.1f mm, wrist %.1f mm", e.frames,
               e.shoulder * 1e3, e.elbow * 1e3, e.wrist * 1e3);
@@ -311,20 +314,20 @@ private slots:
                 if (f.valid) shown.push_back(readShown(f, window));
             });
             auto* status = window.findChild<QLabel*>(QStringLiteral("statusLive"));
-            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("Live session")), 5000);
+            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("Live session")), scaledTimeoutMs(5000));
             // Frames start once the reference pose (6.5 s of the session) is over.
-            QTRY_VERIFY_WITH_TIMEOUT(live->framesEmitted() > 25, 30000);
-            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("elbow")), 5000);
+            QTRY_VERIFY_WITH_TIMEOUT(live->framesEmitted() > 25, scaledTimeoutMs(30000));
+            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("elbow")), scaledTimeoutMs(5000));
             // Link quality per device reaches the status bar from the device thread.
             auto* links = window.findChild<QLabel*>(QStringLiteral("statusLinks"));
             QVERIFY(links != nullptr);
-            QTRY_VERIFY_WITH_TIMEOUT(links->text().count(QStringLiteral("streaming")) == 3, 20000);
+            QTRY_VERIFY_WITH_TIMEOUT(links->text().count(QStringLiteral("streaming")) == 3, scaledTimeoutMs(20000));
             QVERIFY2(links->text().contains(QStringLiteral("Upper arm")) && links->text().contains(QStringLiteral("Robot")),
                      qPrintable(links->text()));
             QVERIFY2(status->text().contains(QStringLiteral("Live session")), qPrintable(status->text()));
             // Until the devices have played the whole session (their time, not the wall's).
             const double endS = sim.session.robot.back().t;
-            QTRY_VERIFY_WITH_TIMEOUT(rig.originalTimeS(rig.nowS()) > endS + 0.3, 60000);
+            QTRY_VERIFY_WITH_TIMEOUT(rig.originalTimeS(rig.nowS()) > endS + 0.3, scaledTimeoutMs(60000));
             QVERIFY(shown.size() > 100);
             // The handle is the robot's own position at the frame's time: the residual
             // of the test's clock reading is the shift that puts it where the original

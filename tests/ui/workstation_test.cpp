@@ -11,6 +11,7 @@
 // Spanish under the build's screenshots/.
 
 #include "qtest_main.h"
+#include "../common/wait_for.h"
 #include "widget_test_support.h"
 
 #include "db/database.h"
@@ -52,6 +53,8 @@
 
 using namespace armrehab;
 using armrehab::ui::SessionPhase;
+// Every wait below stretches under the sanitizers (ARMREHAB_TEST_TIMEOUT_SCALE).
+using armrehab::test::scaledTimeoutMs;
 
 namespace {
 
@@ -283,7 +286,7 @@ private slots:
                  qPrintable(runner->lastProblem()));
         const auto waitFor = [&](SessionPhase phase) {
             return QTest::qWaitFor([&] { return runner->phase() == phase || runner->phase() == SessionPhase::Failed; },
-                                   300000) &&
+                                   scaledTimeoutMs(300000)) &&
                    runner->phase() == phase;
         };
         // The calibration wizard opens on the session page; the therapist goes
@@ -300,7 +303,7 @@ private slots:
                                  : id == int(ui::calibration::WizardStep::Placement)    ? 4.5
                                                                                         : 0.0;
             QVERIFY2(QTest::qWaitFor([&] { return wizard->currentPage()->isComplete() &&
-                                                  runner->progress().sessionTimeS >= t0 + dwell; }, 120000),
+                                                  runner->progress().sessionTimeS >= t0 + dwell; }, scaledTimeoutMs(120000)),
                      qPrintable(runner->calibration()->blockingReason()));
             if (step == 2) shoot(wizard, QStringLiteral("session-calibration-wizard-magnetometer"));
             wizard->next();
@@ -342,6 +345,12 @@ private slots:
                              QLocale().toString(j.rangeRad * 180.0 / M_PI, 'f', 1));
                 }
             }
+            // On the smallest screen (the window is 1366 × 700) the therapist
+            // sees at least five whole movements without scrolling (it was two).
+            QCOMPARE(window.height(), kSmallScreenClientHeight);
+            QVERIFY(table->rowCount() >= 5 && table->isVisible());
+            const int wholeRows = table->viewport()->height() / table->rowHeight(0);
+            QVERIFY2(wholeRows >= 5, qPrintable(QStringLiteral("%1 whole rows shown").arg(wholeRows)));
             shoot(&window, QStringLiteral("session-summary-trial%1").arg(trial));
             page->nextTrialAction()->trigger();
         }
@@ -396,7 +405,7 @@ private slots:
         QCOMPARE(file.read(5), QByteArray("%PDF-"));
         QProcess text;
         text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-        QVERIFY2(text.waitForFinished(60000), "pdftotext (poppler-utils) is needed");
+        QVERIFY2(text.waitForFinished(scaledTimeoutMs(60000)), "pdftotext (poppler-utils) is needed");
         const QString body = QString::fromUtf8(text.readAllStandardOutput());
         QVERIFY2(body.contains(QStringLiteral("Muñoz")) && body.contains(QStringLiteral("HC-2026-0042")),
                  qPrintable(body.left(600)));

@@ -126,8 +126,12 @@ QSize CompensationMapWidget::sizeHint() const {
 }
 
 QSize CompensationMapWidget::minimumSizeHint() const {
+    // discRect()'s title, caption and label margins take 9.4 lines: at its
+    // smallest the disc keeps 5.6 lines (about 95 px at 17 px a line), still
+    // large enough to tell its sectors apart, so that a small screen's trial
+    // summary can give the movements table the height.
     const QFontMetrics fm(font());
-    return {fm.height() * 16, fm.height() * 20};
+    return {fm.height() * 16, fm.height() * 15};
 }
 
 void CompensationMapWidget::changeEvent(QEvent* event) {

@@ -150,6 +150,14 @@ void TrialSummaryWidget::retranslate() {
         h = wrapped;
     }
     m_movements->setHorizontalHeaderLabels(heads);
+    // However small the screen (a maximised window on 1366 × 768), the table
+    // of movements shows this many whole rows beside the ROM table and the
+    // map, which give way first; the rest scrolls. The header's height
+    // follows the wrapped labels, so this is set again with each language.
+    constexpr int kMovementRowsAlwaysShown = 5;
+    m_movements->setMinimumHeight(m_movements->horizontalHeader()->sizeHint().height() +
+                                  kMovementRowsAlwaysShown * m_movements->verticalHeader()->defaultSectionSize() +
+                                  2 * m_movements->frameWidth());
     if (!m_problem.isEmpty()) {
         m_headline->setText(tr("No results for this trial: %1").arg(m_problem));
         m_rom->clearContents();
