@@ -1501,14 +1501,6 @@ Log in to see patients and run sessions.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 patients</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 of %2 patients</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>No patient matches the filter.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1558,6 +1550,14 @@ Log in to see patients and run sessions.</source>
     </message>
     <message>
         <source>%1 is active again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients shown: %1 of %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1504,14 +1504,6 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
             <translation>Crear el primer paciente</translation>
         </message>
         <message>
-            <source>%1 patients</source>
-            <translation>%1 pacientes</translation>
-        </message>
-        <message>
-            <source>%1 of %2 patients</source>
-            <translation>%1 de %2 pacientes</translation>
-        </message>
-        <message>
             <source>No patient matches the filter.</source>
             <translation>Ningún paciente cumple el filtro.</translation>
         </message>
@@ -1562,6 +1554,14 @@ Inicie sesión para ver pacientes y realizar sesiones.</translation>
         <message>
             <source>%1 is active again.</source>
             <translation>%1 vuelve a estar activo.</translation>
+        </message>
+        <message>
+            <source>Patients: %1</source>
+            <translation>Pacientes: %1</translation>
+        </message>
+        <message>
+            <source>Patients shown: %1 of %2</source>
+            <translation>Pacientes mostrados: %1 de %2</translation>
         </message>
     </context>
     <context>

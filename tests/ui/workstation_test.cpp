@@ -41,6 +41,12 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QFile>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QStackedWidget>
+#include <QChart>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QSet>
 #include <QSettings>
 #include <QTabWidget>
@@ -256,6 +262,11 @@ private slots:
         QCOMPARE(savedPatient.familyName, QStringLiteral("Muñoz"));
         QVERIFY(savedPatient.forearmLengthM && std::abs(*savedPatient.forearmLengthM - 0.26) < 1e-9);
         QVERIFY(!list->showsEmptyState());
+        // The search field shows its whole hint beside the patient record.
+        auto* search = window.findChild<QLineEdit*>(QStringLiteral("patientSearch"));
+        QVERIFY(search != nullptr && search->isVisible());
+        QVERIFY2(search->width() > search->fontMetrics().horizontalAdvance(search->placeholderText()),
+                 qPrintable(QStringLiteral("%1 px for '%2'").arg(search->width()).arg(search->placeholderText())));
         shoot(&window, QStringLiteral("patients-list"));
 
         // 5. The session: two trials on the virtual patient at 40×.
@@ -409,7 +420,32 @@ private slots:
         const QString body = QString::fromUtf8(text.readAllStandardOutput());
         QVERIFY2(body.contains(QStringLiteral("Muñoz")) && body.contains(QStringLiteral("HC-2026-0042")),
                  qPrintable(body.left(600)));
-        test::saveScreenshot(window.progressView(), QStringLiteral("patient-progress-") + g_language);
+        // Today's two sessions on the progress page: whole (nothing cut off
+        // at the right), and each date on the axes once (a day's period had
+        // five ticks reading the same day).
+        ui::HistoryView* progress = window.progressView();
+        // The therapist opens the patient's Progress tab (each tab stack on
+        // the way shows its page).
+        for (QWidget* w = progress; w->parentWidget() != nullptr; w = w->parentWidget()) {
+            if (auto* stack = qobject_cast<QStackedWidget*>(w->parentWidget())) stack->setCurrentWidget(w);
+        }
+        QCoreApplication::processEvents();
+        QVERIFY(progress->isVisible());
+        QScrollArea* charts = progress->chartsScrollArea();
+        QVERIFY2(charts->widget()->width() <= charts->viewport()->width(),
+                 qPrintable(QStringLiteral("the charts need %1 px, %2 shown").arg(charts->widget()->width()).arg(charts->viewport()->width())));
+        for (QChart* chart : {progress->romChart(), progress->fuglMeyerChart()}) {
+            QStringList dates;
+            for (QGraphicsItem* item : chart->scene()->items()) {
+                auto* label = dynamic_cast<QGraphicsTextItem*>(item);
+                static const QRegularExpression dayMonth(QStringLiteral("^\\d{1,2} \\D+$"));  // "24 dic"
+                if (label != nullptr && label->isVisible() && dayMonth.match(label->toPlainText()).hasMatch())
+                    dates << label->toPlainText();
+            }
+            QVERIFY2(!dates.isEmpty() && QSet<QString>(dates.begin(), dates.end()).size() == dates.size(),
+                     qPrintable(dates.join(QStringLiteral(" | "))));
+        }
+        test::saveScreenshot(progress, QStringLiteral("patient-progress-") + g_language);
     }
 };
 

@@ -163,7 +163,11 @@ void CompensationMapWidget::paintEvent(QPaintEvent*) {
     titleFont.setBold(true);
     p.setFont(titleFont);
     p.setPen(ink);
-    p.drawText(QRectF(0, 0, width(), 2.0 * fm.height()), Qt::AlignCenter, tr("Compensation events per target direction"));
+    // Two lines are kept for the title (discRect()): in a narrow column (the
+    // patient page beside the list, in Spanish) it wraps instead of losing
+    // both ends.
+    p.drawText(QRectF(0.5 * fm.height(), 0, width() - fm.height(), 2.0 * fm.height()),
+               Qt::AlignCenter | Qt::TextWordWrap, tr("Compensation events per target direction"));
     p.setFont(font());
 
     const QRectF disc = discRect();

@@ -45,14 +45,52 @@ const QColor kBand(0xCF, 0xE8, 0xCF);
 const QColor kMdc(0xE6, 0xE0, 0xF5);
 const QColor kFma(0x2E, 0x7D, 0x32);
 
+/// Dates in an edit as the current locale writes them ("6/4/2026" in
+/// Spanish, "4/6/2026" in English), the period's with a four-digit year, the
+/// Fugl-Meyer editor's short like the scores' table beside it. Called again on
+/// a language change: a date edit keeps the format and the locale it was
+/// built with.
+void useLocaleDates(QDateEdit* edit, bool fourDigitYear = true) {
+    const QLocale locale;
+    QString format = locale.dateFormat(QLocale::ShortFormat);
+    if (fourDigitYear && !format.contains(QStringLiteral("yyyy")))
+        format.replace(QStringLiteral("yy"), QStringLiteral("yyyy"));
+    edit->setLocale(locale);
+    edit->setDisplayFormat(format);
+}
+
+/// A chart whose numbers and dates (QDateTimeAxis month names) follow the
+/// current locale: "2 mar", not "2 Mar", in Spanish.
+void useLocale(QChart* chart) {
+    chart->setLocalizeNumbers(true);
+    if (chart->locale() != QLocale()) chart->setLocale(QLocale());
+}
+
+/// The chart's axis at `where`, made on first use and kept across rebuilds:
+/// Qt Charts deletes a removed axis' drawn labels later (deleteLater), so a
+/// chart rebuilt with new axes showed the old labels over the new ones until
+/// the event loop came round (in screenshots, and in a slow frame on screen).
+template <class Axis>
+Axis* keptAxis(QChart* chart, Qt::Alignment where) {
+    for (QAbstractAxis* a : chart->axes()) {
+        if (a->alignment() == where) {
+            if (auto* axis = qobject_cast<Axis*>(a)) return axis;
+        }
+    }
+    auto* axis = new Axis;
+    chart->addAxis(axis, where);
+    return axis;
+}
+
 QChartView* makeView(QWidget* parent) {
     auto* chart = new QChart;
     chart->setMargins(QMargins(4, 4, 4, 4));
     // Title and legend are labels of the view (wrapping, never elided).
     chart->legend()->hide();
+    useLocale(chart);
     auto* view = new QChartView(chart, parent);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumSize(view->fontMetrics().height() * 26, view->fontMetrics().height() * 13);
+    view->setMinimumSize(view->fontMetrics().height() * 24, view->fontMetrics().height() * 13);
     return view;
 }
 
@@ -63,6 +101,14 @@ QLineSeries* lineFor(const std::vector<RomSessionPoint>& pts, const QColor& colo
     s->setPen(pen);
     s->setPointsVisible(true);
     return s;
+}
+
+/// Ticks for a date axis from x0 to x1 (ms, whole days): at most `most`, and
+/// never closer than a day, so that each "d MMM" label names a different day
+/// (a period of one day had five ticks reading "24 dic" four times).
+int dayTickCount(qint64 x0, qint64 x1, int most) {
+    const qint64 days = std::max<qint64>(1, (x1 - x0 + 43200000) / 86400000);
+    return static_cast<int>(std::clamp<qint64>(days + 1, 2, most));
 }
 
 QAreaSeries* bandFor(qint64 x0, qint64 x1, double lo, double hi, const QColor& colour, QObject* owner) {
@@ -134,6 +180,7 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_title->setFont(tf);
     m_jointLabel = new QLabel(this);
     m_jointBox = new QComboBox(this);
+    m_jointBox->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     for (int j = 0; j < kJointCount; ++j) m_jointBox->addItem(historyJointName(j), j);
     m_jointBox->setCurrentIndex(m_joint);
     m_jointLabel->setBuddy(m_jointBox);
@@ -164,6 +211,9 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_periodLabel = new QLabel(this);
     m_periodBox = new QComboBox(this);
     m_periodBox->setObjectName(QStringLiteral("periodPreset"));
+    // As wide as the longest preset in the language shown (the default sizes
+    // the box once, in the language it was built in: "Todas las sesio…").
+    m_periodBox->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     for (HistoryPeriod p : {HistoryPeriod::Last30Days, HistoryPeriod::Last3Months, HistoryPeriod::All,
                             HistoryPeriod::Custom}) {
         m_periodBox->addItem(historyPeriodName(p), static_cast<int>(p));
@@ -177,10 +227,7 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_periodTo->setObjectName(QStringLiteral("periodTo"));
     for (QDateEdit* e : {m_periodFrom, m_periodTo}) {
         e->setCalendarPopup(true);
-        e->setDisplayFormat(QLocale().dateFormat(QLocale::ShortFormat).contains(QStringLiteral("yyyy"))
-                                ? QLocale().dateFormat(QLocale::ShortFormat)
-                                : QLocale().dateFormat(QLocale::ShortFormat).replace(QStringLiteral("yy"),
-                                                                                     QStringLiteral("yyyy")));
+        useLocaleDates(e);
         e->setDateRange(QDate(1999, 12, 31), QDate(2100, 12, 31));
     }
     // The start's minimum stands for "open" (All sessions: from the first one).
@@ -216,7 +263,7 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_change->setWordWrap(true);
     m_change->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_change->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-    m_change->setMinimumWidth(m_change->fontMetrics().height() * 18);
+    m_change->setMinimumWidth(m_change->fontMetrics().height() * 15);
     m_map = new CompensationMapWidget(this);
     m_fmaLabel = new QLabel(this);
     m_fmaLabel->setWordWrap(true);
@@ -230,6 +277,8 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     m_fmaTable->setMinimumHeight(m_fmaTable->fontMetrics().height() * 6);
     m_fmaDate = new QDateEdit(QDate::currentDate(), this);
     m_fmaDate->setCalendarPopup(true);
+    m_fmaDate->setObjectName(QStringLiteral("fmaDate"));
+    useLocaleDates(m_fmaDate, false);
     m_fmaScore = new QSpinBox(this);
     m_fmaScore->setRange(0, 66);
     m_fmaScore->setMinimumWidth(m_fmaScore->fontMetrics().horizontalAdvance(QStringLiteral("66")) * 3);
@@ -253,16 +302,22 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     period->addStretch(0);
 
 
+    // The date and the score on one line, the buttons under them: on one
+    // line the Spanish buttons ("Añadir puntuación", "Eliminar puntuación")
+    // made this column, and so the whole page, too wide for a 1366 px screen.
     auto* fmaEdit = new QHBoxLayout;
     fmaEdit->addWidget(m_fmaDate);
     fmaEdit->addWidget(m_fmaScore);
-    fmaEdit->addWidget(m_fmaAdd);
-    fmaEdit->addWidget(m_fmaRemove);
     fmaEdit->addStretch(1);
+    auto* fmaButtons = new QHBoxLayout;
+    fmaButtons->addWidget(m_fmaAdd);
+    fmaButtons->addWidget(m_fmaRemove);
+    fmaButtons->addStretch(1);
     auto* fmaBox = new QVBoxLayout;
     fmaBox->addWidget(m_fmaLabel);
     fmaBox->addWidget(m_fmaTable);
     fmaBox->addLayout(fmaEdit);
+    fmaBox->addLayout(fmaButtons);
 
     // Row 0: the joint's ROM and the change text; row 1: compensation per
     // session and per direction; row 2: Fugl-Meyer chart and editor.
@@ -295,13 +350,19 @@ HistoryView::HistoryView(HistoryLogic& logic, QWidget* parent) : QWidget(parent)
     layout->addLayout(top);
     layout->addLayout(period);
     layout->addWidget(m_scroll, 1);
-    // The charts' width is what the content needs; the scroll area only scrolls up and down.
-    setMinimumWidth(gridHost->minimumSizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width() +
-                    layout->contentsMargins().left() + layout->contentsMargins().right());
 
     connect(&m_logic, &HistoryLogic::dataChanged, this, &HistoryView::refresh);
     retranslate();
     refresh();
+}
+
+void HistoryView::fitMinimumWidth() {
+    // The charts' width is what the content needs in the language shown (the
+    // buttons and the change text are only set by retranslate()); the scroll
+    // area only scrolls up and down, so anything narrower would be cut off.
+    const QMargins margins = layout()->contentsMargins();
+    setMinimumWidth(m_scroll->widget()->minimumSizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width() +
+                    margins.left() + margins.right());
 }
 
 QChart* HistoryView::romChart() const { return m_romView->chart(); }
@@ -399,26 +460,21 @@ void HistoryView::showHover(const QString& text, bool state) {
 
 void HistoryView::buildRomChart() {
     QChart* chart = m_romView->chart();
+    useLocale(chart);
     chart->removeAllSeries();
-    for (QAbstractAxis* a : chart->axes()) {
-        chart->removeAxis(a);
-        delete a;
-    }
     m_free = m_restrained = m_unaffected = nullptr;
     const ProgressData& d = m_logic.data();
     const JointProgress& jp = d.joints[static_cast<std::size_t>(m_joint)];
     m_titles[0]->setText(tr("%1: range of motion per session").arg(historyJointName(m_joint)).toHtmlEscaped());
     qint64 x0 = d.from.isValid() ? QDateTime(d.from, QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 0;
     qint64 x1 = d.to.isValid() ? QDateTime(d.to.addDays(1), QTime(0, 0), Qt::UTC).toMSecsSinceEpoch() : 86400000;
-    auto* axisX = new QDateTimeAxis;
+    auto* axisX = keptAxis<QDateTimeAxis>(chart, Qt::AlignBottom);
     axisX->setFormat(QStringLiteral("d MMM"));
     axisX->setRange(QDateTime::fromMSecsSinceEpoch(x0), QDateTime::fromMSecsSinceEpoch(x1));
-    axisX->setTickCount(5);
-    auto* axisY = new QValueAxis;
+    axisX->setTickCount(dayTickCount(x0, x1, 5));
+    auto* axisY = keptAxis<QValueAxis>(chart, Qt::AlignLeft);
     axisY->setTitleText(tr("Range (°)"));
     axisY->setLabelFormat(QStringLiteral("%.0f"));
-    chart->addAxis(axisX, Qt::AlignBottom);
-    chart->addAxis(axisY, Qt::AlignLeft);
 
     double lo = jp.band.lowDeg, hi = jp.band.highDeg;
     auto* band = bandFor(x0, x1, jp.band.lowDeg - 0.5, jp.band.highDeg + 0.5, kBand, chart);
@@ -475,6 +531,7 @@ void HistoryView::buildRomChart() {
                                     {kBand.darker(115), QStringLiteral("■"), band->name()}};
     if (!base.empty()) legend.push_back({kMdc.darker(115), QStringLiteral("■"), tr("Baseline ± MDC")});
     setLegend(Chart::Rom, legend);
+    axisY->setTickCount(5);  // the default: applyNiceNumbers() changed it on the last build
     axisY->setRange(std::max(0.0, std::floor((lo - 10.0) / 10.0) * 10.0), std::ceil((hi + 10.0) / 10.0) * 10.0);
     axisY->applyNiceNumbers();
     QString text = m_logic.changeSummary(m_joint) + QLatin1Char('\n') + m_logic.mdcStatement(m_joint);
@@ -484,11 +541,8 @@ void HistoryView::buildRomChart() {
 
 void HistoryView::buildCompensationChart() {
     QChart* chart = m_compView->chart();
+    useLocale(chart);
     chart->removeAllSeries();
-    for (QAbstractAxis* a : chart->axes()) {
-        chart->removeAxis(a);
-        delete a;
-    }
     const ProgressData& d = m_logic.data();
     m_titles[1]->setText(tr("Compensation events per session").toHtmlEscaped());
     auto* cautions = new QBarSet(tr("Cautions"));
@@ -507,15 +561,15 @@ void HistoryView::buildCompensationChart() {
     series->append(cautions);
     series->append(alerts);
     chart->addSeries(series);
-    auto* axisX = new QBarCategoryAxis;
+    auto* axisX = keptAxis<QBarCategoryAxis>(chart, Qt::AlignBottom);
+    axisX->clear();
     axisX->append(categories);
-    auto* axisY = new QValueAxis;
+    auto* axisY = keptAxis<QValueAxis>(chart, Qt::AlignLeft);
+    axisY->setTickCount(5);  // the default: applyNiceNumbers() changed it on the last build
     axisY->setRange(0, maxN);
     axisY->applyNiceNumbers();
     axisY->setLabelFormat(QStringLiteral("%.0f"));
     axisY->setTitleText(tr("Events"));
-    chart->addAxis(axisX, Qt::AlignBottom);
-    chart->addAxis(axisY, Qt::AlignLeft);
     series->attachAxis(axisX);
     series->attachAxis(axisY);
     setLegend(Chart::Compensation, {{cautions->color(), QStringLiteral("■"), cautions->label()},
@@ -534,11 +588,8 @@ void HistoryView::buildCompensationChart() {
 
 void HistoryView::buildFuglMeyerChart() {
     QChart* chart = m_fmaView->chart();
+    useLocale(chart);
     chart->removeAllSeries();
-    for (QAbstractAxis* a : chart->axes()) {
-        chart->removeAxis(a);
-        delete a;
-    }
     m_fmaLine = nullptr;
     const ProgressData& d = m_logic.data();
     m_titles[2]->setText(tr("Fugl-Meyer (FMA-UE motor)").toHtmlEscaped());
@@ -566,16 +617,14 @@ void HistoryView::buildFuglMeyerChart() {
     std::vector<LegendEntry> legend{{kFma, QStringLiteral("━━"), line->name()}};
     if (!d.fuglMeyer.empty()) legend.push_back({kMdc.darker(115), QStringLiteral("■"), tr("Baseline ± MDC")});
     setLegend(Chart::FuglMeyer, legend);
-    auto* axisX = new QDateTimeAxis;
+    auto* axisX = keptAxis<QDateTimeAxis>(chart, Qt::AlignBottom);
     axisX->setFormat(QStringLiteral("d MMM"));
     axisX->setRange(QDateTime::fromMSecsSinceEpoch(x0), QDateTime::fromMSecsSinceEpoch(x1));
-    axisX->setTickCount(4);
-    auto* axisY = new QValueAxis;
+    axisX->setTickCount(dayTickCount(x0, x1, 4));
+    auto* axisY = keptAxis<QValueAxis>(chart, Qt::AlignLeft);
     axisY->setRange(0, 66);
     axisY->setTickCount(4);
-    axisY->setLabelFormat(QStringLiteral("%d"));
-    chart->addAxis(axisX, Qt::AlignBottom);
-    chart->addAxis(axisY, Qt::AlignLeft);
+    axisY->setLabelFormat(QStringLiteral("%.0f"));  // "%d" prints nothing once numbers are localised
     for (QAbstractSeries* s : chart->series()) {
         s->attachAxis(axisX);
         s->attachAxis(axisY);
@@ -614,6 +663,15 @@ void HistoryView::retranslate() {
     m_fromLabel->setText(tr("&From:"));
     m_toLabel->setText(tr("&To:"));
     m_periodFrom->setSpecialValueText(tr("first session"));
+    for (QDateEdit* e : {m_periodFrom, m_periodTo}) useLocaleDates(e);
+    useLocaleDates(m_fmaDate, false);
+    // QDateEdit sizes itself for dates only; the start's "first session"
+    // ("primera sesión") must fit whole too. The edit's chrome (frame, the
+    // calendar button) is what the end's hint adds to its text.
+    const QFontMetrics fm(m_periodFrom->font());
+    const int chrome = m_periodTo->sizeHint().width() - fm.horizontalAdvance(m_periodTo->text());
+    m_periodFrom->setMinimumWidth(
+        std::max(m_periodTo->sizeHint().width(), chrome + fm.horizontalAdvance(m_periodFrom->specialValueText())));
     for (int i = 0; i < m_periodBox->count(); ++i)
         m_periodBox->setItemText(i, historyPeriodName(static_cast<HistoryPeriod>(m_periodBox->itemData(i).toInt())));
     m_periodBox->setToolTip(tr("Sessions and scores shown: a recent period, all of them, or the dates chosen"));
@@ -625,6 +683,7 @@ void HistoryView::retranslate() {
     m_fmaDate->setToolTip(tr("Date of the assessment"));
     m_undo->setStatusTip(tr("Undo the last Fugl-Meyer change"));
     m_redo->setStatusTip(tr("Redo the last undone Fugl-Meyer change"));
+    fitMinimumWidth();
 }
 
 void HistoryView::changeEvent(QEvent* event) {

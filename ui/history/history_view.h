@@ -86,6 +86,7 @@ private:
     void buildCompensationChart();
     void buildFuglMeyerChart();
     void retranslate();
+    void fitMinimumWidth();
     void showHover(const QString& text, bool state);
     void addScore();
     void removeScore();

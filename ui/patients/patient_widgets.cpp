@@ -198,13 +198,17 @@ PatientListWidget::PatientListWidget(PatientBrowser& browser, QWidget* parent) :
     m_pages->addWidget(listPage);
     m_pages->addWidget(emptyPage);
 
-    auto* top = new QHBoxLayout;
-    top->addWidget(m_search, 1);
-    top->addWidget(m_side);
-    top->addWidget(m_active);
-    top->addWidget(newButton);
+    // The search on a line of its own, the filters and "New patient…" under
+    // it: on one line, beside the patient record on a 1366 px screen, the
+    // search field was squeezed to its first letter.
+    auto* filters = new QHBoxLayout;
+    filters->addWidget(m_side);
+    filters->addWidget(m_active);
+    filters->addStretch(1);
+    filters->addWidget(newButton);
     auto* layout = new QVBoxLayout(this);
-    layout->addLayout(top);
+    layout->addWidget(m_search);
+    layout->addLayout(filters);
     layout->addWidget(m_pages, 1);
     setTabOrder(m_search, m_side);
     setTabOrder(m_side, m_active);
@@ -254,7 +258,9 @@ void PatientListWidget::updateState() {
     updateToggleAction();
     const int visible = m_browser.visibleCount();
     const int total = m_browser.totalCount();
-    m_count->setText(visible == total ? tr("%1 patients").arg(total) : tr("%1 of %2 patients").arg(visible).arg(total));
+    // A count after a colon: no plural to get wrong ("1 patients").
+    m_count->setText(visible == total ? tr("Patients: %1").arg(total)
+                                      : tr("Patients shown: %1 of %2").arg(visible).arg(total));
     const bool noMatch = !empty && visible == 0;
     m_noMatch->setVisible(noMatch);
     if (noMatch) {

@@ -18,6 +18,7 @@
 #include <QImage>
 #include <QMediaDevices>
 #include <QSignalSpy>
+#include <QPainter>
 #include <QTest>
 
 #include <cmath>
@@ -506,6 +507,43 @@ private slots:
             test::ScopedLanguage es("es");
             test::saveScreenshot(&widget, "alerts-map-es");
         }
+        // In a column narrower than the title's one line (the patient page
+        // in Spanish) the whole title is still drawn (wrapped): the title
+        // band holds as much ink as the title painted on one line where it
+        // has room; a title cut at both ends loses a quarter of it.
+        for (const QString& language : {QStringLiteral("en"), QStringLiteral("es")}) {
+            test::ScopedLanguage scoped(language);
+            const QString title = widget.tr("Compensation events per target direction");
+            QFont bold = widget.font();
+            bold.setBold(true);
+            const int oneLine = QFontMetrics(bold).horizontalAdvance(title);
+            const int band = 2 * widget.fontMetrics().height();
+            const QColor base = widget.palette().base().color();
+            const auto inkIn = [&](const QImage& picture) {
+                int n = 0;
+                const int rows = static_cast<int>(band * picture.devicePixelRatio());
+                for (int y = 0; y < rows; ++y)
+                    for (int x = 0; x < picture.width(); ++x) n += QColor(picture.pixel(x, y)) != base ? 1 : 0;
+                return n;
+            };
+            QImage reference(static_cast<int>((oneLine + 40) * dpr), static_cast<int>(band * dpr), QImage::Format_RGB32);
+            reference.setDevicePixelRatio(dpr);
+            reference.fill(base);
+            {
+                QPainter painter(&reference);
+                painter.setRenderHint(QPainter::Antialiasing, true);
+                painter.setFont(bold);
+                painter.setPen(widget.palette().color(QPalette::Text));
+                painter.drawText(QRectF(0, 0, oneLine + 40, band), Qt::AlignCenter, title);
+            }
+            const int whole = inkIn(reference);
+            widget.resize(oneLine * 3 / 4, 620);
+            QCoreApplication::processEvents();
+            const int shown = inkIn(widget.grab().toImage());
+            QVERIFY2(whole > 0 && std::abs(shown - whole) < whole / 10,
+                     qPrintable(QStringLiteral("%1: the title band has %2 ink pixels, the whole title %3").arg(language).arg(shown).arg(whole)));
+        }
+        widget.resize(520, 620);
         widget.setMap(ui::CompensationMap{});
         QCOMPARE(widget.accessibleDescription(), widget.tr("No compensation events"));
         test::saveScreenshot(&widget, "alerts-map-empty-en");

@@ -14,11 +14,14 @@
 #include <QBarCategoryAxis>
 #include <QChart>
 #include <QFontMetricsF>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QComboBox>
 #include <QDateEdit>
 #include <QLabel>
 #include <QLineSeries>
 #include <QScrollArea>
+#include <QSet>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -29,6 +32,27 @@
 using namespace armrehab;
 using test::ReportSeed;
 using test::toDeg;
+
+namespace {
+
+/// The texts Qt Charts draws in a chart (axis labels and titles), as the
+/// scene holds them: what the user reads, visible items only.
+QStringList drawnTexts(QChart* chart) {
+    QStringList texts;
+    for (QGraphicsItem* item : chart->scene()->items()) {
+        if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text != nullptr && text->isVisible())
+            texts << text->toPlainText();
+    }
+    return texts;
+}
+
+/// Whether the widget shows `text` whole: its width holds the text and the
+/// `chrome` (frame, drop-down arrow, calendar button).
+bool holdsWhole(const QWidget* widget, const QString& text, int chrome) {
+    return widget->width() >= widget->fontMetrics().horizontalAdvance(text) + chrome;
+}
+
+}  // namespace
 
 class HistoryTest : public QObject {
     Q_OBJECT
@@ -347,6 +371,89 @@ private slots:
             QVERIFY(!test::saveScreenshot(&view, QStringLiteral("history-patient-page-scrolled-") + language).isEmpty());
             QLocale::setDefault(before);
         }
+    }
+
+    // The therapist switches to Spanish with the history open (the settings
+    // change the language at once): the dates, the month names on the charts'
+    // axes and the widths of the period's controls follow, and every axis
+    // still has its numbers (Qt Charts prints nothing for "%d" once numbers
+    // are localised).
+    void a_language_change_with_the_history_open_relocalises_dates_axes_and_widths() {
+        ui::HistoryLogic logic(*m_repo);
+        ui::HistoryView view(logic);
+        logic.setToday([] { return QDate(2026, 4, 6); });
+        logic.setPatient(m_patient);
+        view.resize(1400, 1000);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const auto settle = [] {
+            QCoreApplication::processEvents();
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+            QCoreApplication::processEvents();
+        };
+        const QLocale before;
+        QEvent change(QEvent::LanguageChange);
+        {
+            test::ScopedLanguage es(QStringLiteral("es"));
+            QVERIFY(es.loaded());
+            QLocale::setDefault(QLocale(QLocale::Spanish, QLocale::Spain));
+            QCoreApplication::sendEvent(&view, &change);
+            settle();
+            // Day before month, four-digit year; the open start in words.
+            QCOMPARE(view.periodTo()->text(), QStringLiteral("6/4/2026"));
+            QCOMPARE(view.periodFrom()->text(), QStringLiteral("primera sesión"));
+            QVERIFY2(holdsWhole(view.periodFrom(), view.periodFrom()->text(), 16),
+                     qPrintable(QStringLiteral("%1 px for '%2'").arg(view.periodFrom()->width()).arg(view.periodFrom()->text())));
+            QCOMPARE(view.periodBox()->currentText(), QStringLiteral("Todas las sesiones"));
+            QVERIFY2(holdsWhole(view.periodBox(), view.periodBox()->currentText(), 16),
+                     qPrintable(QStringLiteral("%1 px for '%2'").arg(view.periodBox()->width()).arg(view.periodBox()->currentText())));
+            // Spanish month names on the date axes ("7 abr", not "7 Apr"),
+            // and the Fugl-Meyer axis' 0…66 still drawn.
+            const QStringList rom = drawnTexts(view.romChart());
+            const QStringList fma = drawnTexts(view.fuglMeyerChart());
+            const QString april = QLocale().toString(QDate(2026, 4, 7), QStringLiteral("MMM"));
+            QVERIFY2(!rom.filter(april).isEmpty() && rom.filter(QStringLiteral("Apr")).isEmpty(),
+                     qPrintable(april + QStringLiteral(": ") + rom.join(QStringLiteral(" | "))));
+            QVERIFY2(fma.contains(QStringLiteral("0")) && fma.contains(QStringLiteral("66")),
+                     qPrintable(fma.join(QStringLiteral(" | "))));
+            QLocale::setDefault(before);
+        }
+        // And back: the first language's dates, month names and numbers.
+        QCoreApplication::sendEvent(&view, &change);
+        settle();
+        QCOMPARE(view.periodTo()->text(), QLocale().toString(QDate(2026, 4, 6), view.periodTo()->displayFormat()));
+        const QStringList rom = drawnTexts(view.romChart());
+        QVERIFY2(!rom.filter(QLocale().toString(QDate(2026, 4, 7), QStringLiteral("MMM"))).isEmpty(),
+                 qPrintable(rom.join(QStringLiteral(" | "))));
+        QVERIFY(drawnTexts(view.fuglMeyerChart()).contains(QStringLiteral("66")));
+    }
+
+    // A new period rebuilds the charts: after one turn of the event loop the
+    // axes show the new range's labels only (Qt Charts deleted a replaced
+    // axis' labels later, so the old and the new were drawn on top of each
+    // other: "150" twice, "14 Mar" over "11 Mar").
+    void a_new_period_redraws_the_axes_without_the_old_labels() {
+        ui::HistoryLogic logic(*m_repo);
+        ui::HistoryView view(logic);
+        logic.setToday([] { return QDate(2026, 4, 6); });
+        logic.setPatient(m_patient);
+        view.resize(1400, 1000);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        for (const ui::HistoryPeriod period : {ui::HistoryPeriod::Last30Days, ui::HistoryPeriod::All,
+                                                ui::HistoryPeriod::Last3Months}) {
+            logic.setPeriodPreset(period);
+            QCoreApplication::processEvents();
+            for (QChart* chart : {view.romChart(), view.compensationChart(), view.fuglMeyerChart()}) {
+                QStringList texts = drawnTexts(chart);
+                texts.removeAll(QString());
+                const QSet<QString> distinct(texts.begin(), texts.end());
+                QVERIFY2(distinct.size() == texts.size(), qPrintable(texts.join(QStringLiteral(" | "))));
+            }
+        }
+        // The last 3 months start on 6 Jan: the date axes begin there.
+        const QString start = QLocale().toString(QDate(2026, 1, 6), QStringLiteral("d MMM"));
+        QVERIFY2(drawnTexts(view.romChart()).contains(start), qPrintable(drawnTexts(view.romChart()).join(QStringLiteral(" | "))));
     }
 
     void screenshots_in_english_and_spanish() {
