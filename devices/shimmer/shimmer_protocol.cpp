@@ -625,29 +625,6 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
         const bool strongEnd = fullHeaderAfter && gridStep(raw, rawTs(p + len + 1));
         if (!strongEnd) {
             if (headerAfter && !fullHeaderAfter && !atEnd) return Step::NeedMore;
-            // A continuation starting inside the candidate means it was truncated.
-            for (std::size_t q = 1; q < len; ++q) {
-                if (p[q] != op::kDataPacket) continue;
-                const std::size_t have = std::min<std::size_t>(static_cast<std::size_t>(tsBytes), avail - q - 1);
-                if (have == static_cast<std::size_t>(tsBytes)) {
-                    // Wait for this candidate's end before throwing it away: a
-                    // complete packet followed by the next one is kept (strongEnd).
-                    if (gridStep(raw, rawTs(p + q + 1))) return (endKnown || atEnd) ? Step::Skip : Step::NeedMore;
-                    continue;
-                }
-                // A 0x00 as the very last byte proves nothing yet; waiting for it would
-                // delay one packet in 256 by a whole period, so only a header that has
-                // begun to match makes the decoder wait.
-                if (atEnd || have == 0) continue;
-                for (std::uint64_t k = 1; k <= 2; ++k) {
-                    const auto next = static_cast<std::uint32_t>((raw + k * m_divider) % modulus);
-                    bool match = true;
-                    for (std::size_t i = 0; i < have && match; ++i) {
-                        match = p[q + 1 + i] == static_cast<std::uint8_t>((next >> (8 * i)) & 0xFF);
-                    }
-                    if (match) return Step::NeedMore;
-                }
-            }
             // Weak evidence: a reply, a NACK or a status push follows (they
             // interleave with packets, §3.4); only trusted when the timestamp also
             // fits the grid. A NACK (v1.x, §1.1) stands where the ACK of a refused
@@ -672,6 +649,49 @@ StreamDecoder::Step StreamDecoder::tryPacket(std::vector<StreamEvent>& events, b
                         weakEnd = second == op::kInstreamStatus || second == op::kInstreamBattery ||
                                   second == op::kInstreamDir;
                     }
+                }
+            }
+            // A continuation starting inside the candidate means it was truncated.
+            for (std::size_t q = 1; q < len; ++q) {
+                if (p[q] != op::kDataPacket) continue;
+                const std::size_t have = std::min<std::size_t>(static_cast<std::size_t>(tsBytes), avail - q - 1);
+                if (have == static_cast<std::size_t>(tsBytes)) {
+                    const std::uint32_t innerRaw = rawTs(p + q + 1);
+                    if (!gridStep(raw, innerRaw)) continue;
+                    // Wait for this candidate's end before throwing it away: a
+                    // complete packet followed by the next one is kept (strongEnd).
+                    if (!endKnown && !atEnd) return Step::NeedMore;
+                    // The inner header is only evidence of a truncated packet when it
+                    // is one itself: the next packet starts right after it, on the
+                    // grid; or, failing that, it is the very next sample (a packet cut
+                    // short is followed by its successor) and no reply or ACK vouches
+                    // for this packet's end. Sensor bytes inside a whole packet can
+                    // read as a header a few periods on: "00 56 01 1f" inside packet
+                    // 0x1ef897, 7 periods on, followed by a clock-ping reply (so no
+                    // strongEnd) threw the real packet away and the fast path then took
+                    // the bytes for sample 0x1f0156 (issue 12: GarbageWithoutCrc, 1 in
+                    // 70 loaded runs; NoCrcFaultRecovery.* replays it).
+                    const std::size_t innerEnd = q + len;
+                    if (avail >= innerEnd + 1 + static_cast<std::size_t>(tsBytes)) {
+                        if (p[innerEnd] == op::kDataPacket && gridStep(innerRaw, rawTs(p + innerEnd + 1))) return Step::Skip;
+                    } else if (!atEnd) {
+                        return Step::NeedMore;
+                    }
+                    const std::uint64_t innerStep = ((innerRaw + modulus - raw) % modulus + m_divider / 2) / m_divider;
+                    if (innerStep == 1 && !weakEnd) return Step::Skip;
+                    continue;
+                }
+                // A 0x00 as the very last byte proves nothing yet; waiting for it would
+                // delay one packet in 256 by a whole period, so only a header that has
+                // begun to match makes the decoder wait.
+                if (atEnd || have == 0) continue;
+                for (std::uint64_t k = 1; k <= 2; ++k) {
+                    const auto next = static_cast<std::uint32_t>((raw + k * m_divider) % modulus);
+                    bool match = true;
+                    for (std::size_t i = 0; i < have && match; ++i) {
+                        match = p[q + 1 + i] == static_cast<std::uint8_t>((next >> (8 * i)) & 0xFF);
+                    }
+                    if (match) return Step::NeedMore;
                 }
             }
             // The timestamp continuing the last accepted packet within a few periods is

@@ -27,15 +27,34 @@ struct Outcome {
     std::uint64_t intact = 0, decoded = 0, missed = 0, invented = 0;
 };
 
+/// The CRC-16 fault test's faults (the default), or with `crcBytes` 0 the
+/// no-CRC garbage test's (ShimmerDriver.GarbageWithoutCrcLosesNoGoodSample).
+shimmer::FaultPlan faultsFor(int crcBytes) {
+    shimmer::FaultPlan faults;
+    if (crcBytes > 0) {
+        faults.garbageProbability = 0.02;
+        faults.truncateProbability = 0.01;
+        faults.corruptProbability = 0.01;
+        faults.dropProbability = 0.005;
+    } else {
+        faults.garbageProbability = 0.03;
+        faults.dropProbability = 0.01;
+    }
+    return faults;
+}
+
 /// `pingEveryS` > 0: the driver's clock pings (GET_RWC, ShimmerConfig::clockPingMs)
 /// interleaved as on the link: the reply lands between the packets sampled before
 /// and after the unit read the request, the decoder told to expect it.
-Outcome runSeed(std::uint64_t seed, double seconds, bool print, double pingEveryS = 0.0) {
+/// `crcBytes` 0: no CRC; `startS`: the unit's timer when it starts streaming.
+Outcome runSeed(std::uint64_t seed, double seconds, bool print, double pingEveryS = 0.0, int crcBytes = 2,
+                double startS = 0.0) {
     shimmer::EmulatorParams params;
     params.seed = seed;
     ShimmerEmulator emu(params);
+    emu.advance(startS);  // the unit's timer when streaming starts (its timestamps' origin)
     shimmer::StreamDecoder decoder;
-    decoder.setCrcBytes(2);
+    decoder.setCrcBytes(crcBytes);
     std::vector<shimmer::StreamEvent> events;
     auto send = [&](std::vector<std::uint8_t> cmd) {
         const auto reply = emu.receive(cmd);
@@ -44,26 +63,31 @@ Outcome runSeed(std::uint64_t seed, double seconds, bool print, double pingEvery
         decoder.feed(reply, events);
     };
     send({shimmer::op::kSetSamplingRate, 0x40, 0x01});  // 102.4 Hz
-    send({shimmer::op::kSetCrc, 2});
+    if (crcBytes > 0) send({shimmer::op::kSetCrc, static_cast<std::uint8_t>(crcBytes)});
     send({shimmer::op::kInquiry});
     EXPECT_TRUE(decoder.hasLayout());
     send({shimmer::op::kStartStreaming});
     decoder.setAckHint(shimmer::StreamDecoder::AckHint::BareAck);
     events.clear();
-    shimmer::FaultPlan faults;  // as the driver's CRC-16 fault test
-    faults.garbageProbability = 0.02;
-    faults.truncateProbability = 0.01;
-    faults.corruptProbability = 0.01;
-    faults.dropProbability = 0.005;
-    emu.setFaults(faults);
+    emu.setFaults(faultsFor(crcBytes));
 
     std::mt19937_64 rng(seed * 7919);
     double nextPingS = pingEveryS > 0 ? pingEveryS : 1e300;
     bool pingInFlight = false;
     std::size_t answered = 0;
-    for (double t = 0.01; t <= seconds; t += 0.01) {
+    double pingSentS = 0.0;
+    for (double t = startS + 0.01; t <= startS + seconds; t += 0.01) {
         auto bytes = emu.advance(t);
+        if (pingInFlight && t - pingSentS > 0.2) {
+            // As the driver when a ping goes unanswered (its reply lost in garbage
+            // without CRC): the command times out, an FF is a bare ACK again.
+            pingInFlight = false;
+            decoder.setAckHint(shimmer::StreamDecoder::AckHint::BareAck);
+            decoder.setExpectedReply(0);
+            nextPingS = t + pingEveryS;
+        }
         if (t >= nextPingS && !pingInFlight) {
+            pingSentS = t;
             const std::vector<std::uint8_t> cmd{shimmer::op::kGetRwc};
             const auto reply = emu.receive(cmd);
             bytes.insert(bytes.end(), reply.begin(), reply.end());
@@ -117,7 +141,11 @@ Outcome runSeed(std::uint64_t seed, double seconds, bool print, double pingEvery
             }
         }
     }
-    for (std::uint32_t ts : got) o.invented += delivered.count(ts) ? 0 : 1;
+    for (std::uint32_t ts : got) {
+        if (delivered.count(ts)) continue;
+        ++o.invented;
+        if (print) std::cerr << "seed " << seed << ": decoded ts 0x" << std::hex << ts << std::dec << " the emulator never sent\n";
+    }
     return o;
 }
 
@@ -206,6 +234,33 @@ TEST(CrcFaultRecovery, APacketCutByItsLastByteWhenThatByteIsZeroLosesNeitherPack
     }
     std::cout << pairs << " packets of " << n << " end in 0x00\n";
     EXPECT_GT(pairs, 5);  // ≈ 1 in 256
+}
+
+
+// Without CRC (ShimmerDriver.GarbageWithoutCrcLosesNoGoodSample, 1 failure in 70
+// loaded runs: "a sample with a timestamp the emulator never produced"): the same
+// stream with garbage and drops and no CRC, the driver's clock pings in it, from
+// many timer origins (the unit's timestamps depend on when it started), in random
+// chunkings. Nothing is invented, and an intact packet is missed only rarely (one
+// squeezed between garbage with nothing to confirm it). Red before the fix:
+// seed 1583 decoded 0x1f0156, bytes of the sensor data inside packet 0x1ef897
+// (which was lost), its clock-ping reply right after it.
+TEST(NoCrcFaultRecovery, DecoderAloneInventsNoSampleFromAnyTimerOriginInAnyChunking) {
+    Outcome total;
+    std::mt19937_64 origins(2026);
+    for (std::uint64_t seed = 1; seed <= 1600; ++seed) {
+        const double startS = std::uniform_real_distribution<double>(0.0, 160.0)(origins);
+        const Outcome o = runSeed(seed, 20.0, true, 0.02, 0, startS);
+        total.intact += o.intact;
+        total.decoded += o.decoded;
+        total.missed += o.missed;
+        total.invented += o.invented;
+    }
+    std::cout << "intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed << ", invented "
+              << total.invented << "\n";
+    EXPECT_GT(total.intact, 100000u);
+    EXPECT_EQ(total.invented, 0u);
+    EXPECT_LE(total.missed, total.intact / 1000);
 }
 
 }  // namespace
