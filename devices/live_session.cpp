@@ -213,12 +213,12 @@ bool LiveSession::updateMeta(const core::SessionMeta& meta, QString* error) {
     return true;
 }
 
-void LiveSession::pauseRecording() {
-    if (m_recording) m_recording->setPaused(true);
+void LiveSession::pauseRecording(double atS) {
+    if (m_recording) m_recording->setPaused(true, atS);
 }
 
-void LiveSession::resumeRecording() {
-    if (m_recording) m_recording->setPaused(false);
+void LiveSession::resumeRecording(double atS) {
+    if (m_recording) m_recording->setPaused(false, atS);
 }
 
 void LiveSession::appendEvent(double t, const QString& kind, int target, int trial) {
@@ -338,11 +338,13 @@ bool LiveSessionThread::updateMeta(const core::SessionMeta& meta, QString* error
 }
 
 void LiveSessionThread::pauseRecording() {
-    QMetaObject::invokeMethod(m_session, [s = m_session] { s->pauseRecording(); }, Qt::QueuedConnection);
+    const double atS = sessionTimeS();
+    QMetaObject::invokeMethod(m_session, [s = m_session, atS] { s->pauseRecording(atS); }, Qt::QueuedConnection);
 }
 
 void LiveSessionThread::resumeRecording() {
-    QMetaObject::invokeMethod(m_session, [s = m_session] { s->resumeRecording(); }, Qt::QueuedConnection);
+    const double atS = sessionTimeS();
+    QMetaObject::invokeMethod(m_session, [s = m_session, atS] { s->resumeRecording(atS); }, Qt::QueuedConnection);
 }
 
 void LiveSessionThread::appendEvent(double t, const QString& kind, int target, int trial) {

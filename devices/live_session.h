@@ -136,10 +136,11 @@ public:
     /// `error`, when meta.json cannot be written (the previous one stays).
     bool updateMeta(const core::SessionMeta& meta, QString* error = nullptr);
 
-    /// Pauses / resumes the recording of the sample streams (the links keep
-    /// streaming, the live view goes on); see SessionRecording::setPaused.
-    void pauseRecording();
-    void resumeRecording();
+    /// Pauses / resumes the recording of the sample streams from session time
+    /// `atS` (the links keep streaming, the live view goes on); see
+    /// SessionRecording::setPaused.
+    void pauseRecording(double atS);
+    void resumeRecording(double atS);
 
     /// The game's event `kind` (events.csv of session-format.md) at session time
     /// `t` (s; sessionTimeS() when it happened): written to events.csv when
@@ -207,6 +208,8 @@ public:
     void start();
     /// Finishes the recording and disconnects; returns when that is done. Idempotent.
     void stop();
+    /// From sessionTimeS() at the call (queued to the device thread, where it
+    /// may run later: the samples stamped from then on are left out).
     void pauseRecording();
     void resumeRecording();
     /// LiveSession::updateMeta in the device thread; waits for it (a file write).

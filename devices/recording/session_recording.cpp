@@ -5,6 +5,7 @@
 #include "core/session/session_io.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace armrehab::devices {
 
@@ -52,7 +53,10 @@ SessionRecording::~SessionRecording() {
 template <typename F>
 void SessionRecording::guarded(double t, F&& write) {
     if (m_finished) return;
-    if (m_paused) {
+    m_latestSeenS = std::max(m_latestSeenS, t);
+    bool paused = m_paused && t >= m_pausedFromS;
+    for (const auto& [from, to] : m_pauses) paused = paused || (t >= from && t < to);
+    if (paused) {
         ++m_stats.skippedWhilePaused;
         return;
     }
@@ -82,8 +86,14 @@ void SessionRecording::updateMeta(const core::SessionMeta& meta) {
     m_recorder->updateMeta(sessionMetaJsonText(meta));
 }
 
-void SessionRecording::setPaused(bool paused) {
+void SessionRecording::setPaused(bool paused, double atS) {
     if (m_finished || paused == m_paused) return;
+    if (paused) {
+        m_pausedFromS = std::isnan(atS) ? m_stats.lastTimeS : atS;
+    } else {
+        const double to = std::isnan(atS) ? m_latestSeenS : atS;
+        if (to > m_pausedFromS) m_pauses.emplace_back(m_pausedFromS, to);
+    }
     m_paused = paused;
     // The rows before a pause are on disk before the pause is acknowledged.
     if (paused) m_recorder->syncIfDue(std::chrono::milliseconds(0));

@@ -24,6 +24,9 @@
 #include <QTimer>
 
 #include <filesystem>
+#include <limits>
+#include <utility>
+#include <vector>
 #include <memory>
 
 namespace armrehab::devices {
@@ -57,11 +60,15 @@ public:
     /// Stops taking samples, syncs and marks the session "complete". No-op after a failure.
     void finish();
 
-    /// Pauses the sample streams: every sample the source emitted before this
-    /// call is a row (and reaches the disk now), none after it until
-    /// setPaused(false); events are still recorded while paused (trial_pause,
-    /// trial_resume). The gap reads as missing samples (the contract allows gaps).
-    void setPaused(bool paused);
+    /// Pauses the sample streams from session time `atS` (s), or resumes them
+    /// from `atS`: no sample stamped in [pause, resume) becomes a row, every
+    /// other one does, whenever it arrives (a link's samples can arrive late,
+    /// and the thread that records them can be held up, by a disk sync on a
+    /// busy machine, past the resume itself). The rows before a pause reach the
+    /// disk now; events are still recorded while paused (trial_pause,
+    /// trial_resume). The gap reads as missing samples (the contract allows
+    /// gaps). `atS` NaN: the latest sample time written (pause) or seen (resume).
+    void setPaused(bool paused, double atS = std::numeric_limits<double>::quiet_NaN());
     [[nodiscard]] bool isPaused() const { return m_paused; }
 
     /// One row of events.csv (session-format.md): `t` on the session clock.
@@ -92,6 +99,9 @@ private:
     QString m_error;
     bool m_finished = false;
     bool m_paused = false;
+    double m_pausedFromS = 0.0;                             ///< the open pause's start, s
+    std::vector<std::pair<double, double>> m_pauses;        ///< closed pauses [from, to), s
+    double m_latestSeenS = 0.0;                             ///< latest sample time seen, written or not
     double m_lastEventS = -1e300;
 };
 

@@ -295,6 +295,55 @@ TEST(LiveSession, RecordingKeepsEveryGoodSampleThroughFaultsAndADisconnect) {
     EXPECT_EQ(source.stats().wrongSensors, 0u);
 }
 
+/// A source the test drives by hand: it emits what it is told, when told.
+class HandSource : public SampleSource {
+public:
+    [[nodiscard]] std::optional<core::SessionMeta> meta() const override { return std::nullopt; }
+    void start() override {}
+    void stop() override {}
+};
+
+// A pause leaves out the samples stamped between the pause and the resume,
+// whenever they arrive: the robot's on time, the upper arm's half a second late
+// (a slow link, or the device thread held up by the pause's own disk sync on a
+// busy machine: LiveSessionObject.RunsInItsThread… failed 1 in 70 loaded runs
+// with no gap in robot.csv, the pause having been applied by arrival). The arm's
+// samples stamped before the pause and arriving during it are rows; those
+// stamped inside it and arriving after the resume are not.
+TEST(SessionRecordingPause, LeavesOutWhatIsStampedInsideThePauseWheneverItArrives) {
+    QTemporaryDir dir;
+    HandSource source;
+    const std::filesystem::path out = dir.filePath(QStringLiteral("session")).toStdString();
+    std::size_t robotRows = 0, armRows = 0, skipped = 0;
+    {
+        SessionRecording recording(source, out, core::SessionMeta{});
+        for (int k = 0; k <= 200; ++k) {  // robot time 0 … 2 s, 100 Hz
+            const double t = 0.01 * k;
+            if (k == 100) recording.setPaused(true, 1.0);
+            if (k == 150) recording.setPaused(false, 1.5);
+            core::RobotSample robot;
+            robot.t = t;
+            emit source.robotSample(robot);
+            robotRows += (t >= 1.0 - 1e-9 && t < 1.5 - 1e-9) ? 0 : 1;
+            if (k >= 50) {
+                core::AccSample arm;
+                arm.t = 0.01 * (k - 50);
+                emit source.armAccSample(arm);
+                armRows += (arm.t >= 1.0 - 1e-9 && arm.t < 1.5 - 1e-9) ? 0 : 1;
+            }
+        }
+        skipped = recording.stats().skippedWhilePaused;
+        recording.finish();
+    }
+    const auto robot = core::readRobotCsv(out / "robot.csv");
+    const auto arm = core::readArmAccCsv(out / "arm_acc.csv");
+    EXPECT_EQ(robot.size(), robotRows);  // 151: 0 … 0.99 and 1.5 … 2
+    EXPECT_EQ(arm.size(), armRows);      // 101: 0 … 0.99 (half of them during the pause) and 1.5
+    EXPECT_EQ(skipped, 50u + 50u);
+    for (const auto& r : robot) EXPECT_FALSE(r.t >= 1.0 - 1e-9 && r.t < 1.5 - 1e-9) << r.t;
+    for (const auto& a : arm) EXPECT_FALSE(a.t >= 1.0 - 1e-9 && a.t < 1.5 - 1e-9) << a.t;
+}
+
 TEST(LiveSource, WithoutAnyAssignedDeviceReportsAnErrorAndDoesNotStart) {
     DeviceManager manager;
     LiveDeviceSource source(manager);
