@@ -25,6 +25,14 @@ using shimmer::ShimmerEmulator;
 
 struct Outcome {
     std::uint64_t intact = 0, decoded = 0, missed = 0, invented = 0;
+
+    Outcome& operator+=(const Outcome& o) {
+        intact += o.intact;
+        decoded += o.decoded;
+        missed += o.missed;
+        invented += o.invented;
+        return *this;
+    }
 };
 
 /// The CRC-16 fault test's faults (the default), or with `crcBytes` 0 the
@@ -152,11 +160,7 @@ Outcome runSeed(std::uint64_t seed, double seconds, bool print, double pingEvery
 TEST(CrcFaultRecovery, DecoderAloneRecoversEveryIntactPacketInAnyChunking) {
     Outcome total;
     for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-        const Outcome o = runSeed(seed, 25.0, true);
-        total.intact += o.intact;
-        total.decoded += o.decoded;
-        total.missed += o.missed;
-        total.invented += o.invented;
+        total += runSeed(seed, 25.0, true);
     }
     std::cout << "intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed << ", invented "
               << total.invented << "\n";
@@ -171,11 +175,7 @@ TEST(CrcFaultRecovery, DecoderAloneRecoversEveryIntactPacketInAnyChunking) {
 TEST(CrcFaultRecovery, DecoderRecoversEveryIntactPacketWithClockPingRepliesInTheStream) {
     Outcome total;
     for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-        const Outcome o = runSeed(seed, 25.0, true, 0.02);
-        total.intact += o.intact;
-        total.decoded += o.decoded;
-        total.missed += o.missed;
-        total.invented += o.invented;
+        total += runSeed(seed, 25.0, true, 0.02);
     }
     std::cout << "with pings: intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed
               << ", invented " << total.invented << "\n";
@@ -250,11 +250,7 @@ TEST(NoCrcFaultRecovery, DecoderAloneInventsNoSampleFromAnyTimerOriginInAnyChunk
     std::mt19937_64 origins(2026);
     for (std::uint64_t seed = 1; seed <= 1600; ++seed) {
         const double startS = std::uniform_real_distribution<double>(0.0, 160.0)(origins);
-        const Outcome o = runSeed(seed, 20.0, true, 0.02, 0, startS);
-        total.intact += o.intact;
-        total.decoded += o.decoded;
-        total.missed += o.missed;
-        total.invented += o.invented;
+        total += runSeed(seed, 20.0, true, 0.02, 0, startS);
     }
     std::cout << "intact " << total.intact << ", decoded " << total.decoded << ", missed " << total.missed << ", invented "
               << total.invented << "\n";

@@ -62,6 +62,15 @@ class HistoryTest : public QObject {
     std::optional<db::Repository> m_repo;
     qint64 m_patient = 0;
 
+    /// The seeded patient's history on 6 April 2026, shown at 1400 × 1000.
+    bool showSeededPatient(ui::HistoryLogic& logic, ui::HistoryView& view) {
+        logic.setToday([] { return QDate(2026, 4, 6); });
+        logic.setPatient(m_patient);
+        view.resize(1400, 1000);
+        view.show();
+        return QTest::qWaitForWindowExposed(&view);
+    }
+
     int auditCount(const QString& action, const QString& entity) {
         int n = 0;
         for (const db::AuditEntry& e : db::readAudit(*m_db, m_patient))
@@ -381,11 +390,7 @@ private slots:
     void a_language_change_with_the_history_open_relocalises_dates_axes_and_widths() {
         ui::HistoryLogic logic(*m_repo);
         ui::HistoryView view(logic);
-        logic.setToday([] { return QDate(2026, 4, 6); });
-        logic.setPatient(m_patient);
-        view.resize(1400, 1000);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QVERIFY(showSeededPatient(logic, view));
         const auto settle = [] {
             QCoreApplication::processEvents();
             QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
@@ -435,11 +440,7 @@ private slots:
     void a_new_period_redraws_the_axes_without_the_old_labels() {
         ui::HistoryLogic logic(*m_repo);
         ui::HistoryView view(logic);
-        logic.setToday([] { return QDate(2026, 4, 6); });
-        logic.setPatient(m_patient);
-        view.resize(1400, 1000);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QVERIFY(showSeededPatient(logic, view));
         for (const ui::HistoryPeriod period : {ui::HistoryPeriod::Last30Days, ui::HistoryPeriod::All,
                                                 ui::HistoryPeriod::Last3Months}) {
             logic.setPeriodPreset(period);
